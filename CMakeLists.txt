@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(clipkit VERSION 0.1.0 DESCRIPTION "Robust clipping, tessellation and rasterization"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
+
+option(CLIPKIT_WERROR "Treat warnings as errors" OFF)
+option(CLIPKIT_BUILD_TESTS "Build unit and property tests (needs CGAL, GTest, RapidCheck)" ON)
+option(CLIPKIT_BUILD_ORACLE "Build the CGAL-backed oracle library" ON)
+option(CLIPKIT_BUILD_APPS "Build the clipkit command-line tool" ON)
+option(CLIPKIT_BUILD_BENCH "Build bench/clipkit_bench (needs Google Benchmark and anchors)" OFF)
+option(CLIPKIT_BUILD_FUZZ "Build libFuzzer harnesses (clang only)" OFF)
+option(CLIPKIT_INSTALL "Generate install rules" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Warnings for clipkit's own targets.
+function(clipkit_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${CLIPKIT_WERROR}>:-Werror>)
+endfunction()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLIPKIT_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
+
+# ---- the library ----
+add_library(clipkit
+  src/core/rational.cpp
+  src/core/expansion.cpp
+  src/core/kernel.cpp
+  src/clip/line_clip.cpp)
+add_library(clipkit::clipkit ALIAS clipkit)
+target_include_directories(clipkit PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(clipkit PUBLIC PkgConfig::CLIPKIT_GMP)
+clipkit_warnings(clipkit)
+target_compile_features(clipkit PUBLIC cxx_std_20)
+set_target_properties(clipkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- testing helpers (header-only, over RapidCheck) ----
+find_package(rapidcheck QUIET)
+if(rapidcheck_FOUND)
+  add_library(clipkit_testing INTERFACE)
+  add_library(clipkit::testing ALIAS clipkit_testing)
+  target_include_directories(clipkit_testing INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(clipkit_testing INTERFACE clipkit rapidcheck)
+endif()
+
+if(CLIPKIT_BUILD_ORACLE OR CLIPKIT_BUILD_TESTS)
+  add_subdirectory(oracle)
+endif()
+if(CLIPKIT_BUILD_APPS)
+  add_subdirectory(apps/clipkit)
+endif()
+if(CLIPKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CLIPKIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(CLIPKIT_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+if(CLIPKIT_INSTALL)
+  include(cmake/install.cmake)
+endif()

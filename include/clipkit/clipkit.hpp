@@ -1,0 +1,8 @@
+// clipkit: robust clipping, tessellation and rasterization. The one header to include.
+#pragma once
+
+#include "clipkit/clip/line_clip.hpp"
+#include "clipkit/core/error.hpp"
+#include "clipkit/core/geometry.hpp"
+#include "clipkit/core/kernel.hpp"
+#include "clipkit/core/rational.hpp"

@@ -1,0 +1,48 @@
+// Plain geometric value types, templated on the coordinate type of a kernel.
+#pragma once
+
+#include <array>
+#include <compare>
+
+namespace clipkit {
+
+// 128-bit integers for exact fixed-point predicates (GCC and Clang).
+__extension__ typedef __int128 int128;
+__extension__ typedef unsigned __int128 uint128;
+
+template <class T>
+struct Point2 {
+  T x{}, y{};
+  friend bool operator==(const Point2&, const Point2&) = default;
+};
+
+// A directed segment from `a` to `b`; a == b is a valid (zero-length) segment.
+template <class T>
+struct Segment2 {
+  Point2<T> a, b;
+  friend bool operator==(const Segment2&, const Segment2&) = default;
+};
+
+// Closed axis-aligned box [xmin, xmax] x [ymin, ymax].
+template <class T>
+struct Box2 {
+  T xmin{}, ymin{}, xmax{}, ymax{};
+  friend bool operator==(const Box2&, const Box2&) = default;
+};
+
+// A point in homogeneous clip coordinates (x, y, z, w).
+template <class T>
+struct HPoint {
+  T x{}, y{}, z{}, w{};
+  const T& operator[](int i) const { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
+  T& operator[](int i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
+  friend bool operator==(const HPoint&, const HPoint&) = default;
+};
+
+template <class T>
+struct HSegment {
+  HPoint<T> a, b;
+  friend bool operator==(const HSegment&, const HSegment&) = default;
+};
+
+}  // namespace clipkit

@@ -1,0 +1,357 @@
+// The three number kernels. An algorithm is written once over a kernel K and
+// gets its predicates (exact signs) and constructions (rounded per kernel) here.
+//
+//   kernel        FT          predicates                       constructions
+//   FloatKernel   double      exact: fast filter + expansions  error-bounded (docs/ALGORITHMS.md)
+//   FixedKernel   int32 grid  exact in int64 / int128        exact, then nearest grid unit, ties to even
+//   ExactKernel   Rational    exact (GMP)                      exact
+//
+// Construction preconditions (callers guarantee them; nothing here throws):
+//   y_at_x(p, q, x)   p.x != q.x and x lies in [min(p.x,q.x), max(p.x,q.x)]
+//   intersect_lines(p, q, a, b)  lines pq and ab cross at a point of segment pq
+//   hpoint(p, q, plane) p and q lie strictly on opposite sides of `plane`, or one on it
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "clipkit/core/error.hpp"
+#include "clipkit/core/expansion.hpp"
+#include "clipkit/core/geometry.hpp"
+#include "clipkit/core/rational.hpp"
+
+namespace clipkit {
+
+// Clip-space half-spaces: plane k keeps w + s_k * coord[axis_k] >= 0, with
+// axis_k = k / 2 and s_k = +1 for even k (coord >= -w), -1 for odd k (coord <= w).
+inline constexpr int kNumClipPlanes = 6;
+constexpr int plane_axis(int plane) { return plane / 2; }
+constexpr int plane_sign(int plane) { return plane % 2 == 0 ? 1 : -1; }
+
+namespace detail {
+template <class P>
+bool lex_less(const P& a, const P& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+template <class H>
+bool hlex_less(const H& a, const H& b) {
+  for (int i = 0; i < 4; ++i) {
+    if (a[i] < b[i]) return true;
+    if (b[i] < a[i]) return false;
+  }
+  return false;
+}
+[[noreturn]] inline void out_of_domain(std::string_view where, const std::string& value,
+                                       const char* limit) {
+  std::string msg;
+  if (!where.empty()) {
+    msg.append(where);
+    msg.append(": ");
+  }
+  msg += "coordinate " + value + " " + limit;
+  throw InvalidInput(msg);
+}
+}  // namespace detail
+
+// ---------------------------------------------------------------------------
+// FloatKernel
+// ---------------------------------------------------------------------------
+struct FloatKernel {
+  using FT = double;
+  using Param = double;
+  using Point = Point2<double>;
+  using HP = HPoint<double>;
+  static constexpr std::string_view name = "float";
+
+  // Domain: 0 or 2^-200 <= |v| <= 2^200 (see expansion.hpp for why).
+  static constexpr double kMaxMagnitude = 0x1p200;
+  static constexpr double kMinMagnitude = 0x1p-200;
+
+  static bool in_domain(double v) {
+    const double a = std::fabs(v);  // NaN fails both comparisons below
+    return (a <= kMaxMagnitude) & ((a >= kMinMagnitude) | (a == 0));
+  }
+  static double check(double v, std::string_view where = {}) {
+    if (std::isnan(v)) detail::out_of_domain(where, "nan", "is not a number");
+    if (std::isinf(v)) detail::out_of_domain(where, format_double(v), "is not finite");
+    const double a = std::fabs(v);
+    if (a > kMaxMagnitude)
+      detail::out_of_domain(where, format_double(v), "exceeds the float kernel limit 2^200");
+    if (a != 0 && a < kMinMagnitude)
+      detail::out_of_domain(where, format_double(v),
+                            "is nonzero but below the float kernel limit 2^-200");
+    return v;
+  }
+  static double from_rational(const Rational& v, int /*frac_bits*/, std::string_view where = {},
+                              bool require_exact = false) {
+    const double d = round_to_double(v);
+    if (require_exact && Rational(d) != v)
+      detail::out_of_domain(where, to_string(v), "is not exactly representable as a double");
+    return check(d, where);
+  }
+  static double from_double(double v, int /*frac_bits*/, std::string_view where = {}) {
+    return check(v, where);
+  }
+  static Rational to_rational(double v, int /*frac_bits*/) { return rational_from_double(v); }
+  static double to_double(double v, int /*frac_bits*/) { return v; }
+  static double param_to_double(double t) { return t; }
+
+  static int sign(double v) { return (v > 0) - (v < 0); }
+  static int compare(double a, double b) { return (a > b) - (a < b); }
+  static double neg(double v) { return -v; }
+
+  // sign((a0 - a1)(b0 - b1) - (c0 - c1)(d0 - d1)), exact.
+  static int diff_det_sign(double a0, double a1, double b0, double b1, double c0, double c1,
+                           double d0, double d1) {
+    return fp::diff_det_sign(a0, a1, b0, b1, c0, c1, d0, d1);
+  }
+
+  static double y_at_x(Point p, Point q, double x) { return coord_at(p.x, p.y, q.x, q.y, x); }
+  static double x_at_y(Point p, Point q, double y) { return coord_at(p.y, p.x, q.y, q.x, y); }
+  static double param_x(Point p, Point q, double x) { return param_at(p.x, q.x, x); }
+  static double param_y(Point p, Point q, double y) { return param_at(p.y, q.y, y); }
+
+  static Point intersect_lines(Point p, Point q, Point a, Point b);
+  static double param_line(Point p, Point q, Point a, Point b);
+
+  static HP hpoint(const HP& p, const HP& q, int plane);
+  static double hparam(const HP& p, const HP& q, int plane);
+
+ private:
+  // The v-coordinate at u on the line through (u1, v1), (u2, v2).
+  static double coord_at(double u1, double v1, double u2, double v2, double u) {
+    if (u1 > u2 || (u1 == u2 && v1 > v2)) {  // canonical order: direction-independent result
+      std::swap(u1, u2);
+      std::swap(v1, v2);
+    }
+    if (u == u1) return v1;
+    if (u == u2) return v2;
+    // Fast path: interpolate from the nearer end, |t| <= 1/2 (up to rounding).
+    // Error (see ALGORITHMS.md, "float constructions"): |vt - v| <= 5.01u|p| + 1.01u|vt|.
+    double t = (u - u1) / (u2 - u1);
+    double base = v1, dv = v2 - v1;
+    if (t > 0.5) {
+      t = (u - u2) / (u1 - u2);
+      base = v2;
+      dv = v1 - v2;
+    }
+    const double p = t * dv;
+    const double vt = base + p;
+    const double m =
+        std::max({std::fabs(u1), std::fabs(u2), std::fabs(v1), std::fabs(v2), std::fabs(u)});
+    const double bound = 5.01 * fp::kEps * std::fabs(p) + 1.01 * fp::kEps * std::fabs(vt);
+    // 4 ulp(m) >= 4 * 2^floor(log2 m) * 2^-52; use the smaller, safe form 2^-51 * m * ... :
+    // ulp(m) > u*m, so bound <= 4u*m implies bound < 4 ulp(m).
+    if (bound <= 4.0 * fp::kEps * m) return clamp_between(vt, v1, v2);
+    return clamp_between(coord_at_exact(u1, v1, u2, v2, u), v1, v2);
+  }
+  static double clamp_between(double v, double a, double b) {
+    return std::clamp(v, std::min(a, b), std::max(a, b));
+  }
+  // v1 + (u - u1)(v2 - v1)/(u2 - u1) from exact expansions, one final rounding.
+  static double coord_at_exact(double u1, double v1, double u2, double v2, double u);
+  static double param_at(double a, double b, double x) {
+    double nh, nl, dh, dl;
+    fp::two_diff(x, a, nh, nl);
+    fp::two_diff(b, a, dh, dl);
+    return fp::dd_div(nh, nl, dh, dl);
+  }
+};
+
+// ---------------------------------------------------------------------------
+// FixedKernel: int32 grid units with F fractional bits (0 <= F <= 24). The
+// algorithms never see F; it matters only when converting to and from numbers.
+// Range: |v| <= 2^31 - 1 (symmetric, so negation never overflows). Predicates
+// use int64 differences (|d| < 2^32) and int128 products (< 2^66).
+// ---------------------------------------------------------------------------
+struct FixedKernel {
+  using FT = std::int32_t;
+  using Param = double;
+  using Point = Point2<std::int32_t>;
+  using HP = HPoint<std::int32_t>;
+  using i64 = std::int64_t;
+  using i128 = clipkit::int128;
+  static constexpr std::string_view name = "fixed";
+  static constexpr int kMaxFracBits = 24;
+  static constexpr int kDefaultFracBits = 8;
+  static constexpr std::int64_t kMaxUnits = 2147483647;  // 2^31 - 1
+
+  static void check_frac_bits(int f) {
+    if (f < 0 || f > kMaxFracBits)
+      throw InvalidInput("frac-bits " + std::to_string(f) + " outside [0, 24]");
+  }
+  static std::int32_t from_rational(const Rational& v, int frac_bits, std::string_view where = {},
+                                    bool require_exact = false) {
+    check_frac_bits(frac_bits);
+    const mpz_class g = round_to_grid_mpz(v, frac_bits);
+    if (require_exact && Rational(g, mpz_class(1) << frac_bits) != v)
+      detail::out_of_domain(where, to_string(v),
+                            ("is not a multiple of 2^-" + std::to_string(frac_bits)).c_str());
+    if (abs(g) > kMaxUnits)
+      detail::out_of_domain(where, to_string(v),
+                            ("exceeds the fixed kernel limit (2^31 - 1) * 2^-" +
+                             std::to_string(frac_bits))
+                                .c_str());
+    return static_cast<std::int32_t>(g.get_si());
+  }
+  static std::int32_t from_double(double v, int frac_bits, std::string_view where = {}) {
+    if (!std::isfinite(v)) detail::out_of_domain(where, format_double(v), "is not finite");
+    return from_rational(rational_from_double(v), frac_bits, where);
+  }
+  static Rational to_rational(std::int32_t v, int frac_bits) {
+    Rational r(mpz_class(v), mpz_class(1) << frac_bits);
+    r.canonicalize();
+    return r;
+  }
+  static double to_double(std::int32_t v, int frac_bits) {
+    return std::ldexp(static_cast<double>(v), -frac_bits);
+  }
+  static double param_to_double(double t) { return t; }
+
+  static int sign(std::int32_t v) { return (v > 0) - (v < 0); }
+  static int compare(std::int32_t a, std::int32_t b) { return (a > b) - (a < b); }
+  static std::int32_t neg(std::int32_t v) { return -v; }
+
+  static int diff_det_sign(i64 a0, i64 a1, i64 b0, i64 b1, i64 c0, i64 c1, i64 d0, i64 d1) {
+    const i128 v = i128(a0 - a1) * (b0 - b1) - i128(c0 - c1) * (d0 - d1);
+    return (v > 0) - (v < 0);
+  }
+
+  static std::int32_t y_at_x(Point p, Point q, std::int32_t x) {
+    return coord_at(p.x, p.y, q.x, q.y, x);
+  }
+  static std::int32_t x_at_y(Point p, Point q, std::int32_t y) {
+    return coord_at(p.y, p.x, q.y, q.x, y);
+  }
+  static double param_x(Point p, Point q, std::int32_t x) {
+    return double(i64(x) - p.x) / double(i64(q.x) - p.x);  // both exact doubles: one rounding
+  }
+  static double param_y(Point p, Point q, std::int32_t y) {
+    return double(i64(y) - p.y) / double(i64(q.y) - p.y);
+  }
+  static Point intersect_lines(Point p, Point q, Point a, Point b);
+  static double param_line(Point p, Point q, Point a, Point b);
+  static HP hpoint(const HP& p, const HP& q, int plane);
+  static double hparam(const HP& p, const HP& q, int plane);
+
+  // Correctly rounded n/d for any int128 pair.
+  static double ratio_to_double(i128 n, i128 d);
+
+ private:
+  static std::int32_t coord_at(i64 u1, i64 v1, i64 u2, i64 v2, i64 u) {
+    if (u1 > u2) {
+      std::swap(u1, u2);
+      std::swap(v1, v2);
+    }
+    const i128 den = u2 - u1;
+    const i128 num = i128(v1) * den + i128(u - u1) * (v2 - v1);
+    return static_cast<std::int32_t>(round_div_nearest_even(num, den));
+  }
+};
+
+// ---------------------------------------------------------------------------
+// ExactKernel: GMP rationals; everything exact.
+// ---------------------------------------------------------------------------
+struct ExactKernel {
+  using FT = Rational;
+  using Param = Rational;
+  using Point = Point2<Rational>;
+  using HP = HPoint<Rational>;
+  static constexpr std::string_view name = "exact";
+
+  static Rational from_rational(const Rational& v, int /*frac_bits*/, std::string_view = {},
+                                bool = false) {
+    return v;
+  }
+  static Rational from_double(double v, int /*frac_bits*/, std::string_view where = {}) {
+    if (!std::isfinite(v)) detail::out_of_domain(where, format_double(v), "is not finite");
+    return rational_from_double(v);
+  }
+  static Rational to_rational(const Rational& v, int /*frac_bits*/) { return v; }
+  static double to_double(const Rational& v, int /*frac_bits*/) { return round_to_double(v); }
+  static double param_to_double(const Rational& t) { return round_to_double(t); }
+
+  static int sign(const Rational& v) { return sgn(v); }
+  static int compare(const Rational& a, const Rational& b) {
+    const int c = cmp(a, b);
+    return (c > 0) - (c < 0);
+  }
+  static Rational neg(const Rational& v) { return -v; }
+
+  static int diff_det_sign(const Rational& a0, const Rational& a1, const Rational& b0,
+                           const Rational& b1, const Rational& c0, const Rational& c1,
+                           const Rational& d0, const Rational& d1) {
+    const Rational v = (a0 - a1) * (b0 - b1) - (c0 - c1) * (d0 - d1);
+    return sgn(v);
+  }
+  static Rational y_at_x(const Point& p, const Point& q, const Rational& x) {
+    return p.y + (x - p.x) * (q.y - p.y) / (q.x - p.x);
+  }
+  static Rational x_at_y(const Point& p, const Point& q, const Rational& y) {
+    return p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
+  }
+  static Rational param_x(const Point& p, const Point& q, const Rational& x) {
+    return (x - p.x) / (q.x - p.x);
+  }
+  static Rational param_y(const Point& p, const Point& q, const Rational& y) {
+    return (y - p.y) / (q.y - p.y);
+  }
+  static Point intersect_lines(const Point& p, const Point& q, const Point& a, const Point& b);
+  static Rational param_line(const Point& p, const Point& q, const Point& a, const Point& b);
+  static HP hpoint(const HP& p, const HP& q, int plane);
+  static Rational hparam(const HP& p, const HP& q, int plane);
+};
+
+// What an algorithm may rely on.
+template <class K>
+concept Kernel = requires(typename K::FT a, typename K::Point p, typename K::HP h) {
+  typename K::Param;
+  { K::compare(a, a) } -> std::same_as<int>;
+  { K::sign(a) } -> std::same_as<int>;
+  { K::diff_det_sign(a, a, a, a, a, a, a, a) } -> std::same_as<int>;
+  { K::y_at_x(p, p, a) } -> std::convertible_to<typename K::FT>;
+  { K::x_at_y(p, p, a) } -> std::convertible_to<typename K::FT>;
+  { K::param_x(p, p, a) } -> std::convertible_to<typename K::Param>;
+  { K::intersect_lines(p, p, p, p) } -> std::convertible_to<typename K::Point>;
+  { K::param_line(p, p, p, p) } -> std::convertible_to<typename K::Param>;
+  { K::hpoint(h, h, 0) } -> std::convertible_to<typename K::HP>;
+  { K::hparam(h, h, 0) } -> std::convertible_to<typename K::Param>;
+};
+
+// Derived predicates, the same for every kernel.
+
+// Sign of the turn a -> b -> c: > 0 left (counter-clockwise), 0 collinear.
+template <Kernel K>
+int orient(const typename K::Point& a, const typename K::Point& b, const typename K::Point& c) {
+  return K::diff_det_sign(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
+}
+
+// Sign of the dot product (b - a) . (d - c).
+template <Kernel K>
+int dot_sign(const typename K::Point& a, const typename K::Point& b, const typename K::Point& c,
+             const typename K::Point& d) {
+  return K::diff_det_sign(b.x, a.x, d.x, c.x, a.y, b.y, d.y, c.y);
+}
+
+// Sign of the clip-plane distance w + s * coord of p (>= 0 is inside).
+template <Kernel K>
+int plane_side(const typename K::HP& p, int plane) {
+  const int axis = plane_axis(plane);
+  return plane_sign(plane) > 0 ? K::compare(p.w, K::neg(p[axis])) : K::compare(p.w, p[axis]);
+}
+
+// Sign of t_i - t_j scaled by (d_i(p) - d_i(q)) (d_j(p) - d_j(q)): the sign of
+// d_j(p) d_i(q) - d_i(p) d_j(q), where t_k is where segment pq crosses plane k.
+template <Kernel K>
+int plane_param_det(const typename K::HP& p, const typename K::HP& q, int i, int j) {
+  auto off = [](const typename K::HP& h, int k) {  // d_k = w - off, off = -s_k * coord
+    return plane_sign(k) > 0 ? K::neg(h[plane_axis(k)]) : h[plane_axis(k)];
+  };
+  return K::diff_det_sign(p.w, off(p, j), q.w, off(q, i), p.w, off(p, i), q.w, off(q, j));
+}
+
+}  // namespace clipkit

@@ -1,0 +1,110 @@
+#include "clipkit/clip/line_clip.hpp"
+
+#include <algorithm>
+
+namespace clipkit {
+
+#define CLIPKIT_INSTANTIATE_LINE_CLIP(K)                                                          \
+  template LineClipResult<K> liang_barsky<K>(const Segment2<K::FT>&, const Box2<K::FT>&);         \
+  template LineClipResult<K> cohen_sutherland<K>(const Segment2<K::FT>&, const Box2<K::FT>&);     \
+  template LineClipResult<K> cyrus_beck<K>(const Segment2<K::FT>&, const ConvexWindow<K>&);       \
+  template HClipResult<K> clip_homogeneous<K>(const HSegment<K::FT>&);                           \
+  template ConvexWindow<K> ConvexWindow<K>::make(std::vector<K::Point>, std::string_view);
+CLIPKIT_INSTANTIATE_LINE_CLIP(FloatKernel)
+CLIPKIT_INSTANTIATE_LINE_CLIP(FixedKernel)
+CLIPKIT_INSTANTIATE_LINE_CLIP(ExactKernel)
+#undef CLIPKIT_INSTANTIATE_LINE_CLIP
+
+std::string_view to_string(ClipStatus s) {
+  switch (s) {
+    case ClipStatus::rejected:
+      return "rejected";
+    case ClipStatus::accepted:
+      return "accepted";
+    case ClipStatus::clipped:
+      return "clipped";
+  }
+  return "rejected";
+}
+
+std::string_view to_string(LineAlgorithm a) {
+  switch (a) {
+    case LineAlgorithm::cohen_sutherland:
+      return "cohen-sutherland";
+    case LineAlgorithm::liang_barsky:
+      return "liang-barsky";
+    case LineAlgorithm::cyrus_beck:
+      return "cyrus-beck";
+  }
+  return "liang-barsky";
+}
+
+LineAlgorithm parse_line_algorithm(std::string_view name) {
+  if (name == "cohen-sutherland") return LineAlgorithm::cohen_sutherland;
+  if (name == "liang-barsky") return LineAlgorithm::liang_barsky;
+  if (name == "cyrus-beck") return LineAlgorithm::cyrus_beck;
+  throw InvalidInput("unknown algorithm '" + std::string(name) +
+                     "' (expected cohen-sutherland, liang-barsky or cyrus-beck)");
+}
+
+namespace {
+
+template <Kernel K>
+bool segment_in_domain(const Segment2<typename K::FT>& s) {
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    return FloatKernel::in_domain(s.a.x) & FloatKernel::in_domain(s.a.y) &
+           FloatKernel::in_domain(s.b.x) & FloatKernel::in_domain(s.b.y);
+  } else {
+    return (s.a.x >= -FixedKernel::kMaxUnits) & (s.a.y >= -FixedKernel::kMaxUnits) &
+           (s.b.x >= -FixedKernel::kMaxUnits) & (s.b.y >= -FixedKernel::kMaxUnits);
+  }
+}
+
+template <Kernel K>
+std::size_t clip_batch(std::span<const Segment2<typename K::FT>> in,
+                       const Box2<typename K::FT>& w, std::span<Segment2<typename K::FT>> out,
+                       std::span<std::uint32_t> kept) {
+  validate_window<K>(w);
+  if (out.size() < in.size())
+    throw InvalidInput("batch clip: output span holds " + std::to_string(out.size()) +
+                       " segments, input has " + std::to_string(in.size()));
+  if (!kept.empty() && kept.size() < in.size())
+    throw InvalidInput("batch clip: index span holds " + std::to_string(kept.size()) +
+                       " entries, input has " + std::to_string(in.size()));
+  // One branch-free pass decides validity; only a failing batch pays for the
+  // per-segment check that names the first bad segment.
+  bool ok = true;
+  for (const auto& s : in) ok &= segment_in_domain<K>(s);
+  if (!ok)
+    for (std::size_t i = 0; i < in.size(); ++i)
+      validate_segment<K>(in[i], "segment " + std::to_string(i + 1));
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const auto& s = in[i];
+    const std::uint8_t ca = outcode<K>(s.a, w), cb = outcode<K>(s.b, w);
+    if ((ca & cb) != 0) continue;  // trivial reject
+    if ((ca | cb) == 0) {          // trivial accept
+      out[n] = s;
+    } else {
+      const LineClipResult<K> r = liang_barsky<K>(s, w);
+      if (r.status == ClipStatus::rejected) continue;
+      out[n] = r.segment;
+    }
+    if (!kept.empty()) kept[n] = static_cast<std::uint32_t>(i);
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+std::size_t clip(std::span<const Segment2<double>> in, const Box2<double>& w,
+                 std::span<Segment2<double>> out, std::span<std::uint32_t> kept) {
+  return clip_batch<FloatKernel>(in, w, out, kept);
+}
+std::size_t clip(std::span<const Segment2<std::int32_t>> in, const Box2<std::int32_t>& w,
+                 std::span<Segment2<std::int32_t>> out, std::span<std::uint32_t> kept) {
+  return clip_batch<FixedKernel>(in, w, out, kept);
+}
+
+}  // namespace clipkit

@@ -1,0 +1,24 @@
+#include "clipkit/core/expansion.hpp"
+
+namespace clipkit::fp {
+
+int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1,
+                        double d0, double d1) {
+  double ah, al, bh, bl, ch, cl, dh, dl;
+  two_diff(a0, a1, ah, al);
+  two_diff(b0, b1, bh, bl);
+  two_diff(c0, c1, ch, cl);
+  two_diff(d0, d1, dh, dl);
+  Expansion e;
+  e.add_product(al, bl);
+  e.add_product(al, bh);
+  e.add_product(ah, bl);
+  e.add_product(ah, bh);
+  e.add_product(-cl, dl);
+  e.add_product(-cl, dh);
+  e.add_product(-ch, dl);
+  e.add_product(-ch, dh);
+  return e.sign();
+}
+
+}  // namespace clipkit::fp

@@ -1,0 +1,212 @@
+// Out-of-line constructions of the three kernels.
+#include "clipkit/core/kernel.hpp"
+
+namespace clipkit {
+namespace {
+
+using fp::Expansion;
+
+// (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x) as an exact expansion.
+Expansion orient_expansion(const Point2<double>& a, const Point2<double>& b,
+                           const Point2<double>& p) {
+  double bxh, bxl, pyh, pyl, byh, byl, pxh, pxl;
+  fp::two_diff(b.x, a.x, bxh, bxl);
+  fp::two_diff(p.y, a.y, pyh, pyl);
+  fp::two_diff(b.y, a.y, byh, byl);
+  fp::two_diff(p.x, a.x, pxh, pxl);
+  Expansion e;
+  e.add_product(bxl, pyl);
+  e.add_product(bxl, pyh);
+  e.add_product(bxh, pyl);
+  e.add_product(bxh, pyh);
+  e.add_product(-byl, pxl);
+  e.add_product(-byl, pxh);
+  e.add_product(-byh, pxl);
+  e.add_product(-byh, pxh);
+  return e;
+}
+
+double clamp_to(double v, double a, double b) {
+  return std::clamp(v, std::min(a, b), std::max(a, b));
+}
+
+// Clip-plane distance d_k(h) = h.w + s_k * h[axis] as an exact expansion.
+Expansion plane_distance(const HPoint<double>& h, int plane) {
+  double s, e;
+  fp::two_sum(h.w, plane_sign(plane) * h[plane_axis(plane)], s, e);
+  Expansion r(e);
+  r.add(s);
+  return r;
+}
+
+std::int64_t plane_distance(const HPoint<std::int32_t>& h, int plane) {
+  return std::int64_t(h.w) + plane_sign(plane) * std::int64_t(h[plane_axis(plane)]);
+}
+
+Rational plane_distance(const HPoint<Rational>& h, int plane) {
+  return plane_sign(plane) > 0 ? Rational(h.w + h[plane_axis(plane)])
+                               : Rational(h.w - h[plane_axis(plane)]);
+}
+
+mpz_class mpz_from_i128(int128 v) {
+  const bool neg = v < 0;
+  uint128 m = neg ? -static_cast<uint128>(v) : static_cast<uint128>(v);
+  mpz_class hi(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
+  mpz_class lo(static_cast<unsigned long>(static_cast<std::uint64_t>(m)));
+  mpz_class r = (hi << 64) + lo;
+  return neg ? mpz_class(-r) : r;
+}
+
+}  // namespace
+
+// ----- FloatKernel -----
+
+double FloatKernel::coord_at_exact(double u1, double v1, double u2, double v2, double u) {
+  double dh, dl, nh, nl, eh, el;
+  fp::two_diff(u2, u1, dh, dl);
+  fp::two_diff(u, u1, nh, nl);
+  fp::two_diff(v2, v1, eh, el);
+  Expansion num;
+  num.add_product(v1, dl);
+  num.add_product(v1, dh);
+  num.add_product(nl, el);
+  num.add_product(nl, eh);
+  num.add_product(nh, el);
+  num.add_product(nh, eh);
+  Expansion den(dl);
+  den.add(dh);
+  return fp::exp_div(num, den);
+}
+
+FloatKernel::Point FloatKernel::intersect_lines(Point p, Point q, Point a, Point b) {
+  if (a.x == b.x) return {a.x, y_at_x(p, q, a.x)};
+  if (a.y == b.y) return {x_at_y(p, q, a.y), a.y};
+  if (detail::lex_less(q, p)) std::swap(p, q);
+  if (detail::lex_less(b, a)) std::swap(a, b);
+  const Expansion sp = orient_expansion(a, b, p), sq = orient_expansion(a, b, q);
+  Expansion den = sp;
+  den.sub(sq);
+  Expansion nx = sp.scaled(q.x);
+  nx.sub(sq.scaled(p.x));
+  Expansion ny = sp.scaled(q.y);
+  ny.sub(sq.scaled(p.y));
+  double x = clamp_to(fp::exp_div(nx, den), p.x, q.x);
+  double y = clamp_to(fp::exp_div(ny, den), p.y, q.y);
+  return {clamp_to(x, a.x, b.x), clamp_to(y, a.y, b.y)};
+}
+
+double FloatKernel::param_line(Point p, Point q, Point a, Point b) {
+  if (a.x == b.x) return param_x(p, q, a.x);
+  if (a.y == b.y) return param_y(p, q, a.y);
+  const Expansion sp = orient_expansion(a, b, p), sq = orient_expansion(a, b, q);
+  Expansion den = sp;
+  den.sub(sq);
+  return fp::exp_div(sp, den);
+}
+
+FloatKernel::HP FloatKernel::hpoint(const HP& p0, const HP& q0, int plane) {
+  const bool swap = detail::hlex_less(q0, p0);
+  const HP& p = swap ? q0 : p0;
+  const HP& q = swap ? p0 : q0;
+  const Expansion dp = plane_distance(p, plane), dq = plane_distance(q, plane);
+  Expansion den = dp;
+  den.sub(dq);
+  const int axis = plane_axis(plane);
+  HP out;
+  for (int m = 0; m < 4; ++m) {
+    if (m == axis) continue;
+    Expansion num = dp.scaled(q[m]);
+    num.sub(dq.scaled(p[m]));
+    out[m] = clamp_to(fp::exp_div(num, den), p[m], q[m]);
+  }
+  out[axis] = -plane_sign(plane) * out.w;  // exactly on the plane
+  return out;
+}
+
+double FloatKernel::hparam(const HP& p, const HP& q, int plane) {
+  const Expansion dp = plane_distance(p, plane), dq = plane_distance(q, plane);
+  Expansion den = dp;
+  den.sub(dq);
+  return fp::exp_div(dp, den);
+}
+
+// ----- FixedKernel -----
+
+double FixedKernel::ratio_to_double(i128 n, i128 d) {
+  constexpr i128 k53 = i128(1) << 53;
+  if (n > -k53 && n < k53 && d > -k53 && d < k53) return double(n) / double(d);
+  return round_to_double(Rational(mpz_from_i128(n), mpz_from_i128(d)));
+}
+
+FixedKernel::Point FixedKernel::intersect_lines(Point p, Point q, Point a, Point b) {
+  if (detail::lex_less(q, p)) std::swap(p, q);
+  if (detail::lex_less(b, a)) std::swap(a, b);
+  auto orient_value = [&](Point r) {
+    return i128(i64(b.x) - a.x) * (i64(r.y) - a.y) - i128(i64(b.y) - a.y) * (i64(r.x) - a.x);
+  };
+  const i128 sp = orient_value(p), sq = orient_value(q);
+  const i128 den = sp - sq;
+  const i128 nx = sp * q.x - sq * p.x, ny = sp * q.y - sq * p.y;
+  return {static_cast<std::int32_t>(round_div_nearest_even(nx, den)),
+          static_cast<std::int32_t>(round_div_nearest_even(ny, den))};
+}
+
+double FixedKernel::param_line(Point p, Point q, Point a, Point b) {
+  auto orient_value = [&](Point r) {
+    return i128(i64(b.x) - a.x) * (i64(r.y) - a.y) - i128(i64(b.y) - a.y) * (i64(r.x) - a.x);
+  };
+  const i128 sp = orient_value(p), sq = orient_value(q);
+  return ratio_to_double(sp, sp - sq);
+}
+
+FixedKernel::HP FixedKernel::hpoint(const HP& p0, const HP& q0, int plane) {
+  const bool swap = detail::hlex_less(q0, p0);
+  const HP& p = swap ? q0 : p0;
+  const HP& q = swap ? p0 : q0;
+  const i64 dp = plane_distance(p, plane), dq = plane_distance(q, plane);
+  const i128 den = i128(dp) - dq;
+  const int axis = plane_axis(plane);
+  HP out;
+  for (int m = 0; m < 4; ++m) {
+    if (m == axis) continue;
+    const i128 num = i128(dp) * q[m] - i128(dq) * p[m];
+    out[m] = static_cast<std::int32_t>(round_div_nearest_even(num, den));
+  }
+  out[axis] = -plane_sign(plane) * out.w;
+  return out;
+}
+
+double FixedKernel::hparam(const HP& p, const HP& q, int plane) {
+  const i64 dp = plane_distance(p, plane), dq = plane_distance(q, plane);
+  return ratio_to_double(dp, i128(dp) - dq);
+}
+
+// ----- ExactKernel -----
+
+ExactKernel::Point ExactKernel::intersect_lines(const Point& p, const Point& q, const Point& a,
+                                                const Point& b) {
+  const Rational t = param_line(p, q, a, b);
+  return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+}
+
+Rational ExactKernel::param_line(const Point& p, const Point& q, const Point& a, const Point& b) {
+  auto orient_value = [&](const Point& r) -> Rational {
+    return (b.x - a.x) * (r.y - a.y) - (b.y - a.y) * (r.x - a.x);
+  };
+  const Rational sp = orient_value(p), sq = orient_value(q);
+  return sp / (sp - sq);
+}
+
+ExactKernel::HP ExactKernel::hpoint(const HP& p, const HP& q, int plane) {
+  const Rational t = hparam(p, q, plane);
+  HP out;
+  for (int m = 0; m < 4; ++m) out[m] = p[m] + t * (q[m] - p[m]);
+  return out;
+}
+
+Rational ExactKernel::hparam(const HP& p, const HP& q, int plane) {
+  const Rational dp = plane_distance(p, plane), dq = plane_distance(q, plane);
+  return dp / (dp - dq);
+}
+
+}  // namespace clipkit

@@ -1,0 +1,206 @@
+#include "clipkit/core/rational.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <system_error>
+
+#include "clipkit/core/error.hpp"
+
+namespace clipkit {
+namespace {
+
+[[noreturn]] void bad_number(std::string_view text, std::string_view where, const char* why) {
+  std::string msg;
+  if (!where.empty()) {
+    msg.append(where);
+    msg.append(": ");
+  }
+  msg.append("invalid number '");
+  msg.append(text);
+  msg.append("': ");
+  msg.append(why);
+  throw InvalidInput(msg);
+}
+
+bool all_digits(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+mpz_class pow10(unsigned long e) {
+  mpz_class r;
+  mpz_ui_pow_ui(r.get_mpz_t(), 10, e);
+  return r;
+}
+
+}  // namespace
+
+Rational parse_rational(std::string_view text, std::string_view where) {
+  std::string_view s = text;
+  if (s.empty()) bad_number(text, where, "empty");
+  bool negative = false;
+  if (s.front() == '+' || s.front() == '-') {
+    negative = s.front() == '-';
+    s.remove_prefix(1);
+  }
+  if (auto slash = s.find('/'); slash != std::string_view::npos) {
+    std::string_view p = s.substr(0, slash), q = s.substr(slash + 1);
+    if (!all_digits(p) || !all_digits(q)) bad_number(text, where, "expected p/q with decimal digits");
+    mpz_class num(std::string(p), 10), den(std::string(q), 10);
+    if (den == 0) bad_number(text, where, "zero denominator");
+    Rational r(num, den);
+    r.canonicalize();
+    return negative ? Rational(-r) : r;
+  }
+  std::string_view mant = s, expo;
+  if (auto e = s.find_first_of("eE"); e != std::string_view::npos) {
+    mant = s.substr(0, e);
+    expo = s.substr(e + 1);
+    if (expo.empty()) bad_number(text, where, "missing exponent digits");
+  }
+  std::string_view ip = mant, fp;
+  if (auto dot = mant.find('.'); dot != std::string_view::npos) {
+    ip = mant.substr(0, dot);
+    fp = mant.substr(dot + 1);
+  }
+  if (ip.empty() && fp.empty()) bad_number(text, where, "no digits");
+  if ((!ip.empty() && !all_digits(ip)) || (!fp.empty() && !all_digits(fp)))
+    bad_number(text, where, "expected a decimal number such as -1.25e3 or a rational p/q");
+  long exp10 = 0;
+  if (!expo.empty()) {
+    bool eneg = false;
+    std::string_view ed = expo;
+    if (ed.front() == '+' || ed.front() == '-') {
+      eneg = ed.front() == '-';
+      ed.remove_prefix(1);
+    }
+    if (!all_digits(ed)) bad_number(text, where, "malformed exponent");
+    if (ed.size() > 6) bad_number(text, where, "exponent magnitude above 999999");
+    long v = 0;
+    std::from_chars(ed.data(), ed.data() + ed.size(), v);
+    exp10 = eneg ? -v : v;
+  }
+  std::string digits(ip);
+  digits.append(fp);
+  exp10 -= static_cast<long>(fp.size());
+  mpz_class num(digits.empty() ? std::string("0") : digits, 10);
+  Rational r;
+  if (exp10 >= 0) {
+    r = Rational(num * pow10(static_cast<unsigned long>(exp10)));
+  } else {
+    r = Rational(num, pow10(static_cast<unsigned long>(-exp10)));
+    r.canonicalize();
+  }
+  return negative ? Rational(-r) : r;
+}
+
+std::string to_string(const Rational& v) {
+  if (v.get_den() == 1) return v.get_num().get_str();
+  return v.get_num().get_str() + "/" + v.get_den().get_str();
+}
+
+std::string format_double(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string to_decimal_string(const Rational& v) {
+  if (v.get_den() == 1) return v.get_num().get_str();
+  // A terminating decimal is printed exactly; otherwise the nearest double.
+  mpz_class d = v.get_den();
+  unsigned long twos = mpz_remove(d.get_mpz_t(), d.get_mpz_t(), mpz_class(2).get_mpz_t());
+  unsigned long fives = mpz_remove(d.get_mpz_t(), d.get_mpz_t(), mpz_class(5).get_mpz_t());
+  if (d == 1 && twos + fives < 400) {
+    unsigned long k = std::max(twos, fives);
+    mpz_class scaled = v.get_num() * pow10(k) / v.get_den();  // exact
+    bool neg = scaled < 0;
+    std::string s = mpz_class(abs(scaled)).get_str();
+    if (s.size() <= k) s.insert(0, k - s.size() + 1, '0');
+    s.insert(s.size() - k, ".");
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    return neg ? "-" + s : s;
+  }
+  return format_double(round_to_double(v));
+}
+
+Rational rational_from_double(double v) {
+  if (!std::isfinite(v)) throw InvalidInput("value " + format_double(v) + " is not finite");
+  Rational r;
+  mpq_set_d(r.get_mpq_t(), v);  // exact for finite doubles
+  return r;
+}
+
+double round_to_double(const Rational& v) {
+  const int sign = sgn(v);
+  if (sign == 0) return 0.0;
+  mpz_class a = abs(v.get_num());
+  const mpz_class& b = v.get_den();
+  // a/b lies in [2^(e-1), 2^(e+1)); scale so the integer quotient has 55..57 bits.
+  const long e = static_cast<long>(mpz_sizeinbase(a.get_mpz_t(), 2)) -
+                 static_cast<long>(mpz_sizeinbase(b.get_mpz_t(), 2));
+  const long shift = 56 - e;  // value = q * 2^-shift (+ remainder)
+  mpz_class num = a, den = b;
+  if (shift >= 0)
+    num <<= static_cast<mp_bitcnt_t>(shift);
+  else
+    den <<= static_cast<mp_bitcnt_t>(-shift);
+  mpz_class q, r;
+  mpz_tdiv_qr(q.get_mpz_t(), r.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  const bool sticky = r != 0;
+  const long bits = static_cast<long>(mpz_sizeinbase(q.get_mpz_t(), 2));
+  // Exponent of the value's leading bit, and of the last kept bit.
+  const long lead = bits - 1 - shift;
+  if (lead > 1023) return sign * std::numeric_limits<double>::infinity();
+  long lsb = lead - 52;
+  if (lsb < -1074) lsb = -1074;  // gradual underflow keeps fewer bits
+  const long drop = lsb + shift;  // bits of q below the last kept bit
+  mpz_class m;
+  if (drop <= 0) {
+    m = q << static_cast<mp_bitcnt_t>(-drop);  // cannot happen with sticky set
+  } else {
+    m = q >> static_cast<mp_bitcnt_t>(drop);
+    mpz_class rest = q - (m << static_cast<mp_bitcnt_t>(drop));
+    mpz_class half = mpz_class(1) << static_cast<mp_bitcnt_t>(drop - 1);
+    if (rest > half || (rest == half && (sticky || mpz_odd_p(m.get_mpz_t())))) m += 1;
+  }
+  // m has at most 54 bits, so the conversion is exact; ldexp is exact or overflows.
+  const double mant = m.get_d();
+  double out = std::ldexp(mant, static_cast<int>(lsb));
+  return sign < 0 ? -out : out;
+}
+
+int128 round_div_nearest_even(int128 num, int128 den) {
+  if (den < 0) {
+    num = -num;
+    den = -den;
+  }
+  int128 q = num / den, r = num % den;  // truncation toward zero
+  if (r < 0) {
+    q -= 1;
+    r += den;
+  }  // now floor division: 0 <= r < den
+  const int128 twice = 2 * r;
+  if (twice > den || (twice == den && (q & 1) != 0)) q += 1;
+  return q;
+}
+
+mpz_class round_to_grid_mpz(const Rational& v, int frac_bits) {
+  mpz_class num = v.get_num(), den = v.get_den();
+  if (frac_bits >= 0)
+    num <<= static_cast<mp_bitcnt_t>(frac_bits);
+  else
+    den <<= static_cast<mp_bitcnt_t>(-frac_bits);
+  mpz_class q, r;
+  mpz_fdiv_qr(q.get_mpz_t(), r.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  const int c = cmp(mpz_class(2 * r), den);
+  if (c > 0 || (c == 0 && mpz_odd_p(q.get_mpz_t()))) q += 1;
+  return q;
+}
+
+}  // namespace clipkit

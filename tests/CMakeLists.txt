@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+add_executable(clipkit_unit_tests unit/test_smoke.cpp)
+target_link_libraries(clipkit_unit_tests PRIVATE clipkit clipkit_oracle GTest::gtest_main)
+clipkit_warnings(clipkit_unit_tests)
+gtest_discover_tests(clipkit_unit_tests)
