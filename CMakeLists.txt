@@ -15,6 +15,7 @@ option(CLIPKIT_BUILD_APPS "Build the clipkit command-line tool" ON)
 option(CLIPKIT_BUILD_BENCH "Build bench/clipkit_bench (needs Google Benchmark and anchors)" OFF)
 option(CLIPKIT_BUILD_FUZZ "Build libFuzzer harnesses (clang only)" OFF)
 option(CLIPKIT_INSTALL "Generate install rules" ON)
+option(CLIPKIT_WITH_IO "Build the io module (WKT, images); the CLI needs it" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -31,11 +32,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLIPKIT_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 
 # ---- the library ----
+set(CLIPKIT_IO_SOURCES "")
+if(CLIPKIT_WITH_IO)
+  file(GLOB CLIPKIT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+endif()
 add_library(clipkit
   src/core/rational.cpp
   src/core/expansion.cpp
   src/core/kernel.cpp
-  src/clip/line_clip.cpp)
+  src/clip/line_clip.cpp
+  ${CLIPKIT_IO_SOURCES})
 add_library(clipkit::clipkit ALIAS clipkit)
 target_include_directories(clipkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -59,7 +65,7 @@ endif()
 if(CLIPKIT_BUILD_ORACLE OR CLIPKIT_BUILD_TESTS)
   add_subdirectory(oracle)
 endif()
-if(CLIPKIT_BUILD_APPS)
+if(CLIPKIT_BUILD_APPS AND CLIPKIT_WITH_IO)
   add_subdirectory(apps/clipkit)
 endif()
 if(CLIPKIT_BUILD_TESTS)

@@ -1,7 +1,28 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
-add_executable(clipkit_unit_tests unit/test_smoke.cpp)
+
+# Property tests are sized by a case count: CLIPKIT_PROPERTY_CASES (default
+# 2000 per property; CI may raise it) is passed to RapidCheck via RC_PARAMS.
+set(CLIPKIT_PROPERTY_CASES 2000 CACHE STRING "RapidCheck cases per property")
+
+file(GLOB CLIPKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(clipkit_unit_tests ${CLIPKIT_UNIT_TESTS})
 target_link_libraries(clipkit_unit_tests PRIVATE clipkit clipkit_oracle GTest::gtest_main)
 clipkit_warnings(clipkit_unit_tests)
-gtest_discover_tests(clipkit_unit_tests)
+gtest_discover_tests(clipkit_unit_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB CLIPKIT_PROPERTY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp)
+if(CLIPKIT_PROPERTY_TESTS)
+  add_executable(clipkit_property_tests ${CLIPKIT_PROPERTY_TESTS})
+  target_link_libraries(clipkit_property_tests PRIVATE clipkit clipkit_testing clipkit_oracle
+                        GTest::gtest_main)
+  clipkit_warnings(clipkit_property_tests)
+  gtest_discover_tests(clipkit_property_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=${CLIPKIT_PROPERTY_CASES} seed=20261214")
+endif()
+
+# Command-line contract tests (owned with apps/clipkit).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND TARGET clipkit_cli)
+  add_subdirectory(cli)
+endif()

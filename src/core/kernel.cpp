@@ -135,7 +135,9 @@ double FloatKernel::hparam(const HP& p, const HP& q, int plane) {
 double FixedKernel::ratio_to_double(i128 n, i128 d) {
   constexpr i128 k53 = i128(1) << 53;
   if (n > -k53 && n < k53 && d > -k53 && d < k53) return double(n) / double(d);
-  return round_to_double(Rational(mpz_from_i128(n), mpz_from_i128(d)));
+  Rational r(mpz_from_i128(n), mpz_from_i128(d));
+  r.canonicalize();  // GMP requires a positive denominator
+  return round_to_double(r);
 }
 
 FixedKernel::Point FixedKernel::intersect_lines(Point p, Point q, Point a, Point b) {

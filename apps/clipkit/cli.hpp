@@ -1,0 +1,117 @@
+// Shared pieces of the clipkit command-line tool: the error contract, option
+// parsing, input reading and the per-kernel number conversions.
+#pragma once
+
+#include <exception>
+#include <map>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "clipkit/core/kernel.hpp"
+#include "clipkit/io/wkt.hpp"
+
+namespace clipkit::cli {
+
+// A failure reported as "clipkit: error: <where>: <what>" with exit status 2.
+struct CliError {
+  std::string where;
+  std::string what;
+};
+
+// `e` reported at `where`, without repeating a "<where>: " prefix the message
+// already starts with.
+CliError error_at(std::string where, const std::exception& e);
+
+// One verb's options: `--name value`, `--name=value`, or a flag `--name`.
+struct OptionSpec {
+  std::string_view name;  // without the leading "--"
+  bool takes_value;
+};
+
+struct ParsedArgs {
+  bool help = false;
+  std::map<std::string, std::string, std::less<>> values;  // options with values
+  std::vector<std::string> flags;                          // flags given
+  std::vector<std::string> positional;
+
+  bool has(std::string_view name) const { return values.find(name) != values.end(); }
+  bool flag(std::string_view name) const;
+  std::string get(std::string_view name, std::string_view fallback) const;
+};
+
+// Throws CliError{verb, ...} for unknown options, missing values or repeats.
+ParsedArgs parse_args(std::string_view verb, const std::vector<std::string>& args,
+                      const std::vector<OptionSpec>& spec);
+
+// At most one positional argument: the input file ("-" or none: stdin).
+std::string input_path(std::string_view verb, const ParsedArgs& a);
+// The whole input, from a file or stdin. Throws CliError{path, ...}.
+std::string read_input(const std::string& path);
+
+// Splits into lines (without "\n" or a trailing "\r"); a final line without a
+// newline counts, a trailing newline does not start another line.
+std::vector<std::string_view> split_lines(std::string_view text);
+// Empty, whitespace-only, or first non-blank character '#'.
+bool skip_line(std::string_view line);
+
+enum class KernelId { float_kernel, fixed_kernel, exact_kernel };
+KernelId parse_kernel(std::string_view name);  // throws CliError{"--kernel", ...}
+std::string_view kernel_name(KernelId k);
+int parse_frac_bits(std::string_view text);    // throws CliError{"--frac-bits", ...}
+long parse_count(std::string_view option, std::string_view text, long min, long max);
+
+template <class F>
+decltype(auto) with_kernel(KernelId k, F&& f) {
+  switch (k) {
+    case KernelId::fixed_kernel:
+      return f.template operator()<FixedKernel>();
+    case KernelId::exact_kernel:
+      return f.template operator()<ExactKernel>();
+    case KernelId::float_kernel:
+      break;
+  }
+  return f.template operator()<FloatKernel>();
+}
+
+// A kernel coordinate written for output: float by format_double, fixed as the
+// exact dyadic value of its grid units, exact as is.
+template <Kernel K>
+std::string format_coord(const typename K::FT& v, int frac_bits, io::NumberStyle style) {
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    (void)frac_bits;
+    (void)style;
+    return io::format_number(v);
+  } else if constexpr (std::is_same_v<K, FixedKernel>) {
+    return io::format_number(FixedKernel::to_rational(v, frac_bits), style);
+  } else {
+    (void)frac_bits;
+    return io::format_number(v, style);
+  }
+}
+
+template <Kernel K>
+std::string format_param(const typename K::Param& t, io::NumberStyle style) {
+  if constexpr (std::is_same_v<typename K::Param, double>) {
+    (void)style;
+    return io::format_number(t);
+  } else {
+    return io::format_number(t, style);
+  }
+}
+
+// The exact value a kernel coordinate stands for, in the units the kernel
+// computes in (fixed: grid units, so that oracle answers compare directly).
+template <Kernel K>
+Rational kernel_value_units(const typename K::FT& v) {
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    return rational_from_double(v);
+  } else if constexpr (std::is_same_v<K, FixedKernel>) {
+    return Rational(static_cast<long>(v));
+  } else {
+    return v;
+  }
+}
+
+}  // namespace clipkit::cli

@@ -1,0 +1,93 @@
+// Well-known text (WKT), one geometry per string: POINT, LINESTRING, POLYGON,
+// MULTIPOLYGON and their EMPTY forms, 2D only.
+//
+// Reading: coordinates are exact decimals ("-1.25", "3e-2") or the clipkit
+// rational extension "p/q", parsed with clipkit::parse_rational into exact
+// rationals. Keywords are case-insensitive; whitespace is free except that
+// the two numbers of a coordinate need some between them. Malformed text
+// throws clipkit::InvalidInput naming the 1-based column and what was
+// expected there, e.g. "line 3: column 17: expected ',' or ')' but found 'x'".
+// OGC rules enforced: a LINESTRING has >= 2 points; a polygon ring has >= 4
+// points and is closed (first point == last point).
+//
+// Writing: "LINESTRING(0 1/2, 1 1/2)", "POINT(1 2)", "POLYGON((0 0, 1 0, 0 1, 0 0))",
+// "MULTIPOLYGON(((...)), ((...)))", "LINESTRING EMPTY". Rational coordinates
+// are written exactly ("p/q" or an integer) or, with NumberStyle::decimal, by
+// clipkit::to_decimal_string (exact for terminating decimals, otherwise the
+// shortest decimal of the nearest double). Double coordinates are written by
+// clipkit::format_double (shortest round trip).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "clipkit/core/geometry.hpp"
+#include "clipkit/core/rational.hpp"
+
+namespace clipkit::io {
+
+enum class GeometryType { point, linestring, polygon, multipolygon };
+
+std::string_view to_string(GeometryType t);  // "POINT", "LINESTRING", ...
+
+template <class T>
+using Ring = std::vector<Point2<T>>;
+
+// Exterior ring first, then holes. Rings are stored closed, as written.
+template <class T>
+struct BasicPolygon {
+  std::vector<Ring<T>> rings;
+  friend bool operator==(const BasicPolygon&, const BasicPolygon&) = default;
+};
+
+// One geometry. `points` is used by POINT (0 or 1 point) and LINESTRING;
+// `polygons` by POLYGON (0 or 1 polygon) and MULTIPOLYGON. No points and no
+// polygons is the EMPTY form.
+template <class T>
+struct BasicGeometry {
+  GeometryType type = GeometryType::point;
+  std::vector<Point2<T>> points;
+  std::vector<BasicPolygon<T>> polygons;
+
+  bool empty() const { return points.empty() && polygons.empty(); }
+  friend bool operator==(const BasicGeometry&, const BasicGeometry&) = default;
+};
+
+using Geometry = BasicGeometry<Rational>;
+using GeometryD = BasicGeometry<double>;
+
+template <class T>
+BasicGeometry<T> make_point(const Point2<T>& p) {
+  return {GeometryType::point, {p}, {}};
+}
+template <class T>
+BasicGeometry<T> make_linestring(std::vector<Point2<T>> pts) {
+  return {GeometryType::linestring, std::move(pts), {}};
+}
+template <class T>
+BasicGeometry<T> make_polygon(std::vector<Ring<T>> rings) {
+  return {GeometryType::polygon, {}, {BasicPolygon<T>{std::move(rings)}}};
+}
+template <class T>
+BasicGeometry<T> make_empty(GeometryType t) {
+  return {t, {}, {}};
+}
+
+// Parses exactly one geometry (surrounding whitespace allowed). `where`, if
+// not empty, prefixes error messages ("<where>: column N: ...").
+Geometry parse_wkt(std::string_view text, std::string_view where = {});
+
+enum class NumberStyle {
+  exact,    // "p/q" or an integer: clipkit::to_string
+  decimal,  // clipkit::to_decimal_string
+};
+
+std::string format_number(const Rational& v, NumberStyle style = NumberStyle::exact);
+// Shortest round-trip decimal; negative zero is written as "0".
+std::string format_number(double v);
+
+std::string format_wkt(const Geometry& g, NumberStyle style = NumberStyle::exact);
+std::string format_wkt(const GeometryD& g);
+
+}  // namespace clipkit::io

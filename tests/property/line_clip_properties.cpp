@@ -1,0 +1,140 @@
+// Line clipping laws, for every algorithm and kernel, against the CGAL oracle
+// and between algorithms. Sized by RC_PARAMS=max_success=N (see tests/CMakeLists.txt).
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "clipkit/testing/contracts.hpp"
+#include "clipkit/testing/generators.hpp"
+
+namespace ck = clipkit;
+namespace ckt = clipkit::testing;
+using ck::ClipStatus;
+using ck::LineAlgorithm;
+
+namespace {
+
+constexpr LineAlgorithm kRectAlgorithms[] = {LineAlgorithm::cohen_sutherland,
+                                             LineAlgorithm::liang_barsky,
+                                             LineAlgorithm::cyrus_beck};
+
+template <ck::Kernel K>
+void rect_matches_oracle() {
+  const auto [w, s] = *ckt::gen_rect_case<K>();
+  for (auto a : kRectAlgorithms) {
+    const auto got = ck::clip_unchecked<K>(s, w, a);
+    const auto bad = ckt::check_rect_clip<K>(s, w, got);
+    if (bad) RC_FAIL(std::string(ck::to_string(a)) + ": " + *bad);
+  }
+}
+
+template <ck::Kernel K>
+void algorithms_agree() {
+  const auto [w, s] = *ckt::gen_rect_case<K>();
+  const auto lb = ck::liang_barsky<K>(s, w);
+  const auto cs = ck::cohen_sutherland<K>(s, w);
+  const auto cb = ck::cyrus_beck<K>(s, ck::as_convex_window<K>(w));
+  RC_ASSERT(lb.status == cs.status);
+  RC_ASSERT(lb.status == cb.status);
+  if (lb.status == ClipStatus::rejected) return;
+  RC_ASSERT(lb.segment == cs.segment);
+  RC_ASSERT(lb.segment == cb.segment);
+  RC_ASSERT(lb.t0 == cs.t0 && lb.t1 == cs.t1);
+  RC_ASSERT(lb.t0 == cb.t0 && lb.t1 == cb.t1);
+}
+
+template <ck::Kernel K>
+void clip_is_idempotent() {
+  const auto [w, s] = *ckt::gen_rect_case<K>();
+  for (auto a : kRectAlgorithms) {
+    const auto once = ck::clip_unchecked<K>(s, w, a);
+    if (once.status == ClipStatus::rejected) continue;
+    const auto twice = ck::clip_unchecked<K>(once.segment, w, a);
+    // The clipped segment lies in the closed window, so clipping again keeps it.
+    RC_ASSERT(twice.status == ClipStatus::accepted);
+    RC_ASSERT(twice.segment == once.segment);
+  }
+}
+
+template <ck::Kernel K>
+void result_lies_in_window_and_on_segment() {
+  const auto [w, s] = *ckt::gen_rect_case<K>();
+  const auto r = ck::liang_barsky<K>(s, w);
+  if (r.status == ClipStatus::rejected) return;
+  for (const auto& p : {r.segment.a, r.segment.b}) {
+    RC_ASSERT(K::compare(p.x, w.xmin) >= 0 && K::compare(p.x, w.xmax) <= 0);
+    RC_ASSERT(K::compare(p.y, w.ymin) >= 0 && K::compare(p.y, w.ymax) <= 0);
+    // Inside the segment's bounding box in every kernel; exactly on its line
+    // in the exact kernel.
+    RC_ASSERT(K::compare(p.x, std::min(s.a.x, s.b.x)) >= 0);
+    RC_ASSERT(K::compare(p.x, std::max(s.a.x, s.b.x)) <= 0);
+    RC_ASSERT(K::compare(p.y, std::min(s.a.y, s.b.y)) >= 0);
+    RC_ASSERT(K::compare(p.y, std::max(s.a.y, s.b.y)) <= 0);
+    if constexpr (std::is_same_v<K, ck::ExactKernel>) RC_ASSERT(ck::orient<K>(s.a, s.b, p) == 0);
+  }
+  RC_ASSERT(r.t0 <= r.t1);
+}
+
+template <ck::Kernel K>
+void swapping_endpoints_gives_the_same_set() {
+  const auto [w, s] = *ckt::gen_rect_case<K>();
+  const ck::Segment2<typename K::FT> rev{s.b, s.a};
+  for (auto a : kRectAlgorithms) {
+    const auto f = ck::clip_unchecked<K>(s, w, a);
+    const auto b = ck::clip_unchecked<K>(rev, w, a);
+    RC_ASSERT(f.status == b.status);
+    if (f.status == ClipStatus::rejected) continue;
+    // Constructions are direction-independent, so the sets agree bit for bit.
+    RC_ASSERT(f.segment.a == b.segment.b);
+    RC_ASSERT(f.segment.b == b.segment.a);
+  }
+}
+
+template <ck::Kernel K>
+void convex_matches_oracle() {
+  const auto w = *ckt::gen_convex_window<K>();
+  const auto s = *ckt::gen_segment_near<K>(w);
+  const auto got = ck::cyrus_beck<K>(s, w);
+  const auto bad = ckt::check_convex_clip<K>(s, w, got);
+  if (bad) RC_FAIL(*bad);
+}
+
+template <ck::Kernel K>
+void homogeneous_matches_oracle() {
+  const auto s = *ckt::gen_hsegment<K>();
+  const auto got = ck::clip_homogeneous<K>(s);
+  const auto bad = ckt::check_hclip<K>(s, got);
+  if (bad) RC_FAIL(*bad);
+}
+
+// Grid input that every kernel represents exactly gets the same decisions.
+void kernels_decide_alike() {
+  const auto [w, s] = *ckt::gen_rect_case<ck::FixedKernel>();
+  auto to_f = [](std::int32_t v) { return double(v); };
+  auto to_e = [](std::int32_t v) { return ck::Rational(v); };
+  const auto rx = ck::liang_barsky<ck::FixedKernel>(s, w);
+  const auto rf = ck::liang_barsky<ck::FloatKernel>(
+      {{to_f(s.a.x), to_f(s.a.y)}, {to_f(s.b.x), to_f(s.b.y)}},
+      {to_f(w.xmin), to_f(w.ymin), to_f(w.xmax), to_f(w.ymax)});
+  const auto re = ck::liang_barsky<ck::ExactKernel>(
+      {{to_e(s.a.x), to_e(s.a.y)}, {to_e(s.b.x), to_e(s.b.y)}},
+      {to_e(w.xmin), to_e(w.ymin), to_e(w.xmax), to_e(w.ymax)});
+  RC_ASSERT(rx.status == re.status);
+  RC_ASSERT(rf.status == re.status);
+}
+
+}  // namespace
+
+#define CLIPKIT_KERNEL_PROPS(NAME)                                 \
+  RC_GTEST_PROP(LineClipFloat, NAME, ()) { NAME<ck::FloatKernel>(); } \
+  RC_GTEST_PROP(LineClipFixed, NAME, ()) { NAME<ck::FixedKernel>(); } \
+  RC_GTEST_PROP(LineClipExact, NAME, ()) { NAME<ck::ExactKernel>(); }
+
+CLIPKIT_KERNEL_PROPS(rect_matches_oracle)
+CLIPKIT_KERNEL_PROPS(algorithms_agree)
+CLIPKIT_KERNEL_PROPS(clip_is_idempotent)
+CLIPKIT_KERNEL_PROPS(result_lies_in_window_and_on_segment)
+CLIPKIT_KERNEL_PROPS(swapping_endpoints_gives_the_same_set)
+CLIPKIT_KERNEL_PROPS(convex_matches_oracle)
+CLIPKIT_KERNEL_PROPS(homogeneous_matches_oracle)
+
+RC_GTEST_PROP(LineClip, kernels_decide_alike, ()) { kernels_decide_alike(); }
