@@ -13,7 +13,9 @@
 // ratios between implementations are per segment.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
@@ -308,6 +310,7 @@ void register_line_clip_rect() {
       }
       state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
                               static_cast<std::int64_t>(impl.segments));
+      state.counters["segments"] = static_cast<double>(impl.segments);
       if (impl.group != Group::memory) state.counters["kept"] = static_cast<double>(t.nonempty);
     })->Unit(benchmark::kMillisecond);
   }
@@ -368,6 +371,46 @@ bool check_line_clip_rect() {
     }
   }
 
+  // Decisions and constructions of the float kernel against the exact kernel on
+  // the prefix: the statuses must be identical, and every float coordinate
+  // within 4 ulp(m) of the exact one (m: the largest input magnitude involved,
+  // at least 1 for this window; the bound stated in FloatKernel::coord_at).
+  std::size_t status_mismatches = 0;
+  double worst_ulps = 0;
+  {
+    const auto in = float_prefix();
+    const auto& ex = exact_segments();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const auto f = clipkit::liang_barsky<FloatKernel>(in[i], kFloatWindow);
+      const auto e = clipkit::liang_barsky<ExactKernel>(ex[i], exact_window());
+      if (f.status != e.status) ++status_mismatches;
+      if (f.status == ClipStatus::rejected || e.status == ClipStatus::rejected) continue;
+      const auto& s = in[i];
+      const double m = std::max({std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.b.x),
+                                 std::fabs(s.b.y), 1.0});
+      const double ulp = std::ldexp(1.0, std::ilogb(m) - 52);
+      auto err = [&](double got, const Rational& want) {
+        const Rational d = clipkit::rational_from_double(got) - want;
+        worst_ulps = std::max(worst_ulps, std::fabs(clipkit::round_to_double(d)) / ulp);
+      };
+      err(f.segment.a.x, e.segment.a.x);
+      err(f.segment.a.y, e.segment.a.y);
+      err(f.segment.b.x, e.segment.b.x);
+      err(f.segment.b.y, e.segment.b.y);
+    }
+  }
+  if (status_mismatches != 0) {
+    std::cerr << "clipkit_bench: warning: line_clip_rect: clipkit float and exact Liang-Barsky "
+                 "return different statuses on "
+              << status_mismatches << " of " << kSlowSegments << " segments\n";
+    ok = false;
+  }
+  if (worst_ulps >= 4) {
+    std::cerr << "clipkit_bench: warning: line_clip_rect: a clipkit float coordinate is "
+              << worst_ulps << " ulp(m) from the exact one (bound: 4)\n";
+    ok = false;
+  }
+
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string summary =
@@ -380,7 +423,11 @@ bool check_line_clip_rect() {
     std::cerr << "clipkit_bench: note: rounding the inputs to the 2^-16 grid changes "
               << (grid_ref > float_ref ? grid_ref - float_ref : float_ref - grid_ref)
               << " segment(s) between empty and non-empty (expected; not an error)\n";
+  std::cerr << "clipkit_bench: line_clip_rect float vs exact (first " << kSlowSegments
+            << "): worst coordinate error " << worst_ulps << " ulp(m), status mismatches "
+            << status_mismatches << "\n";
   benchmark::AddCustomContext("line_clip_rect.nonempty", summary);
+  benchmark::AddCustomContext("line_clip_rect.float_vs_exact_worst_ulps", std::to_string(worst_ulps));
   return ok;
 }
 

@@ -1,8 +1,17 @@
-add_executable(clipkit_cli main.cpp)
+# The clipkit command-line tool. The demo verb needs the CGAL-backed oracle;
+# without it the tool still builds and `clipkit demo` reports that it is missing.
+add_executable(clipkit_cli main.cpp cli.cpp cmd_clip.cpp)
 set_target_properties(clipkit_cli PROPERTIES OUTPUT_NAME clipkit)
 target_link_libraries(clipkit_cli PRIVATE clipkit)
+target_compile_definitions(clipkit_cli PRIVATE CLIPKIT_VERSION="${PROJECT_VERSION}")
 clipkit_warnings(clipkit_cli)
 if(TARGET clipkit_oracle)
+  target_sources(clipkit_cli PRIVATE
+    cmd_demo.cpp
+    cases.cpp
+    line_agreement.cpp
+    report.cpp
+    report_line_clipping.cpp)
   target_link_libraries(clipkit_cli PRIVATE clipkit_oracle)
   target_compile_definitions(clipkit_cli PRIVATE CLIPKIT_HAVE_ORACLE=1)
 endif()

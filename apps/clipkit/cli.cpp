@@ -54,8 +54,8 @@ ParsedArgs parse_args(std::string_view verb, const std::vector<std::string>& arg
       name.resize(eq);
       inline_value = true;
     }
-    const auto it = std::find_if(spec.begin(), spec.end(),
-                                 [&](const OptionSpec& s) { return s.name == name; });
+    const auto it =
+        std::find_if(spec.begin(), spec.end(), [&](const OptionSpec& s) { return s.name == name; });
     if (it == spec.end()) throw CliError{v, "unknown option '--" + name + "'" + see};
     if (!it->takes_value) {
       if (inline_value) throw CliError{v, "option --" + name + " takes no value"};
@@ -120,8 +120,8 @@ KernelId parse_kernel(std::string_view name) {
   if (name == "float") return KernelId::float_kernel;
   if (name == "fixed") return KernelId::fixed_kernel;
   if (name == "exact") return KernelId::exact_kernel;
-  throw CliError{"--kernel", "unknown kernel '" + std::string(name) +
-                                 "' (expected float, fixed or exact)"};
+  throw CliError{"--kernel",
+                 "unknown kernel '" + std::string(name) + "' (expected float, fixed or exact)"};
 }
 
 std::string_view kernel_name(KernelId k) {

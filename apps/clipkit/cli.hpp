@@ -59,7 +59,7 @@ bool skip_line(std::string_view line);
 enum class KernelId { float_kernel, fixed_kernel, exact_kernel };
 KernelId parse_kernel(std::string_view name);  // throws CliError{"--kernel", ...}
 std::string_view kernel_name(KernelId k);
-int parse_frac_bits(std::string_view text);    // throws CliError{"--frac-bits", ...}
+int parse_frac_bits(std::string_view text);  // throws CliError{"--frac-bits", ...}
 long parse_count(std::string_view option, std::string_view text, long min, long max);
 
 template <class F>

@@ -95,8 +95,7 @@ struct WindowSpec {
 WindowSpec parse_window(const std::string& text) {
   WindowSpec w;
   const auto first = text.find_first_not_of(" \t");
-  if (first != std::string::npos &&
-      std::isalpha(static_cast<unsigned char>(text[first])) != 0) {
+  if (first != std::string::npos && std::isalpha(static_cast<unsigned char>(text[first])) != 0) {
     const io::Geometry g = io::parse_wkt(text, "--window");
     if (g.type != io::GeometryType::polygon)
       throw CliError{"--window", "expected xmin,ymin,xmax,ymax or a POLYGON, got a " +
@@ -130,7 +129,9 @@ WindowSpec parse_window(const std::string& text) {
   return w;
 }
 
-std::string line_where(std::size_t n) { return "line " + std::to_string(n); }
+std::string line_where(std::size_t n) {
+  return "line " + std::to_string(n);
+}
 
 template <Kernel K>
 void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& spec,
@@ -145,12 +146,20 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
                    K::from_rational(b.ymin, F, "--window: ymin"),
                    K::from_rational(b.xmax, F, "--window: xmax"),
                    K::from_rational(b.ymax, F, "--window: ymax")};
+    if constexpr (std::is_same_v<K, FixedKernel>) {
+      const bool valid = b.xmin < b.xmax && b.ymin < b.ymax;
+      if (valid && (box->xmin >= box->xmax || box->ymin >= box->ymax))
+        throw InvalidInput("--window: the window collapses on the fixed grid of 2^-" +
+                           std::to_string(F) + " (min and max round to the same grid value " +
+                           "or cross); use a larger --frac-bits");
+    }
     validate_window<K>(*box, "--window");
   } else {
     std::vector<typename K::Point> ring;
     for (std::size_t i = 0; i < spec.ring.size(); ++i) {
       const std::string at = "--window: vertex " + std::to_string(i + 1);
-      ring.push_back({K::from_rational(spec.ring[i].x, F, at), K::from_rational(spec.ring[i].y, F, at)});
+      ring.push_back(
+          {K::from_rational(spec.ring[i].x, F, at), K::from_rational(spec.ring[i].y, F, at)});
     }
     convex = ConvexWindow<K>::make(std::move(ring), "--window");
   }
@@ -160,15 +169,17 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
     try {
       const io::Geometry g = io::parse_wkt(lines[i]);
       if (g.type != io::GeometryType::linestring || g.points.size() != 2)
-        throw InvalidInput("expected a LINESTRING with exactly 2 points, got " +
-                           (g.empty() ? std::string(io::to_string(g.type)) + " EMPTY"
-                                      : (g.type == io::GeometryType::linestring
-                                             ? "a LINESTRING with " + std::to_string(g.points.size()) +
-                                                   " points"
-                                             : "a " + std::string(io::to_string(g.type)))));
+        throw InvalidInput(
+            "expected a LINESTRING with exactly 2 points, got " +
+            (g.empty() ? std::string(io::to_string(g.type)) + " EMPTY"
+                       : (g.type == io::GeometryType::linestring
+                              ? "a LINESTRING with " + std::to_string(g.points.size()) + " points"
+                              : "a " + std::string(io::to_string(g.type)))));
       Segment2<FT> s;
-      s.a = {K::from_rational(g.points[0].x, F, "point 1"), K::from_rational(g.points[0].y, F, "point 1")};
-      s.b = {K::from_rational(g.points[1].x, F, "point 2"), K::from_rational(g.points[1].y, F, "point 2")};
+      s.a = {K::from_rational(g.points[0].x, F, "point 1"),
+             K::from_rational(g.points[0].y, F, "point 1")};
+      s.b = {K::from_rational(g.points[1].x, F, "point 2"),
+             K::from_rational(g.points[1].y, F, "point 2")};
       const LineClipResult<K> r = box ? clip<FT, K>(s, *box, alg) : clip<FT, K>(s, *convex);
       if (r.status == ClipStatus::rejected) {
         out += "LINESTRING EMPTY\n";
@@ -240,8 +251,7 @@ int run_clip(const std::vector<std::string>& args, std::string& out) {
     return 0;
   }
   const Settings st = common_settings(a);
-  if (!a.has("window"))
-    throw CliError{"clip", "--window is required (see 'clipkit clip --help')"};
+  if (!a.has("window")) throw CliError{"clip", "--window is required (see 'clipkit clip --help')"};
   WindowSpec window;
   try {
     window = parse_window(a.get("window", ""));
@@ -281,8 +291,7 @@ int run_clip_homogeneous(const std::vector<std::string>& args, std::string& out)
   const Settings st = common_settings(a);
   const std::string text = read_input(input_path("clip-homogeneous", a));
   const auto lines = split_lines(text);
-  with_kernel(st.kernel,
-              [&]<Kernel K>() { clip_homogeneous_lines<K>(lines, st, out); });
+  with_kernel(st.kernel, [&]<Kernel K>() { clip_homogeneous_lines<K>(lines, st, out); });
   return 0;
 }
 

@@ -56,7 +56,13 @@ int dispatch(const std::vector<std::string>& argv, std::string& out) {
   }
   if (verb == "clip") return run_clip(rest, out);
   if (verb == "clip-homogeneous") return run_clip_homogeneous(rest, out);
-  if (verb == "demo") return run_demo(rest, out);
+  if (verb == "demo") {
+#ifdef CLIPKIT_HAVE_ORACLE
+    return run_demo(rest, out);
+#else
+    throw CliError{"demo", "this clipkit was built without the oracle (CLIPKIT_BUILD_ORACLE=OFF)"};
+#endif
+  }
   throw CliError{"usage", "unknown verb '" + verb + "' (see 'clipkit --help')"};
 }
 

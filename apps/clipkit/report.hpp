@@ -27,8 +27,8 @@ struct AgreementRow {
   long skipped = 0;       // inputs outside this kernel's domain after conversion
   long status_mismatches = 0;
   long endpoint_mismatches = 0;
-  long param_mismatches = -1;  // exact kernel only (-1: not checked)
-  double max_ulps = -1;        // float kernel only: max endpoint error in ulps of M
+  long param_mismatches = -1;         // exact kernel only (-1: not checked)
+  double max_ulps = -1;               // float kernel only: max endpoint error in ulps of M
   std::vector<std::string> examples;  // the first disagreements, with a reproducer
 
   long mismatches() const {

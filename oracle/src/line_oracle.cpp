@@ -2,11 +2,12 @@
 #include "clipkit/oracle/line_oracle.hpp"
 
 #include <CGAL/Gmpq.h>
+#include <CGAL/Polygon_2.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
 
-#include <stdexcept>
 #include <boost/variant/get.hpp>
+#include <stdexcept>
 
 namespace clipkit::oracle {
 namespace {
@@ -17,14 +18,20 @@ using P2 = EK::Point_2;
 using S2 = EK::Segment_2;
 using L2 = EK::Line_2;
 
-Q to_q(const Rational& r) { return Q(r.get_mpq_t()); }
+Q to_q(const Rational& r) {
+  return Q(r.get_mpq_t());
+}
 Rational from_q(const Q& q) {
   Rational r;
   mpq_set(r.get_mpq_t(), q.mpq());
   return r;
 }
-P2 to_p(const Point2<Rational>& p) { return P2(to_q(p.x), to_q(p.y)); }
-Point2<Rational> from_p(const P2& p) { return {from_q(p.x()), from_q(p.y())}; }
+P2 to_p(const Point2<Rational>& p) {
+  return P2(to_q(p.x), to_q(p.y));
+}
+Point2<Rational> from_p(const P2& p) {
+  return {from_q(p.x()), from_q(p.y())};
+}
 
 // Parameter of a point r on the line of s (s not degenerate).
 Rational param_of(const Segment2<Rational>& s, const Point2<Rational>& r) {
@@ -99,6 +106,18 @@ SegmentClip clip_segment_convex(const Segment2<Rational>& s,
     (sa == CGAL::ON_NEGATIVE_SIDE ? a : b) = *c;
   }
   return from_points(s, from_p(a), from_p(b));
+}
+
+bool is_convex_ring(const std::vector<Point2<Rational>>& ring) {
+  std::vector<P2> v;
+  for (const auto& p : ring) {
+    const P2 q = to_p(p);
+    if (v.empty() || v.back() != q) v.push_back(q);
+  }
+  while (v.size() > 1 && v.front() == v.back()) v.pop_back();
+  if (v.size() < 3) return false;
+  const CGAL::Polygon_2<EK> poly(v.begin(), v.end());
+  return poly.is_simple() && poly.is_convex() && poly.area() != 0;
 }
 
 HSegmentClip clip_segment_homogeneous(const HSegment<Rational>& s) {

@@ -4,11 +4,11 @@
 
 namespace clipkit {
 
-#define CLIPKIT_INSTANTIATE_LINE_CLIP(K)                                                          \
-  template LineClipResult<K> liang_barsky<K>(const Segment2<K::FT>&, const Box2<K::FT>&);         \
-  template LineClipResult<K> cohen_sutherland<K>(const Segment2<K::FT>&, const Box2<K::FT>&);     \
-  template LineClipResult<K> cyrus_beck<K>(const Segment2<K::FT>&, const ConvexWindow<K>&);       \
-  template HClipResult<K> clip_homogeneous<K>(const HSegment<K::FT>&);                           \
+#define CLIPKIT_INSTANTIATE_LINE_CLIP(K)                                                      \
+  template LineClipResult<K> liang_barsky<K>(const Segment2<K::FT>&, const Box2<K::FT>&);     \
+  template LineClipResult<K> cohen_sutherland<K>(const Segment2<K::FT>&, const Box2<K::FT>&); \
+  template LineClipResult<K> cyrus_beck<K>(const Segment2<K::FT>&, const ConvexWindow<K>&);   \
+  template HClipResult<K> clip_homogeneous<K>(const HSegment<K::FT>&);                        \
   template ConvexWindow<K> ConvexWindow<K>::make(std::vector<K::Point>, std::string_view);
 CLIPKIT_INSTANTIATE_LINE_CLIP(FloatKernel)
 CLIPKIT_INSTANTIATE_LINE_CLIP(FixedKernel)
@@ -61,9 +61,8 @@ bool segment_in_domain(const Segment2<typename K::FT>& s) {
 }
 
 template <Kernel K>
-std::size_t clip_batch(std::span<const Segment2<typename K::FT>> in,
-                       const Box2<typename K::FT>& w, std::span<Segment2<typename K::FT>> out,
-                       std::span<std::uint32_t> kept) {
+std::size_t clip_batch(std::span<const Segment2<typename K::FT>> in, const Box2<typename K::FT>& w,
+                       std::span<Segment2<typename K::FT>> out, std::span<std::uint32_t> kept) {
   validate_window<K>(w);
   if (out.size() < in.size())
     throw InvalidInput("batch clip: output span holds " + std::to_string(out.size()) +

@@ -2,8 +2,8 @@
 
 namespace clipkit::fp {
 
-int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1,
-                        double d0, double d1) {
+int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1, double d0,
+                        double d1) {
   double ah, al, bh, bl, ch, cl, dh, dl;
   two_diff(a0, a1, ah, al);
   two_diff(b0, b1, bh, bl);

@@ -49,7 +49,8 @@ Rational parse_rational(std::string_view text, std::string_view where) {
   }
   if (auto slash = s.find('/'); slash != std::string_view::npos) {
     std::string_view p = s.substr(0, slash), q = s.substr(slash + 1);
-    if (!all_digits(p) || !all_digits(q)) bad_number(text, where, "expected p/q with decimal digits");
+    if (!all_digits(p) || !all_digits(q))
+      bad_number(text, where, "expected p/q with decimal digits");
     mpz_class num(std::string(p), 10), den(std::string(q), 10);
     if (den == 0) bad_number(text, where, "zero denominator");
     Rational r(num, den);
@@ -158,7 +159,7 @@ double round_to_double(const Rational& v) {
   const long lead = bits - 1 - shift;
   if (lead > 1023) return sign * std::numeric_limits<double>::infinity();
   long lsb = lead - 52;
-  if (lsb < -1074) lsb = -1074;  // gradual underflow keeps fewer bits
+  if (lsb < -1074) lsb = -1074;   // gradual underflow keeps fewer bits
   const long drop = lsb + shift;  // bits of q below the last kept bit
   mpz_class m;
   if (drop <= 0) {

@@ -7,9 +7,15 @@
 namespace clipkit::io {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
-bool is_alpha(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
-bool is_delim(char c) { return is_space(c) || c == ',' || c == '(' || c == ')'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f';
+}
+bool is_alpha(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) != 0;
+}
+bool is_delim(char c) {
+  return is_space(c) || c == ',' || c == '(' || c == ')';
+}
 
 std::string upper(std::string_view s) {
   std::string out(s);
@@ -26,8 +32,9 @@ class Reader {
     skip_space();
     const std::size_t kw_at = pos_;
     const std::string kw = upper(word());
-    if (kw.empty()) fail(kw_at, "expected a geometry type (POINT, LINESTRING, POLYGON or MULTIPOLYGON)" +
-                                    found());
+    if (kw.empty())
+      fail(kw_at,
+           "expected a geometry type (POINT, LINESTRING, POLYGON or MULTIPOLYGON)" + found());
     Geometry g;
     if (kw == "POINT") {
       g.type = GeometryType::point;
@@ -135,7 +142,8 @@ class Reader {
     if (pos_ == b) fail(b, "expected a number" + found());
     const std::string where = prefix(b);
     // parse_rational prefixes "<where>: "; drop our trailing ": ".
-    return parse_rational(s_.substr(b, pos_ - b), std::string_view(where).substr(0, where.size() - 2));
+    return parse_rational(s_.substr(b, pos_ - b),
+                          std::string_view(where).substr(0, where.size() - 2));
   }
   Point2<Rational> coordinate() {
     Point2<Rational> p;
@@ -164,9 +172,9 @@ class Reader {
     if (r.size() < 4)
       fail(at, "a polygon ring needs at least 4 points (" + std::to_string(r.size()) + " given)");
     if (!(r.front() == r.back()))
-      fail(at, "polygon ring is not closed (its first point " + to_string(r.front().x) + " " +
-                   to_string(r.front().y) + " differs from its last point " +
-                   to_string(r.back().x) + " " + to_string(r.back().y) + ")");
+      fail(at, "polygon ring is not closed (its first point " + clipkit::to_string(r.front().x) +
+                   " " + clipkit::to_string(r.front().y) + " differs from its last point " +
+                   clipkit::to_string(r.back().x) + " " + clipkit::to_string(r.back().y) + ")");
     return r;
   }
   BasicPolygon<Rational> polygon() {
@@ -241,10 +249,12 @@ Geometry parse_wkt(std::string_view text, std::string_view where) {
 }
 
 std::string format_number(const Rational& v, NumberStyle style) {
-  return style == NumberStyle::decimal ? to_decimal_string(v) : to_string(v);
+  return style == NumberStyle::decimal ? to_decimal_string(v) : clipkit::to_string(v);
 }
 
-std::string format_number(double v) { return format_double(v == 0 ? 0.0 : v); }
+std::string format_number(double v) {
+  return format_double(v == 0 ? 0.0 : v);
+}
 
 std::string format_wkt(const Geometry& g, NumberStyle style) {
   return format_geometry(g, [style](const Rational& v) { return format_number(v, style); });

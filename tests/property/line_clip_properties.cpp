@@ -13,9 +13,8 @@ using ck::LineAlgorithm;
 
 namespace {
 
-constexpr LineAlgorithm kRectAlgorithms[] = {LineAlgorithm::cohen_sutherland,
-                                             LineAlgorithm::liang_barsky,
-                                             LineAlgorithm::cyrus_beck};
+constexpr LineAlgorithm kRectAlgorithms[] = {
+    LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck};
 
 template <ck::Kernel K>
 void rect_matches_oracle() {
@@ -98,6 +97,39 @@ void convex_matches_oracle() {
   if (bad) RC_FAIL(*bad);
 }
 
+// make() accepts a ring exactly when CGAL says it is a simple convex polygon
+// of nonzero area, and then clipping against it matches the oracle on the ring
+// as given (repeats, collinear vertices, either orientation).
+template <ck::Kernel K>
+void convex_window_validation_matches_oracle() {
+  const int n = *rc::gen::inRange(3, 7);
+  std::vector<typename K::Point> ring;
+  for (int i = 0; i < n; ++i) {
+    auto v = rc::gen::weightedOneOf<typename K::FT>(
+        {{4, rc::gen::map(rc::gen::inRange(-2, 3), [](int x) { return typename K::FT(x); })},
+         {1, ckt::gen_value<K>()}});
+    ring.push_back({*v, *v});
+  }
+  std::vector<ck::Point2<ck::Rational>> exact;
+  for (const auto& p : ring) exact.push_back(ckt::exact_of<K>(p));
+  const bool convex = ck::oracle::is_convex_ring(exact);
+  std::optional<ck::ConvexWindow<K>> w;
+  try {
+    w = ck::ConvexWindow<K>::make(ring);
+  } catch (const ck::InvalidInput&) {
+  }
+  RC_ASSERT(w.has_value() == convex);
+  if (!w) return;
+  const auto s = *ckt::gen_segment_near<K>(*w);
+  const auto got = ck::cyrus_beck<K>(s, *w);
+  const auto want = ck::oracle::clip_segment_convex(ckt::exact_of<K>(s), exact);
+  double m = 0;
+  for (const auto& p : ring) m = std::max(m, ckt::max_magnitude<K>({p.x, p.y}));
+  m = std::max(m, ckt::max_magnitude<K>({s.a.x, s.a.y, s.b.x, s.b.y}));
+  const auto bad = ckt::line_clip_violation<K>(s, m, got, want);
+  if (bad) RC_FAIL(*bad);
+}
+
 template <ck::Kernel K>
 void homogeneous_matches_oracle() {
   const auto s = *ckt::gen_hsegment<K>();
@@ -112,22 +144,28 @@ void kernels_decide_alike() {
   auto to_f = [](std::int32_t v) { return double(v); };
   auto to_e = [](std::int32_t v) { return ck::Rational(v); };
   const auto rx = ck::liang_barsky<ck::FixedKernel>(s, w);
-  const auto rf = ck::liang_barsky<ck::FloatKernel>(
-      {{to_f(s.a.x), to_f(s.a.y)}, {to_f(s.b.x), to_f(s.b.y)}},
-      {to_f(w.xmin), to_f(w.ymin), to_f(w.xmax), to_f(w.ymax)});
-  const auto re = ck::liang_barsky<ck::ExactKernel>(
-      {{to_e(s.a.x), to_e(s.a.y)}, {to_e(s.b.x), to_e(s.b.y)}},
-      {to_e(w.xmin), to_e(w.ymin), to_e(w.xmax), to_e(w.ymax)});
+  const auto rf =
+      ck::liang_barsky<ck::FloatKernel>({{to_f(s.a.x), to_f(s.a.y)}, {to_f(s.b.x), to_f(s.b.y)}},
+                                        {to_f(w.xmin), to_f(w.ymin), to_f(w.xmax), to_f(w.ymax)});
+  const auto re =
+      ck::liang_barsky<ck::ExactKernel>({{to_e(s.a.x), to_e(s.a.y)}, {to_e(s.b.x), to_e(s.b.y)}},
+                                        {to_e(w.xmin), to_e(w.ymin), to_e(w.xmax), to_e(w.ymax)});
   RC_ASSERT(rx.status == re.status);
   RC_ASSERT(rf.status == re.status);
 }
 
 }  // namespace
 
-#define CLIPKIT_KERNEL_PROPS(NAME)                                 \
-  RC_GTEST_PROP(LineClipFloat, NAME, ()) { NAME<ck::FloatKernel>(); } \
-  RC_GTEST_PROP(LineClipFixed, NAME, ()) { NAME<ck::FixedKernel>(); } \
-  RC_GTEST_PROP(LineClipExact, NAME, ()) { NAME<ck::ExactKernel>(); }
+#define CLIPKIT_KERNEL_PROPS(NAME)         \
+  RC_GTEST_PROP(LineClipFloat, NAME, ()) { \
+    NAME<ck::FloatKernel>();               \
+  }                                        \
+  RC_GTEST_PROP(LineClipFixed, NAME, ()) { \
+    NAME<ck::FixedKernel>();               \
+  }                                        \
+  RC_GTEST_PROP(LineClipExact, NAME, ()) { \
+    NAME<ck::ExactKernel>();               \
+  }
 
 CLIPKIT_KERNEL_PROPS(rect_matches_oracle)
 CLIPKIT_KERNEL_PROPS(algorithms_agree)
@@ -135,6 +173,9 @@ CLIPKIT_KERNEL_PROPS(clip_is_idempotent)
 CLIPKIT_KERNEL_PROPS(result_lies_in_window_and_on_segment)
 CLIPKIT_KERNEL_PROPS(swapping_endpoints_gives_the_same_set)
 CLIPKIT_KERNEL_PROPS(convex_matches_oracle)
+CLIPKIT_KERNEL_PROPS(convex_window_validation_matches_oracle)
 CLIPKIT_KERNEL_PROPS(homogeneous_matches_oracle)
 
-RC_GTEST_PROP(LineClip, kernels_decide_alike, ()) { kernels_decide_alike(); }
+RC_GTEST_PROP(LineClip, kernels_decide_alike, ()) {
+  kernels_decide_alike();
+}

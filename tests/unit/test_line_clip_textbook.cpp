@@ -62,9 +62,15 @@ void check_figure_cases() {
 
 }  // namespace
 
-TEST(CohenSutherlandFigure, SegmentsABtoIJ_Float) { check_figure_cases<ck::FloatKernel>(); }
-TEST(CohenSutherlandFigure, SegmentsABtoIJ_Fixed) { check_figure_cases<ck::FixedKernel>(); }
-TEST(CohenSutherlandFigure, SegmentsABtoIJ_Exact) { check_figure_cases<ck::ExactKernel>(); }
+TEST(CohenSutherlandFigure, SegmentsABtoIJ_Float) {
+  check_figure_cases<ck::FloatKernel>();
+}
+TEST(CohenSutherlandFigure, SegmentsABtoIJ_Fixed) {
+  check_figure_cases<ck::FixedKernel>();
+}
+TEST(CohenSutherlandFigure, SegmentsABtoIJ_Exact) {
+  check_figure_cases<ck::ExactKernel>();
+}
 
 TEST(CohenSutherland, OutcodesFollowTheSeedsBitOrder) {
   const auto w = window<double>();
@@ -106,8 +112,8 @@ TEST(LiangBarskyOrdering, A1A2A3A4_RejectsWhenBothYCrossingsComeFirst) {
   using K = ck::ExactKernel;
   const ck::Box2<ck::Rational> w{0, 0, 4, 1};
   const ck::Segment2<ck::Rational> s{{-3, -1}, {5, 7}};
-  for (auto a : {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky,
-                 LineAlgorithm::cyrus_beck})
+  for (auto a :
+       {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck})
     EXPECT_EQ(ck::clip_unchecked<K>(s, w, a).status, ClipStatus::rejected);
   // The same line shifted right so the entry (x=0) comes before the exit: clipped.
   const ck::Segment2<ck::Rational> t{{-1, -1}, {7, 7}};
@@ -116,8 +122,8 @@ TEST(LiangBarskyOrdering, A1A2A3A4_RejectsWhenBothYCrossingsComeFirst) {
 
 TEST(LineClipDegenerate, ZeroLengthSegments) {
   const auto w = window<double>();
-  for (auto a : {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky,
-                 LineAlgorithm::cyrus_beck}) {
+  for (auto a :
+       {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck}) {
     EXPECT_EQ(ck::clip(ck::Segment2<double>{{2, 2}, {2, 2}}, w, a).status, ClipStatus::accepted);
     EXPECT_EQ(ck::clip(ck::Segment2<double>{{1, 4}, {1, 4}}, w, a).status, ClipStatus::accepted);
     EXPECT_EQ(ck::clip(ck::Segment2<double>{{0, 4}, {0, 4}}, w, a).status, ClipStatus::rejected);
@@ -126,8 +132,8 @@ TEST(LineClipDegenerate, ZeroLengthSegments) {
 
 TEST(LineClipDegenerate, AlongAnEdgeAndThroughACorner) {
   const auto w = window<double>();
-  for (auto a : {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky,
-                 LineAlgorithm::cyrus_beck}) {
+  for (auto a :
+       {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck}) {
     SCOPED_TRACE(std::string(ck::to_string(a)));
     // Along the bottom edge, overhanging both ends: clipped to the edge itself.
     auto r = ck::clip(ck::Segment2<double>{{0, 1}, {7, 1}}, w, a);
@@ -159,8 +165,8 @@ TEST(LineClipDegenerate, AlongAnEdgeAndThroughACorner) {
 TEST(CohenSutherlandRegression, RetestIsExactNotRounded) {
   const auto w = window<double>();
   const double up = 6 + 3 * std::ldexp(1.0, -50);
-  for (auto a : {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky,
-                 LineAlgorithm::cyrus_beck}) {
+  for (auto a :
+       {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck}) {
     SCOPED_TRACE(std::string(ck::to_string(a)));
     EXPECT_EQ(ck::clip(ck::Segment2<double>{{0, 3}, {3, up}}, w, a).status, ClipStatus::rejected);
     const auto r = ck::clip(ck::Segment2<double>{{0, 3}, {3, 6}}, w, a);
@@ -205,6 +211,30 @@ TEST(BadInput, WindowsAreValidated) {
   EXPECT_THROW(ck::ConvexWindow<K>::make(star), ck::InvalidInput);
 }
 
+// Found by `clipkit demo` at 100,000 cases: a ring that reverses along a line
+// (0,1) -> (0,-1) -> ... -> (0,0) -> (0,1) was silently treated as a triangle.
+TEST(ConvexWindowRegression, RingThatDoublesBackIsRejected) {
+  using K = ck::ExactKernel;
+  try {
+    ck::ConvexWindow<K>::make({{0, 1}, {0, -1}, {1, 0}, {0, 0}, {0, 1}});
+    ADD_FAILURE();
+  } catch (const ck::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("doubles back"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ck::ConvexWindow<K>::make({{0, 2}, {0, -2}, {2, 0}, {0, 0}}), ck::InvalidInput);
+  EXPECT_THROW(ck::ConvexWindow<K>::make({{0, 0}, {4, 0}, {2, 0}, {2, 3}}), ck::InvalidInput);
+}
+
+TEST(BadInput, HugeValuesAreAbbreviatedInMessages) {
+  try {
+    ck::FixedKernel::from_rational(ck::parse_rational("1e300"), 8, "line 1");
+    ADD_FAILURE();
+  } catch (const ck::InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "line 1: coordinate ~1e+300 exceeds the fixed kernel limit (2^31 - 1) * 2^-8");
+  }
+}
+
 TEST(BadInput, SegmentsAreValidated) {
   const auto w = window<double>();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -226,8 +256,9 @@ TEST(BatchClip, MatchesSingleClipsAndValidatesFirst) {
   for (const auto& c : kFigureCases) in.push_back({{c.ax, c.ay}, {c.bx, c.by}});
   std::vector<ck::Segment2<double>> out(in.size());
   std::vector<std::uint32_t> idx(in.size());
-  const std::size_t n = ck::clip(std::span<const ck::Segment2<double>>(in), w,
-                                 std::span<ck::Segment2<double>>(out), std::span<std::uint32_t>(idx));
+  const std::size_t n =
+      ck::clip(std::span<const ck::Segment2<double>>(in), w, std::span<ck::Segment2<double>>(out),
+               std::span<std::uint32_t>(idx));
   ASSERT_EQ(n, 3u);
   EXPECT_EQ(idx[0], 0u);
   EXPECT_EQ(idx[1], 1u);

@@ -26,8 +26,8 @@ TEST(ParseRational, RationalTokens) {
 }
 
 TEST(ParseRational, MalformedInputNamesTheText) {
-  for (const char* bad : {"", "-", "1.2.3", "abc", "1e", "1/0", "1/-2", "nan", "inf", "0x10",
-                          "1e1234567"}) {
+  for (const char* bad :
+       {"", "-", "1.2.3", "abc", "1e", "1/0", "1/-2", "nan", "inf", "0x10", "1e1234567"}) {
     try {
       clipkit::parse_rational(bad, "line 3");
       ADD_FAILURE() << "accepted '" << bad << "'";
@@ -81,8 +81,8 @@ TEST(RoundDiv, NearestTiesToEven) {
 TEST(FixedConversion, RoundsToGridAndChecksRange) {
   using clipkit::FixedKernel;
   EXPECT_EQ(FixedKernel::from_rational(Rational(1, 2), 8), 128);
-  EXPECT_EQ(FixedKernel::from_rational(Rational(1, 512), 8), 0);   // tie -> even 0
-  EXPECT_EQ(FixedKernel::from_rational(Rational(3, 512), 8), 2);   // tie -> even 2
+  EXPECT_EQ(FixedKernel::from_rational(Rational(1, 512), 8), 0);  // tie -> even 0
+  EXPECT_EQ(FixedKernel::from_rational(Rational(3, 512), 8), 2);  // tie -> even 2
   EXPECT_EQ(FixedKernel::from_rational(Rational(-3, 512), 8), -2);
   EXPECT_THROW(FixedKernel::from_rational(Rational(1, 3), 8, "x", true), clipkit::InvalidInput);
   EXPECT_EQ(FixedKernel::from_rational(Rational(2147483647), 0), 2147483647);

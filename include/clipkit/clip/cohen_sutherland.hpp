@@ -67,7 +67,7 @@ LineClipResult<K> cohen_sutherland(const Segment2<typename K::FT>& s,
   LineClipResult<K> rejected;
   rejected.segment = s;
   for (;;) {
-    if ((c[0] | c[1]) == 0) break;        // case 1: both inside
+    if ((c[0] | c[1]) == 0) break;            // case 1: both inside
     if ((c[0] & c[1]) != 0) return rejected;  // case 3: same outside side
     // Cases 2 and 4: cut the outside endpoint at one boundary and re-test.
     const int e = c[0] != 0 ? 0 : 1;

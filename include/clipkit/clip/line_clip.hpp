@@ -95,14 +95,12 @@ std::size_t clip(std::span<const Segment2<std::int32_t>> in, const Box2<std::int
                  std::span<Segment2<std::int32_t>> out, std::span<std::uint32_t> kept = {});
 
 // Compiled once in src/clip/line_clip.cpp for the three kernels.
-#define CLIPKIT_EXTERN_LINE_CLIP(K)                                                       \
-  extern template LineClipResult<K> liang_barsky<K>(const Segment2<K::FT>&,               \
-                                                    const Box2<K::FT>&);                  \
-  extern template LineClipResult<K> cohen_sutherland<K>(const Segment2<K::FT>&,           \
-                                                        const Box2<K::FT>&);              \
-  extern template LineClipResult<K> cyrus_beck<K>(const Segment2<K::FT>&,                 \
-                                                  const ConvexWindow<K>&);                \
-  extern template HClipResult<K> clip_homogeneous<K>(const HSegment<K::FT>&);            \
+#define CLIPKIT_EXTERN_LINE_CLIP(K)                                                                \
+  extern template LineClipResult<K> liang_barsky<K>(const Segment2<K::FT>&, const Box2<K::FT>&);   \
+  extern template LineClipResult<K> cohen_sutherland<K>(const Segment2<K::FT>&,                    \
+                                                        const Box2<K::FT>&);                       \
+  extern template LineClipResult<K> cyrus_beck<K>(const Segment2<K::FT>&, const ConvexWindow<K>&); \
+  extern template HClipResult<K> clip_homogeneous<K>(const HSegment<K::FT>&);                      \
   extern template ConvexWindow<K> ConvexWindow<K>::make(std::vector<K::Point>, std::string_view);
 CLIPKIT_EXTERN_LINE_CLIP(FloatKernel)
 CLIPKIT_EXTERN_LINE_CLIP(FixedKernel)

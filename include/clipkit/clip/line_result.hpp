@@ -42,7 +42,8 @@ void validate_coordinate(const typename K::FT& v, std::string_view where) {
     FloatKernel::check(v, where);
   } else if constexpr (std::is_same_v<K, FixedKernel>) {
     if (v < -FixedKernel::kMaxUnits)
-      detail::out_of_domain(where, std::to_string(v), "is below the fixed kernel limit -(2^31 - 1)");
+      detail::out_of_domain(where, std::to_string(v),
+                            "is below the fixed kernel limit -(2^31 - 1)");
   } else {
     (void)v;
     (void)where;
@@ -96,22 +97,44 @@ ConvexWindow<K> ConvexWindow<K>::make(std::vector<Point> ring, std::string_view 
     validate_coordinate<K>(ring[i].y, at);
   }
   if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();  // closed ring
-  // Drop repeated vertices, then collinear ones, until stable.
+  // Drop repeated and collinear vertices in one pass (a stack of kept
+  // vertices), then fix up the wrap-around at the start of the ring. A
+  // collinear vertex where the ring reverses direction is not droppable: the
+  // ring doubles back, and that is not a convex polygon.
   std::vector<Point> v;
-  for (const auto& p : ring)
-    if (v.empty() || !(v.back() == p)) v.push_back(p);
-  while (v.size() > 1 && v.front() == v.back()) v.pop_back();
-  bool changed = true;
-  while (changed && v.size() >= 3) {
+  std::vector<std::size_t> id;  // input index of each kept vertex, for messages
+  v.reserve(ring.size());
+  auto drop_middle = [&](const Point& a, const Point& m, const Point& c, std::size_t at) {
+    if (orient<K>(a, m, c) != 0) return false;
+    if (dot_sign<K>(a, m, m, c) < 0)
+      throw InvalidInput(w + ": window is not convex (the ring doubles back at vertex " +
+                         std::to_string(at + 1) + ")");
+    return true;
+  };
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const auto& p = ring[i];
+    if (!v.empty() && v.back() == p) continue;
+    while (v.size() >= 2 && drop_middle(v[v.size() - 2], v.back(), p, id.back())) {
+      v.pop_back();
+      id.pop_back();
+    }
+    v.push_back(p);
+    id.push_back(i);
+  }
+  for (bool changed = true; changed && v.size() >= 3;) {
     changed = false;
-    for (std::size_t i = 0; i < v.size() && v.size() >= 3; ++i) {
-      const auto& a = v[(i + v.size() - 1) % v.size()];
-      const auto& c = v[(i + 1) % v.size()];
-      if (orient<K>(a, v[i], c) == 0) {
-        v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
-        changed = true;
-        break;
-      }
+    if (v.front() == v.back()) {
+      v.pop_back();
+      id.pop_back();
+      changed = true;
+    } else if (drop_middle(v[v.size() - 2], v.back(), v.front(), id.back())) {
+      v.pop_back();
+      id.pop_back();
+      changed = true;
+    } else if (drop_middle(v.back(), v.front(), v[1], id.front())) {
+      v.erase(v.begin());
+      id.erase(id.begin());
+      changed = true;
     }
   }
   if (v.size() < 3)

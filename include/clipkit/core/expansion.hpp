@@ -170,8 +170,8 @@ inline double exp_div(const Expansion& num, const Expansion& den) {
 // Exact sign of (a0 - a1)(b0 - b1) - (c0 - c1)(d0 - d1). The fast path uses
 // Shewchuk's orient2d bound: with every difference and product rounded once and
 // the final difference rounded once, |error| <= (3u + 16u^2)(|AB| + |CD|).
-int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1,
-                        double d0, double d1);
+int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1, double d0,
+                        double d1);
 
 inline int diff_det_sign(double a0, double a1, double b0, double b1, double c0, double c1,
                          double d0, double d1) {

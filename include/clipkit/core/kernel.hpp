@@ -3,8 +3,8 @@
 //
 //   kernel        FT          predicates                       constructions
 //   FloatKernel   double      exact: fast filter + expansions  error-bounded (docs/ALGORITHMS.md)
-//   FixedKernel   int32 grid  exact in int64 / int128        exact, then nearest grid unit, ties to even
-//   ExactKernel   Rational    exact (GMP)                      exact
+//   FixedKernel   int32 grid  exact in int64 / int128        exact, then nearest grid unit, ties to
+//   even ExactKernel   Rational    exact (GMP)                      exact
 //
 // Construction preconditions (callers guarantee them; nothing here throws):
 //   y_at_x(p, q, x)   p.x != q.x and x lies in [min(p.x,q.x), max(p.x,q.x)]
@@ -29,8 +29,12 @@ namespace clipkit {
 // Clip-space half-spaces: plane k keeps w + s_k * coord[axis_k] >= 0, with
 // axis_k = k / 2 and s_k = +1 for even k (coord >= -w), -1 for odd k (coord <= w).
 inline constexpr int kNumClipPlanes = 6;
-constexpr int plane_axis(int plane) { return plane / 2; }
-constexpr int plane_sign(int plane) { return plane % 2 == 0 ? 1 : -1; }
+constexpr int plane_axis(int plane) {
+  return plane / 2;
+}
+constexpr int plane_sign(int plane) {
+  return plane % 2 == 0 ? 1 : -1;
+}
 
 namespace detail {
 template <class P>
@@ -54,6 +58,12 @@ bool hlex_less(const H& a, const H& b) {
   }
   msg += "coordinate " + value + " " + limit;
   throw InvalidInput(msg);
+}
+// A value for an error message: exact when short, else its nearest double.
+inline std::string describe_value(const Rational& v) {
+  std::string s = to_string(v);
+  if (s.size() <= 40) return s;
+  return "~" + format_double(round_to_double(v));
 }
 }  // namespace detail
 
@@ -90,7 +100,8 @@ struct FloatKernel {
                               bool require_exact = false) {
     const double d = round_to_double(v);
     if (require_exact && Rational(d) != v)
-      detail::out_of_domain(where, to_string(v), "is not exactly representable as a double");
+      detail::out_of_domain(where, detail::describe_value(v),
+                            "is not exactly representable as a double");
     return check(d, where);
   }
   static double from_double(double v, int /*frac_bits*/, std::string_view where = {}) {
@@ -189,13 +200,12 @@ struct FixedKernel {
     check_frac_bits(frac_bits);
     const mpz_class g = round_to_grid_mpz(v, frac_bits);
     if (require_exact && Rational(g, mpz_class(1) << frac_bits) != v)
-      detail::out_of_domain(where, to_string(v),
+      detail::out_of_domain(where, detail::describe_value(v),
                             ("is not a multiple of 2^-" + std::to_string(frac_bits)).c_str());
     if (abs(g) > kMaxUnits)
-      detail::out_of_domain(where, to_string(v),
-                            ("exceeds the fixed kernel limit (2^31 - 1) * 2^-" +
-                             std::to_string(frac_bits))
-                                .c_str());
+      detail::out_of_domain(
+          where, detail::describe_value(v),
+          ("exceeds the fixed kernel limit (2^31 - 1) * 2^-" + std::to_string(frac_bits)).c_str());
     return static_cast<std::int32_t>(g.get_si());
   }
   static std::int32_t from_double(double v, int frac_bits, std::string_view where = {}) {

@@ -48,7 +48,9 @@ std::ostream& operator<<(std::ostream& os, const ConvexWindow<K>& w) {
   for (const auto& p : w.vertices()) os << p;
   return os << "}";
 }
-inline std::ostream& operator<<(std::ostream& os, ClipStatus s) { return os << to_string(s); }
+inline std::ostream& operator<<(std::ostream& os, ClipStatus s) {
+  return os << to_string(s);
+}
 
 namespace testing {
 
@@ -86,7 +88,9 @@ inline ClipStatus oracle_status(bool empty, const Rational& t0, const Rational& 
 }
 
 // ulp of the largest magnitude m (m > 0, normal).
-inline double ulp_of(double m) { return std::ldexp(1.0, std::ilogb(m) - 52); }
+inline double ulp_of(double m) {
+  return std::ldexp(1.0, std::ilogb(m) - 52);
+}
 
 // Largest magnitude of a list of kernel coordinates, as a double.
 template <Kernel K>
@@ -117,8 +121,8 @@ std::optional<std::string> coordinate_violation(const typename K::FT& got, const
       const double e = round_to_double(err) / ulp_of(m);
       if (ulps) *ulps = std::max(*ulps, e);
       if (err <= Rational(4) * rational_from_double(ulp_of(m))) return std::nullopt;
-      os << what << ": got " << format_double(got) << ", oracle " << to_string(want) << " ("
-         << e << " ulp of M = " << format_double(m) << ", bound 4)";
+      os << what << ": got " << format_double(got) << ", oracle " << to_string(want) << " (" << e
+         << " ulp of M = " << format_double(m) << ", bound 4)";
     }
   }
   return os.str();
@@ -133,12 +137,12 @@ std::optional<std::string> param_violation(const typename K::Param& got, const R
     os << what << ": got " << got << ", oracle " << want;
   } else if constexpr (std::is_same_v<K, FixedKernel>) {
     if (got == round_to_double(want)) return std::nullopt;
-    os << what << ": got " << format_double(got) << ", oracle " << to_string(want)
-       << " rounds to " << format_double(round_to_double(want));
+    os << what << ": got " << format_double(got) << ", oracle " << to_string(want) << " rounds to "
+       << format_double(round_to_double(want));
   } else {
     const Rational err = abs(Rational(rational_from_double(got) - want));
-    const Rational bound = abs(want) * Rational(1, mpz_class(1) << 51) +
-                           rational_from_double(std::ldexp(1.0, -1074));
+    const Rational bound =
+        abs(want) * Rational(1, mpz_class(1) << 51) + rational_from_double(std::ldexp(1.0, -1074));
     if (err <= bound) return std::nullopt;
     os << what << ": got " << format_double(got) << ", oracle " << to_string(want);
   }
@@ -161,12 +165,12 @@ std::optional<std::string> line_clip_violation(const Segment2<typename K::FT>& i
     if (got.segment == in) return std::nullopt;
     return std::string("accepted segment was changed");
   }
-  for (auto v : {coordinate_violation<K>(got.segment.a.x, want.a.x, m, ulps, "start x"),
-                 coordinate_violation<K>(got.segment.a.y, want.a.y, m, ulps, "start y"),
-                 coordinate_violation<K>(got.segment.b.x, want.b.x, m, ulps, "end x"),
-                 coordinate_violation<K>(got.segment.b.y, want.b.y, m, ulps, "end y"),
-                 param_violation<K>(got.t0, want.t0, "t0"),
-                 param_violation<K>(got.t1, want.t1, "t1")})
+  for (auto v :
+       {coordinate_violation<K>(got.segment.a.x, want.a.x, m, ulps, "start x"),
+        coordinate_violation<K>(got.segment.a.y, want.a.y, m, ulps, "start y"),
+        coordinate_violation<K>(got.segment.b.x, want.b.x, m, ulps, "end x"),
+        coordinate_violation<K>(got.segment.b.y, want.b.y, m, ulps, "end y"),
+        param_violation<K>(got.t0, want.t0, "t0"), param_violation<K>(got.t1, want.t1, "t1")})
     if (v) return v;
   return std::nullopt;
 }
@@ -189,8 +193,10 @@ std::optional<std::string> hclip_violation(const HSegment<typename K::FT>& in, d
   static const char* names[2][4] = {{"start x", "start y", "start z", "start w"},
                                     {"end x", "end y", "end z", "end w"}};
   for (int i = 0; i < 4; ++i) {
-    if (auto v = coordinate_violation<K>(got.segment.a[i], want.a[i], m, ulps, names[0][i])) return v;
-    if (auto v = coordinate_violation<K>(got.segment.b[i], want.b[i], m, ulps, names[1][i])) return v;
+    if (auto v = coordinate_violation<K>(got.segment.a[i], want.a[i], m, ulps, names[0][i]))
+      return v;
+    if (auto v = coordinate_violation<K>(got.segment.b[i], want.b[i], m, ulps, names[1][i]))
+      return v;
   }
   if (auto v = param_violation<K>(got.t0, want.t0, "t0")) return v;
   if (auto v = param_violation<K>(got.t1, want.t1, "t1")) return v;
@@ -203,15 +209,13 @@ std::optional<std::string> check_rect_clip(const Segment2<typename K::FT>& s,
                                            const Box2<typename K::FT>& w,
                                            const LineClipResult<K>& got, double* ulps = nullptr) {
   const auto want = oracle::clip_segment_rect(exact_of<K>(s), exact_of<K>(w));
-  const double m =
-      max_magnitude<K>({s.a.x, s.a.y, s.b.x, s.b.y, w.xmin, w.ymin, w.xmax, w.ymax});
+  const double m = max_magnitude<K>({s.a.x, s.a.y, s.b.x, s.b.y, w.xmin, w.ymin, w.xmax, w.ymax});
   return line_clip_violation<K>(s, m, got, want, ulps);
 }
 
 template <Kernel K>
 std::optional<std::string> check_convex_clip(const Segment2<typename K::FT>& s,
-                                             const ConvexWindow<K>& w,
-                                             const LineClipResult<K>& got,
+                                             const ConvexWindow<K>& w, const LineClipResult<K>& got,
                                              double* ulps = nullptr) {
   std::vector<Point2<Rational>> ring;
   double m = max_magnitude<K>({s.a.x, s.a.y, s.b.x, s.b.y});

@@ -27,11 +27,12 @@ inline rc::Gen<double> gen_value<FloatKernel>() {
       {10, rc::gen::map(rc::gen::inRange(-6, 7), [](int v) { return double(v); })},
       {4, rc::gen::map(rc::gen::inRange(-64, 65), [](int v) { return v / 8.0; })},
       {2, rc::gen::map(rc::gen::inRange(-1000, 1001), [](int v) { return v / 10.0; })},
-      {1, rc::gen::map(rc::gen::pair(rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(-180, 181)),
-                       [](std::pair<int, int> v) {
-                         const double d = std::ldexp(double(v.first), v.second);
-                         return FloatKernel::in_domain(d) ? d : 0.0;
-                       })},
+      {1,
+       rc::gen::map(rc::gen::pair(rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(-180, 181)),
+                    [](std::pair<int, int> v) {
+                      const double d = std::ldexp(double(v.first), v.second);
+                      return FloatKernel::in_domain(d) ? d : 0.0;
+                    })},
       {1, rc::gen::map(rc::gen::pair(rc::gen::inRange(1, 1 << 30), rc::gen::inRange(0, 2)),
                        [](std::pair<int, int> v) {
                          // a double with a full 53-bit mantissa near 1
@@ -62,12 +63,13 @@ inline rc::Gen<Rational> gen_value<ExactKernel>() {
                          r.canonicalize();
                          return r;
                        })},
-      {1, rc::gen::map(rc::gen::pair(rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(1, 1000000)),
-                       [](std::pair<int, int> v) {
-                         Rational r(mpz_class(v.first) * mpz_class("1000000000000"), mpz_class(v.second));
-                         r.canonicalize();
-                         return r;
-                       })},
+      {1, rc::gen::map(
+              rc::gen::pair(rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(1, 1000000)),
+              [](std::pair<int, int> v) {
+                Rational r(mpz_class(v.first) * mpz_class("1000000000000"), mpz_class(v.second));
+                r.canonicalize();
+                return r;
+              })},
   });
 }
 

@@ -17,8 +17,8 @@ namespace clipkit::oracle {
 
 struct SegmentClip {
   bool empty = true;
-  Rational t0, t1;           // parameters on the input segment (t0 <= t1)
-  Point2<Rational> a, b;     // endpoints, in the input direction
+  Rational t0, t1;        // parameters on the input segment (t0 <= t1)
+  Point2<Rational> a, b;  // endpoints, in the input direction
 };
 
 struct HSegmentClip {
@@ -34,6 +34,10 @@ SegmentClip clip_segment_rect(const Segment2<Rational>& s, const Box2<Rational>&
 // (repeated and collinear vertices allowed; at least 3 non-collinear).
 SegmentClip clip_segment_convex(const Segment2<Rational>& s,
                                 const std::vector<Point2<Rational>>& window);
+
+// Whether a ring (closing vertex optional, consecutive repeats allowed) bounds
+// a convex polygon of nonzero area: CGAL Polygon_2::is_simple && is_convex.
+bool is_convex_ring(const std::vector<Point2<Rational>>& ring);
 
 // Segment ∩ {-w <= x, y, z <= w}; the single point (0,0,0,0) counts as empty.
 HSegmentClip clip_segment_homogeneous(const HSegment<Rational>& s);

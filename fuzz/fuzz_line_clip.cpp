@@ -1,0 +1,194 @@
+// libFuzzer harness for line clipping. The first byte picks the mode:
+//
+//   mode % 3 == 0  rectangle window:  Cohen-Sutherland, Liang-Barsky and
+//                  Cyrus-Beck (through clip_unchecked), each against the oracle,
+//                  all three identical (status, segment, t0, t1), each idempotent;
+//   mode % 3 == 1  convex window:     Cyrus-Beck against the oracle; Liang-Barsky
+//                  too when the window happens to be an axis-aligned rectangle;
+//   mode % 3 == 2  homogeneous:       clip_homogeneous against the oracle.
+//
+// The remaining bytes are decoded once per kernel (float, fixed, exact), each
+// kernel reading the same bytes, so every input exercises all three.
+//
+// Idempotence is a contract wherever the clipped endpoints are exactly on the
+// window: rectangles in every kernel (endpoints are clamped onto the axis-
+// aligned boundary), convex windows and the clip volume in the exact kernel.
+// A float or fixed point rounded onto a slanted edge or a clip plane may lie
+// just outside it, so clipping again may move it; that is no violation.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_common.hpp"
+
+namespace ck = clipkit;
+namespace ckt = clipkit::testing;
+using ck::ClipStatus;
+using ck::LineAlgorithm;
+using ck::fuzz::CaseChecker;
+
+namespace {
+
+constexpr std::string_view kHarness = "fuzz_line_clip";
+constexpr LineAlgorithm kRectAlgorithms[] = {
+    LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck};
+
+std::string algorithm_name(LineAlgorithm a) {
+  return std::string(ck::to_string(a));
+}
+
+// ---- rectangle windows ----
+
+template <ck::Kernel K>
+void fuzz_rect(ckt::ByteReader& bytes) {
+  // Decode.
+  const auto decoded = ckt::decode_rect_case<K>(bytes);
+  if (!decoded) return;
+  const auto& w = decoded->first;  // (clang 14 lambdas cannot capture structured bindings)
+  const auto& s = decoded->second;
+  const CaseChecker check(kHarness, K::name,
+                          [&] { return "rect: " + ck::fuzz::text(w) + "; " + ck::fuzz::text(s); });
+  ck::fuzz::expect_valid(check, [&] {
+    ck::validate_window<K>(w);
+    ck::validate_segment<K>(s, "segment");
+  });
+
+  // Run.
+  ck::LineClipResult<K> got[3];
+  for (int i = 0; i < 3; ++i) got[i] = ck::clip_unchecked<K>(s, w, kRectAlgorithms[i]);
+
+  // Check: the oracle, the other algorithms, idempotence.
+  const ck::fuzz::RectOracle<K> oracle(s, w);  // check_rect_clip, with one oracle call
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = algorithm_name(kRectAlgorithms[i]);
+    check.expect(oracle.violation(got[i]), name + " vs oracle");
+    check.expect(ck::fuzz::rejected_shape_violation<K>(s, got[i]), name + " rejected result");
+  }
+  for (int i = 1; i < 3; ++i)
+    check.expect_true(
+        ck::fuzz::same_result(got[0], got[i]),
+        algorithm_name(kRectAlgorithms[0]) + " == " + algorithm_name(kRectAlgorithms[i]),
+        [&] { return ck::fuzz::text(got[0]) + " vs " + ck::fuzz::text(got[i]); });
+  for (int i = 0; i < 3; ++i) {
+    if (got[i].status == ClipStatus::rejected) continue;
+    const auto again = ck::clip_unchecked<K>(got[i].segment, w, kRectAlgorithms[i]);
+    check.expect_true(
+        again.status == ClipStatus::accepted && again.segment == got[i].segment,
+        algorithm_name(kRectAlgorithms[i]) + " idempotence",
+        [&] { return "first " + ck::fuzz::text(got[i]) + ", then " + ck::fuzz::text(again); });
+  }
+}
+
+// ---- convex windows ----
+
+// The window as a box when it is an axis-aligned rectangle.
+template <ck::Kernel K>
+std::optional<ck::Box2<typename K::FT>> as_box(const ck::ConvexWindow<K>& w) {
+  if (w.size() != 4) return std::nullopt;
+  auto lo = w[0], hi = w[0];
+  for (const auto& p : w.vertices()) {
+    if (K::compare(p.x, lo.x) < 0) lo.x = p.x;
+    if (K::compare(p.y, lo.y) < 0) lo.y = p.y;
+    if (K::compare(p.x, hi.x) > 0) hi.x = p.x;
+    if (K::compare(p.y, hi.y) > 0) hi.y = p.y;
+  }
+  for (const auto& p : w.vertices())
+    if ((K::compare(p.x, lo.x) != 0 && K::compare(p.x, hi.x) != 0) ||
+        (K::compare(p.y, lo.y) != 0 && K::compare(p.y, hi.y) != 0))
+      return std::nullopt;
+  return ck::Box2<typename K::FT>{lo.x, lo.y, hi.x, hi.y};
+}
+
+template <ck::Kernel K>
+void fuzz_convex(ckt::ByteReader& bytes) {
+  // Decode.
+  const auto decoded = ckt::decode_convex_case<K>(bytes);
+  if (!decoded) return;
+  const auto& w = decoded->first;
+  const auto& s = decoded->second;
+  const CaseChecker check(
+      kHarness, K::name, [&] { return "convex: " + ck::fuzz::text(w) + "; " + ck::fuzz::text(s); });
+  ck::fuzz::expect_valid(check, [&] { ck::validate_segment<K>(s, "segment"); });
+
+  // Run.
+  const auto got = ck::cyrus_beck<K>(s, w);
+  const auto box = as_box<K>(w);
+
+  // Check.
+  check.expect(ckt::check_convex_clip<K>(s, w, got), "cyrus-beck (convex) vs oracle");
+  check.expect(ck::fuzz::rejected_shape_violation<K>(s, got), "cyrus-beck rejected result");
+  if (box) {
+    const auto lb = ck::liang_barsky<K>(s, *box);
+    check.expect_true(ck::fuzz::same_result(got, lb), "cyrus-beck (convex) == liang-barsky",
+                      [&] { return ck::fuzz::text(got) + " vs " + ck::fuzz::text(lb); });
+  }
+  if constexpr (std::is_same_v<K, ck::ExactKernel>) {
+    if (got.status != ClipStatus::rejected) {
+      const auto again = ck::cyrus_beck<K>(got.segment, w);
+      check.expect_true(again.status == ClipStatus::accepted && again.segment == got.segment,
+                        "cyrus-beck (convex) idempotence", [&] {
+                          return "first " + ck::fuzz::text(got) + ", then " + ck::fuzz::text(again);
+                        });
+    }
+  }
+}
+
+// ---- homogeneous clip volume ----
+
+template <ck::Kernel K>
+bool is_origin(const ck::HPoint<typename K::FT>& p) {
+  return K::sign(p.x) == 0 && K::sign(p.y) == 0 && K::sign(p.z) == 0 && K::sign(p.w) == 0;
+}
+
+template <ck::Kernel K>
+void fuzz_homogeneous(ckt::ByteReader& bytes) {
+  // Decode.
+  const auto s = ckt::decode_hsegment<K>(bytes);
+  if (!s) return;
+  const CaseChecker check(kHarness, K::name, [&] { return "homogeneous: " + ck::fuzz::text(*s); });
+  ck::fuzz::expect_valid(check, [&] {
+    ck::validate_hpoint<K>(s->a, "segment start");
+    ck::validate_hpoint<K>(s->b, "segment end");
+  });
+
+  // Run.
+  const auto got = ck::clip_homogeneous<K>(*s);
+
+  // Check.
+  check.expect(ckt::check_hclip<K>(*s, got), "clip_homogeneous vs oracle");
+  check.expect(ck::fuzz::rejected_shape_violation<K>(*s, got), "clip_homogeneous rejected result");
+  // A clipped segment may end at the 4D origin (where it leaves the volume
+  // through w = 0), which is no valid input point, so it is not clipped again.
+  if constexpr (std::is_same_v<K, ck::ExactKernel>) {
+    if (got.status != ClipStatus::rejected && !is_origin<K>(got.segment.a) &&
+        !is_origin<K>(got.segment.b)) {
+      const auto again = ck::clip_homogeneous<K>(got.segment);
+      check.expect_true(again.status == ClipStatus::accepted && again.segment == got.segment,
+                        "clip_homogeneous idempotence", [&] {
+                          return "first " + ck::fuzz::text(got) + ", then " + ck::fuzz::text(again);
+                        });
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const int mode = data[0] % 3;
+  ck::fuzz::for_each_kernel([&]<ck::Kernel K>() {
+    ckt::ByteReader bytes(data + 1, size - 1);
+    switch (mode) {
+      case 0:
+        fuzz_rect<K>(bytes);
+        break;
+      case 1:
+        fuzz_convex<K>(bytes);
+        break;
+      default:
+        fuzz_homogeneous<K>(bytes);
+        break;
+    }
+  });
+  return 0;
+}

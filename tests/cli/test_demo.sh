@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# clipkit demo writes a self-contained report and agrees with the oracle.
+source "$(dirname "$0")/common.sh"
+
+out="$WORK/x/nested"
+checks=$((checks + 1))
+rc=0
+"$CLIPKIT" demo --out "$out" --cases 300 >"$WORK/out" 2>"$WORK/err" || rc=$?
+if [[ $rc -ne 0 ]]; then
+  fail "demo exit status $rc: $(cat "$WORK/err")"
+elif [[ ! -s "$out/index.html" ]]; then
+  fail "demo did not write $out/index.html"
+else
+  grep -q '<svg' "$out/index.html" || fail "index.html has no <svg"
+  grep -q 'Line clipping' "$out/index.html" || fail "index.html has no 'Line clipping' chapter"
+  grep -q 'agreement' "$out/index.html" || fail "index.html has no agreement table"
+  if grep -Eq '<(link|script|img)[ >]|(src|href)="(https?:)?//' "$out/index.html"; then
+    fail "index.html references external resources"
+  fi
+  [[ $(wc -l <"$WORK/out") -eq 1 ]] || fail "demo summary is not one line: $(cat "$WORK/out")"
+  grep -q "^wrote $out/index.html: .* 300 cases .* 0 mismatches$" "$WORK/out" ||
+    fail "unexpected summary: $(cat "$WORK/out")"
+  [[ ! -e "$out/index.html.tmp" ]] || fail "temporary file left behind"
+fi
+
+# Deterministic: the same seed writes the same page.
+checks=$((checks + 1))
+"$CLIPKIT" demo --out "$WORK/y" --cases 300 >/dev/null 2>&1 || true
+cmp -s "$out/index.html" "$WORK/y/index.html" || fail "two runs with the same seed differ"
+finish
