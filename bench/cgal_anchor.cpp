@@ -81,7 +81,11 @@ CgalLineClip::CgalLineClip(CgalKernel kernel, std::span<const clipkit::Segment2<
 
 CgalLineClip::~CgalLineClip() = default;
 
-Totals CgalLineClip::run() const { return impl_->run(); }
-std::size_t CgalLineClip::size() const { return impl_->size(); }
+Totals CgalLineClip::run() const {
+  return impl_->run();
+}
+std::size_t CgalLineClip::size() const {
+  return impl_->size();
+}
 
 }  // namespace clipkit_bench

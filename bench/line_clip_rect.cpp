@@ -43,7 +43,7 @@ using clipkit::Rational;
 using clipkit::Segment2;
 
 constexpr std::size_t kSegments = 4'000'000;
-constexpr std::size_t kSlowSegments = 200'000;  // exact kernel and cgal_epeck: a prefix
+constexpr std::size_t kSlowSegments = 200'000;     // exact kernel and cgal_epeck: a prefix
 constexpr std::uint64_t kSeed = 0x636c69706b6974;  // "clipkit"
 constexpr int kFracBits = 16;
 constexpr std::int32_t kFixedOne = std::int32_t{1} << kFracBits;
@@ -123,7 +123,9 @@ const CgalLineClip& cgal_epeck() {
 
 // ---- consuming results: every non-empty result feeds a checksum ----
 
-double checksum(const Segment2<double>& s) { return s.a.x + s.a.y + s.b.x + s.b.y; }
+double checksum(const Segment2<double>& s) {
+  return s.a.x + s.a.y + s.b.x + s.b.y;
+}
 double checksum(const Segment2<std::int32_t>& s) {
   return static_cast<double>(std::int64_t{s.a.x} + s.a.y + s.b.x + s.b.y);
 }
@@ -183,9 +185,8 @@ template <class K, class Algorithm>
 Pass per_segment(std::span<const Segment2<typename K::FT>> in, const Box2<typename K::FT>& w,
                  Algorithm algorithm) {
   return [in, &w, algorithm] {
-    return clip_each<typename K::FT>(in, [&](const Segment2<typename K::FT>& s) {
-      return algorithm(s, w);
-    });
+    return clip_each<typename K::FT>(
+        in, [&](const Segment2<typename K::FT>& s) { return algorithm(s, w); });
   };
 }
 
@@ -216,8 +217,9 @@ const std::vector<Impl>& impls() {
   static const std::vector<Impl> v = {
       {"clipkit_float_liang_barsky", Group::float_input, kSegments,
        [] {
-         return per_segment<F>(float_segments(), kFloatWindow,
-                               [](const auto& s, const auto& w) { return clipkit::liang_barsky<F>(s, w); });
+         return per_segment<F>(float_segments(), kFloatWindow, [](const auto& s, const auto& w) {
+           return clipkit::liang_barsky<F>(s, w);
+         });
        }},
       {"clipkit_float_cohen_sutherland", Group::float_input, kSegments,
        [] {
@@ -232,8 +234,9 @@ const std::vector<Impl>& impls() {
 
       {"clipkit_fixed_liang_barsky", Group::fixed_input, kSegments,
        [] {
-         return per_segment<X>(fixed_segments(), kFixedWindow,
-                               [](const auto& s, const auto& w) { return clipkit::liang_barsky<X>(s, w); });
+         return per_segment<X>(fixed_segments(), kFixedWindow, [](const auto& s, const auto& w) {
+           return clipkit::liang_barsky<X>(s, w);
+         });
        }},
       {"clipkit_fixed_cohen_sutherland", Group::fixed_input, kSegments,
        [] {
@@ -248,8 +251,9 @@ const std::vector<Impl>& impls() {
 
       {"clipkit_exact_liang_barsky", Group::prefix_input, kSlowSegments,
        [] {
-         return per_segment<E>(exact_segments(), exact_window(),
-                               [](const auto& s, const auto& w) { return clipkit::liang_barsky<E>(s, w); });
+         return per_segment<E>(exact_segments(), exact_window(), [](const auto& s, const auto& w) {
+           return clipkit::liang_barsky<E>(s, w);
+         });
        }},
       {"clipkit_exact_cohen_sutherland", Group::prefix_input, kSlowSegments,
        [] {
@@ -386,8 +390,8 @@ bool check_line_clip_rect() {
       if (f.status != e.status) ++status_mismatches;
       if (f.status == ClipStatus::rejected || e.status == ClipStatus::rejected) continue;
       const auto& s = in[i];
-      const double m = std::max({std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.b.x),
-                                 std::fabs(s.b.y), 1.0});
+      const double m =
+          std::max({std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.b.x), std::fabs(s.b.y), 1.0});
       const double ulp = std::ldexp(1.0, std::ilogb(m) - 52);
       auto err = [&](double got, const Rational& want) {
         const Rational d = clipkit::rational_from_double(got) - want;
@@ -417,8 +421,8 @@ bool check_line_clip_rect() {
       std::to_string(float_ref) + " of " + std::to_string(kSegments) + " (float inputs), " +
       std::to_string(grid_ref) + " of " + std::to_string(kSegments) + " (fixed, 16 frac bits), " +
       std::to_string(prefix_ref) + " of " + std::to_string(kSlowSegments) + " (exact prefix)";
-  std::cerr << "clipkit_bench: line_clip_rect sanity check " << (ok ? "passed" : "FAILED")
-            << " in " << seconds << " s: non-empty results " << summary << "\n";
+  std::cerr << "clipkit_bench: line_clip_rect sanity check " << (ok ? "passed" : "FAILED") << " in "
+            << seconds << " s: non-empty results " << summary << "\n";
   if (grid_ref != float_ref)
     std::cerr << "clipkit_bench: note: rounding the inputs to the 2^-16 grid changes "
               << (grid_ref > float_ref ? grid_ref - float_ref : float_ref - grid_ref)
@@ -427,7 +431,8 @@ bool check_line_clip_rect() {
             << "): worst coordinate error " << worst_ulps << " ulp(m), status mismatches "
             << status_mismatches << "\n";
   benchmark::AddCustomContext("line_clip_rect.nonempty", summary);
-  benchmark::AddCustomContext("line_clip_rect.float_vs_exact_worst_ulps", std::to_string(worst_ulps));
+  benchmark::AddCustomContext("line_clip_rect.float_vs_exact_worst_ulps",
+                              std::to_string(worst_ulps));
   return ok;
 }
 

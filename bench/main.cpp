@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   clipkit_bench::register_line_clip_rect();
   if (sanity_check) {
     const bool ok = clipkit_bench::check_line_clip_rect();
-    benchmark::AddCustomContext("sanity_check", ok ? "counts agree" : "COUNTS DISAGREE (see stderr)");
+    benchmark::AddCustomContext("sanity_check",
+                                ok ? "counts agree" : "COUNTS DISAGREE (see stderr)");
   } else {
     benchmark::AddCustomContext("sanity_check", "skipped");
   }

@@ -6,9 +6,11 @@ install(DIRECTORY include/clipkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(_clipkit_targets clipkit)
 if(TARGET clipkit_testing)
   list(APPEND _clipkit_targets clipkit_testing)
+  set_target_properties(clipkit_testing PROPERTIES EXPORT_NAME testing)  # clipkit::testing
 endif()
 if(TARGET clipkit_oracle)
   list(APPEND _clipkit_targets clipkit_oracle)
+  set_target_properties(clipkit_oracle PROPERTIES EXPORT_NAME oracle)  # clipkit::oracle
   install(DIRECTORY oracle/include/clipkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
 install(TARGETS ${_clipkit_targets} EXPORT clipkitTargets
@@ -24,5 +26,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/clipkitConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clipkitConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/clipkitConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/clipkit)
+# The .pc file finds the prefix relative to itself, so `cmake --install --prefix` works.
+file(RELATIVE_PATH CLIPKIT_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/clipkit.pc.in ${CMAKE_CURRENT_BINARY_DIR}/clipkit.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clipkit.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -71,9 +71,12 @@ template <class T>
 std::string text(const HSegment<T>& s) {
   return "hsegment " + text(s.a) + " -> " + text(s.b);
 }
-template <class Result>
+template <class Result>  // LineClipResult<K> or HClipResult<K>
 requires requires(const Result& r) {
-  r.status, r.segment, r.t0, r.t1;
+  r.status;
+  r.segment;
+  r.t0;
+  r.t1;
 }
 std::string text(const Result& r) {
   return std::string(to_string(r.status)) + " " + text(r.segment) + " t0=" + text(r.t0) +

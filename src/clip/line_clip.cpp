@@ -52,11 +52,11 @@ namespace {
 template <Kernel K>
 bool segment_in_domain(const Segment2<typename K::FT>& s) {
   if constexpr (std::is_same_v<K, FloatKernel>) {
-    return FloatKernel::in_domain(s.a.x) & FloatKernel::in_domain(s.a.y) &
-           FloatKernel::in_domain(s.b.x) & FloatKernel::in_domain(s.b.y);
+    return (int(FloatKernel::in_domain(s.a.x)) & int(FloatKernel::in_domain(s.a.y)) &
+            int(FloatKernel::in_domain(s.b.x)) & int(FloatKernel::in_domain(s.b.y))) != 0;
   } else {
-    return (s.a.x >= -FixedKernel::kMaxUnits) & (s.a.y >= -FixedKernel::kMaxUnits) &
-           (s.b.x >= -FixedKernel::kMaxUnits) & (s.b.y >= -FixedKernel::kMaxUnits);
+    return (int(s.a.x >= -FixedKernel::kMaxUnits) & int(s.a.y >= -FixedKernel::kMaxUnits) &
+            int(s.b.x >= -FixedKernel::kMaxUnits) & int(s.b.y >= -FixedKernel::kMaxUnits)) != 0;
   }
 }
 

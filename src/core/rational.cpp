@@ -120,9 +120,18 @@ std::string to_decimal_string(const Rational& v) {
     unsigned long k = std::max(twos, fives);
     mpz_class scaled = v.get_num() * pow10(k) / v.get_den();  // exact
     bool neg = scaled < 0;
-    std::string s = mpz_class(abs(scaled)).get_str();
-    if (s.size() <= k) s.insert(0, k - s.size() + 1, '0');
-    s.insert(s.size() - k, ".");
+    const std::string digits = mpz_class(abs(scaled)).get_str();
+    // digits = integer part followed by exactly k fraction digits (left-padded).
+    std::string s;
+    if (digits.size() <= k) {
+      s = "0.";
+      s.append(k - digits.size(), '0');
+      s += digits;
+    } else {
+      s = digits.substr(0, digits.size() - k);
+      s += '.';
+      s += digits.substr(digits.size() - k);
+    }
     while (s.back() == '0') s.pop_back();
     if (s.back() == '.') s.pop_back();
     return neg ? "-" + s : s;

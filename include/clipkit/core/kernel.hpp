@@ -83,7 +83,7 @@ struct FloatKernel {
 
   static bool in_domain(double v) {
     const double a = std::fabs(v);  // NaN fails both comparisons below
-    return (a <= kMaxMagnitude) & ((a >= kMinMagnitude) | (a == 0));
+    return (int(a <= kMaxMagnitude) & (int(a >= kMinMagnitude) | int(a == 0))) != 0;
   }
   static double check(double v, std::string_view where = {}) {
     if (std::isnan(v)) detail::out_of_domain(where, "nan", "is not a number");
