@@ -16,10 +16,3 @@ add_executable(clipkit_bench
   line_clip_rect.cpp)
 target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit benchmark::benchmark)
 clipkit_warnings(clipkit_bench)
-# g++ 12 at -O3 raises a false -Wrestrict (GCC bug 105329) inside libstdc++ for
-# `"~" + std::string` in clipkit/core/kernel.hpp (detail::describe_value),
-# which every TU that includes the kernels instantiates. Silence only that, only
-# for g++ 12, only here; drop this once the header avoids the pattern.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(clipkit_bench PRIVATE -Wno-restrict)
-endif()

@@ -79,18 +79,10 @@ std::size_t clip_batch(std::span<const Segment2<typename K::FT>> in, const Box2<
       validate_segment<K>(in[i], "segment " + std::to_string(i + 1));
   std::size_t n = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
-    const auto& s = in[i];
-    const std::uint8_t ca = outcode<K>(s.a, w), cb = outcode<K>(s.b, w);
-    if ((ca & cb) != 0) continue;  // trivial reject
-    if ((ca | cb) == 0) {          // trivial accept
-      out[n] = s;
-    } else {
-      const LineClipResult<K> r = liang_barsky<K>(s, w);
-      if (r.status == ClipStatus::rejected) continue;
-      out[n] = r.segment;
-    }
+    const LineClipResult<K> r = liang_barsky<K>(in[i], w);
+    out[n] = r.segment;  // overwritten by the next survivor if this one is rejected
     if (!kept.empty()) kept[n] = static_cast<std::uint32_t>(i);
-    ++n;
+    n += r.status != ClipStatus::rejected;
   }
   return n;
 }

@@ -185,21 +185,6 @@ double round_to_double(const Rational& v) {
   return sign < 0 ? -out : out;
 }
 
-int128 round_div_nearest_even(int128 num, int128 den) {
-  if (den < 0) {
-    num = -num;
-    den = -den;
-  }
-  int128 q = num / den, r = num % den;  // truncation toward zero
-  if (r < 0) {
-    q -= 1;
-    r += den;
-  }  // now floor division: 0 <= r < den
-  const int128 twice = 2 * r;
-  if (twice > den || (twice == den && (q & 1) != 0)) q += 1;
-  return q;
-}
-
 mpz_class round_to_grid_mpz(const Rational& v, int frac_bits) {
   mpz_class num = v.get_num(), den = v.get_den();
   if (frac_bits >= 0)

@@ -64,11 +64,9 @@ LineClipResult<K> cohen_sutherland(const Segment2<typename K::FT>& s,
 
   std::uint8_t c[2] = {outcode<K>(p, w), outcode<K>(q, w)};
   detail::RectHit<K> hit[2];  // empty: still the original endpoint
-  LineClipResult<K> rejected;
-  rejected.segment = s;
   for (;;) {
-    if ((c[0] | c[1]) == 0) break;            // case 1: both inside
-    if ((c[0] & c[1]) != 0) return rejected;  // case 3: same outside side
+    if ((c[0] | c[1]) == 0) break;                               // case 1: both inside
+    if ((c[0] & c[1]) != 0) return detail::rejected_clip<K>(s);  // case 3: same outside side
     // Cases 2 and 4: cut the outside endpoint at one boundary and re-test.
     const int e = c[0] != 0 ? 0 : 1;
     if (c[e] & kAbove)

@@ -52,10 +52,9 @@ LineClipResult<K> liang_barsky(const Segment2<typename K::FT>& s, const Box2<typ
   const auto& q = s.b;
   const int dx = K::compare(q.x, p.x), dy = K::compare(q.y, p.y);
   const FT *ex = nullptr, *lx = nullptr, *ey = nullptr, *ly = nullptr;
-  LineClipResult<K> rejected;
-  rejected.segment = s;
-  if (!detail::lb_axis<K>(p.x, q.x, w.xmin, w.xmax, dx, ex, lx)) return rejected;
-  if (!detail::lb_axis<K>(p.y, q.y, w.ymin, w.ymax, dy, ey, ly)) return rejected;
+  if (!detail::lb_axis<K>(p.x, q.x, w.xmin, w.xmax, dx, ex, lx) ||
+      !detail::lb_axis<K>(p.y, q.y, w.ymin, w.ymax, dy, ey, ly))
+    return detail::rejected_clip<K>(s);
 
   // Entry: the larger of the entering parameters (ties: a corner).
   detail::RectHit<K> enter, leave;
@@ -81,7 +80,7 @@ LineClipResult<K> liang_barsky(const Segment2<typename K::FT>& s, const Box2<typ
   if (enter.any() && leave.any() && !(enter.xb && leave.xb) && !(enter.yb && leave.yb)) {
     const int c = enter.xb ? detail::lb_compare_xy<K>(p, q, dx, dy, *enter.xb, *leave.yb)
                            : -detail::lb_compare_xy<K>(p, q, dx, dy, *leave.xb, *enter.yb);
-    if (c > 0) return rejected;
+    if (c > 0) return detail::rejected_clip<K>(s);
     if (c == 0) {  // entry and exit coincide: the segment touches a corner
       enter.xb = leave.xb = enter.xb ? enter.xb : leave.xb;
       enter.yb = leave.yb = enter.yb ? enter.yb : leave.yb;

@@ -86,7 +86,9 @@ HClipResult<K> clip(const HSegment<T>& s) {
 
 // Batch clipping against one rectangle: writes the non-empty results, in input
 // order, to the front of `out` (which must be at least as long as `in`) and
-// returns how many. `kept`, if not empty, receives each survivor's input index.
+// returns how many (elements past that count are unspecified: the loop is
+// branch-free and may write there). `kept`, if not empty, receives each
+// survivor's input index.
 // The whole batch is validated first; an invalid segment throws and nothing is
 // written.
 std::size_t clip(std::span<const Segment2<double>> in, const Box2<double>& w,

@@ -32,8 +32,9 @@ typename K::Param param_of_point_on_line(const typename K::Point& p, const typen
 }
 
 template <Kernel K>
-void build_hit(const typename K::Point& p, const typename K::Point& q, const RectHit<K>& h,
-               const Box2<typename K::FT>& w, typename K::Point& out, typename K::Param& t) {
+CLIPKIT_ALWAYS_INLINE void build_hit(const typename K::Point& p, const typename K::Point& q,
+                                     const RectHit<K>& h, const Box2<typename K::FT>& w,
+                                     typename K::Point& out, typename K::Param& t) {
   if (h.xb && h.yb) {
     out = {*h.xb, *h.yb};
     t = param_of_point_on_line<K>(p, q, out);
@@ -47,20 +48,31 @@ void build_hit(const typename K::Point& p, const typename K::Point& q, const Rec
 }
 
 template <Kernel K>
-LineClipResult<K> finish_rect_clip(const Segment2<typename K::FT>& s, const RectHit<K>& enter,
-                                   const RectHit<K>& leave, const Box2<typename K::FT>& w) {
+LineClipResult<K> rejected_clip(const Segment2<typename K::FT>& s) {
   LineClipResult<K> r;
   r.segment = s;
+  return r;
+}
+
+template <Kernel K>
+CLIPKIT_ALWAYS_INLINE LineClipResult<K> finish_rect_clip(const Segment2<typename K::FT>& s,
+                                                         const RectHit<K>& enter,
+                                                         const RectHit<K>& leave,
+                                                         const Box2<typename K::FT>& w) {
+  LineClipResult<K> r;
   r.t0 = typename K::Param(0);
   r.t1 = typename K::Param(1);
-  if (enter.any()) build_hit<K>(s.a, s.b, enter, w, r.segment.a, r.t0);
-  if (leave.any()) {
-    if (enter.any() && enter.xb == leave.xb && enter.yb == leave.yb) {
-      r.segment.b = r.segment.a;  // one point (the same corner)
-      r.t1 = r.t0;
-    } else {
-      build_hit<K>(s.a, s.b, leave, w, r.segment.b, r.t1);
-    }
+  if (enter.any())
+    build_hit<K>(s.a, s.b, enter, w, r.segment.a, r.t0);
+  else
+    r.segment.a = s.a;
+  if (!leave.any()) {
+    r.segment.b = s.b;
+  } else if (enter.any() && enter.xb == leave.xb && enter.yb == leave.yb) {
+    r.segment.b = r.segment.a;  // one point (the same corner)
+    r.t1 = r.t0;
+  } else {
+    build_hit<K>(s.a, s.b, leave, w, r.segment.b, r.t1);
   }
   r.status = (enter.any() || leave.any()) ? ClipStatus::clipped : ClipStatus::accepted;
   return r;

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "clipkit/core/geometry.hpp"
+
 namespace clipkit::fp {
 
 inline constexpr double kEps = 0x1p-53;  // unit roundoff u of binary64
@@ -173,8 +175,8 @@ inline double exp_div(const Expansion& num, const Expansion& den) {
 int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1, double d0,
                         double d1);
 
-inline int diff_det_sign(double a0, double a1, double b0, double b1, double c0, double c1,
-                         double d0, double d1) {
+CLIPKIT_ALWAYS_INLINE int diff_det_sign(double a0, double a1, double b0, double b1, double c0,
+                                        double c1, double d0, double d1) {
   const double l = (a0 - a1) * (b0 - b1);
   const double r = (c0 - c1) * (d0 - d1);
   const double det = l - r;

@@ -4,6 +4,14 @@
 #include <array>
 #include <compare>
 
+// Hot inner-loop helpers are forced inline: the compiler's heuristics keep them
+// out of line inside the (large) explicitly instantiated algorithms.
+#if defined(__GNUC__) || defined(__clang__)
+#define CLIPKIT_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define CLIPKIT_ALWAYS_INLINE inline
+#endif
+
 namespace clipkit {
 
 // 128-bit integers for exact fixed-point predicates (GCC and Clang).

@@ -63,7 +63,9 @@ bool hlex_less(const H& a, const H& b) {
 inline std::string describe_value(const Rational& v) {
   std::string s = to_string(v);
   if (s.size() <= 40) return s;
-  return "~" + format_double(round_to_double(v));
+  std::string approx(1, '~');
+  approx += format_double(round_to_double(v));
+  return approx;
 }
 }  // namespace detail
 
@@ -135,42 +137,35 @@ struct FloatKernel {
  private:
   // The v-coordinate at u on the line through (u1, v1), (u2, v2).
   static double coord_at(double u1, double v1, double u2, double v2, double u) {
-    if (u1 > u2 || (u1 == u2 && v1 > v2)) {  // canonical order: direction-independent result
-      std::swap(u1, u2);
-      std::swap(v1, v2);
-    }
-    if (u == u1) return v1;
-    if (u == u2) return v2;
-    // Fast path: interpolate from the nearer end, |t| <= 1/2 (up to rounding).
-    // Error (see ALGORITHMS.md, "float constructions"): |vt - v| <= 5.01u|p| + 1.01u|vt|.
-    double t = (u - u1) / (u2 - u1);
-    double base = v1, dv = v2 - v1;
-    if (t > 0.5) {
-      t = (u - u2) / (u1 - u2);
-      base = v2;
-      dv = v1 - v2;
-    }
-    const double p = t * dv;
-    const double vt = base + p;
-    const double m =
-        std::max({std::fabs(u1), std::fabs(u2), std::fabs(v1), std::fabs(v2), std::fabs(u)});
+    // Canonical order (direction-independent result), then interpolate from the
+    // end nearer to u (|t| <= 1/2; t = 0 exactly at an endpoint). Selects, not
+    // branches: on random data these choices are coin flips.
+    const bool swap = u1 > u2 || (u1 == u2 && v1 > v2);
+    const double au = swap ? u2 : u1, av = swap ? v2 : v1;
+    const double bu = swap ? u1 : u2, bv = swap ? v1 : v2;
+    const bool from_a = u - au <= bu - u;
+    const double ou = from_a ? au : bu, ov = from_a ? av : bv;
+    const double fu = from_a ? bu : au, fv = from_a ? bv : av;
+    const double t = (u - ou) / (fu - ou);
+    const double p = t * (fv - ov);
+    const double vt = ov + p;
+    // Error (ALGORITHMS.md §2): |vt - v| <= 5.01u|p| + 1.01u|vt|. Since
+    // ulp(m) > u m, a bound <= 4u m certifies an error below 4 ulp(m).
+    const double m = std::max(
+        std::max(std::max(std::fabs(u1), std::fabs(u2)), std::max(std::fabs(v1), std::fabs(v2))),
+        std::fabs(u));
     const double bound = 5.01 * fp::kEps * std::fabs(p) + 1.01 * fp::kEps * std::fabs(vt);
-    // 4 ulp(m) >= 4 * 2^floor(log2 m) * 2^-52; use the smaller, safe form 2^-51 * m * ... :
-    // ulp(m) > u*m, so bound <= 4u*m implies bound < 4 ulp(m).
-    if (bound <= 4.0 * fp::kEps * m) return clamp_between(vt, v1, v2);
-    return clamp_between(coord_at_exact(u1, v1, u2, v2, u), v1, v2);
+    if (bound <= 4.0 * fp::kEps * m) [[likely]]
+      return clamp_between(vt, v1, v2);
+    return clamp_between(coord_at_exact(au, av, bu, bv, u), v1, v2);
   }
   static double clamp_between(double v, double a, double b) {
     return std::clamp(v, std::min(a, b), std::max(a, b));
   }
   // v1 + (u - u1)(v2 - v1)/(u2 - u1) from exact expansions, one final rounding.
   static double coord_at_exact(double u1, double v1, double u2, double v2, double u);
-  static double param_at(double a, double b, double x) {
-    double nh, nl, dh, dl;
-    fp::two_diff(x, a, nh, nl);
-    fp::two_diff(b, a, dh, dl);
-    return fp::dd_div(nh, nl, dh, dl);
-  }
+  // (x - a) / (b - a) with three roundings: |error| <= 3u|t| + O(u^2).
+  static double param_at(double a, double b, double x) { return (x - a) / (b - a); }
 };
 
 // ---------------------------------------------------------------------------
@@ -295,8 +290,26 @@ struct ExactKernel {
   static int diff_det_sign(const Rational& a0, const Rational& a1, const Rational& b0,
                            const Rational& b1, const Rational& c0, const Rational& c1,
                            const Rational& d0, const Rational& d1) {
-    const Rational v = (a0 - a1) * (b0 - b1) - (c0 - c1) * (d0 - d1);
-    return sgn(v);
+    // Inputs that are exactly doubles in the float domain (all data that came
+    // from doubles, before any division) are decided by the exact float
+    // predicate: the same sign, without allocating a single rational.
+    double v[8];
+    if (as_double(a0, v[0]) && as_double(a1, v[1]) && as_double(b0, v[2]) && as_double(b1, v[3]) &&
+        as_double(c0, v[4]) && as_double(c1, v[5]) && as_double(d0, v[6]) && as_double(d1, v[7]))
+      return fp::diff_det_sign(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
+    const Rational r = (a0 - a1) * (b0 - b1) - (c0 - c1) * (d0 - d1);
+    return sgn(r);
+  }
+  // True (and d set) when v = n / 2^k with |n| < 2^53 and k <= 200: then v is a
+  // double in the float kernel's domain.
+  static bool as_double(const Rational& v, double& d) {
+    mpz_srcptr n = v.get_num_mpz_t();
+    mpz_srcptr den = v.get_den_mpz_t();
+    if (mpz_sizeinbase(n, 2) > 53) return false;
+    const mp_bitcnt_t k = mpz_scan1(den, 0);
+    if (k > 200 || mpz_sizeinbase(den, 2) != k + 1) return false;
+    d = std::ldexp(mpz_get_d(n), -static_cast<int>(k));
+    return true;
   }
   static Rational y_at_x(const Point& p, const Point& q, const Rational& x) {
     return p.y + (x - p.x) * (q.y - p.y) / (q.x - p.x);

@@ -37,7 +37,33 @@ Rational rational_from_double(double v);
 double round_to_double(const Rational& v);
 
 // Nearest integer to num/den (den != 0), ties to even. Exact for all inputs.
-int128 round_div_nearest_even(int128 num, int128 den);
+inline int128 round_div_nearest_even(int128 num, int128 den) {
+  // 64-bit fast path: the common case in the fixed kernel, and much cheaper
+  // than a 128-bit division.
+  constexpr int128 k62 = int128(1) << 62;
+  if (num > -k62 && num < k62 && den > 0 && den < k62) {
+    const std::int64_t n = static_cast<std::int64_t>(num), d = static_cast<std::int64_t>(den);
+    std::int64_t q = n / d, r = n % d;
+    if (r < 0) {
+      q -= 1;
+      r += d;
+    }
+    if (2 * r > d || (2 * r == d && (q & 1) != 0)) q += 1;
+    return q;
+  }
+  if (den < 0) {
+    num = -num;
+    den = -den;
+  }
+  int128 q = num / den, r = num % den;  // truncation toward zero
+  if (r < 0) {
+    q -= 1;
+    r += den;
+  }  // now floor division: 0 <= r < den
+  const int128 twice = 2 * r;
+  if (twice > den || (twice == den && (q & 1) != 0)) q += 1;
+  return q;
+}
 
 // Nearest integer to v * 2^frac_bits, ties to even; as a Rational (no range check).
 mpz_class round_to_grid_mpz(const Rational& v, int frac_bits);
