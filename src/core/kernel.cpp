@@ -185,6 +185,62 @@ double FixedKernel::hparam(const HP& p, const HP& q, int plane) {
 
 // ----- ExactKernel -----
 
+namespace {
+
+// Common-exponent integer images of dyadic rationals: value_i = out_i / 2^K.
+template <std::size_t N>
+bool dyadic_integers(const Rational* const (&in)[N], mpz_class (&out)[N], mp_bitcnt_t& K) {
+  mp_bitcnt_t k[N];
+  K = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    mpz_srcptr den = in[i]->get_den_mpz_t();
+    k[i] = mpz_scan1(den, 0);
+    if (mpz_sizeinbase(den, 2) != k[i] + 1) return false;  // not a power of two
+    K = std::max(K, k[i]);
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    mpz_mul_2exp(out[i].get_mpz_t(), in[i]->get_num_mpz_t(), K - k[i]);
+  return true;
+}
+
+// num / (den * 2^shift) in lowest terms.
+Rational make_ratio(const mpz_class& num, const mpz_class& den, mp_bitcnt_t shift) {
+  Rational r;
+  mpz_set(r.get_num_mpz_t(), num.get_mpz_t());
+  mpz_mul_2exp(r.get_den_mpz_t(), den.get_mpz_t(), shift);
+  if (sgn(den) < 0) {
+    mpz_neg(r.get_num_mpz_t(), r.get_num_mpz_t());
+    mpz_neg(r.get_den_mpz_t(), r.get_den_mpz_t());
+  }
+  r.canonicalize();
+  return r;
+}
+
+}  // namespace
+
+Rational ExactKernel::coord_at(const Rational& u1, const Rational& v1, const Rational& u2,
+                               const Rational& v2, const Rational& u) {
+  thread_local mpz_class z[5], d, e, n;
+  mp_bitcnt_t K;
+  if (!dyadic_integers({&u1, &v1, &u2, &v2, &u}, z, K))
+    return v1 + (u - u1) * (v2 - v1) / (u2 - u1);
+  mpz_sub(d.get_mpz_t(), z[2].get_mpz_t(), z[0].get_mpz_t());  // U2 - U1
+  mpz_sub(e.get_mpz_t(), z[3].get_mpz_t(), z[1].get_mpz_t());  // V2 - V1
+  mpz_mul(n.get_mpz_t(), z[1].get_mpz_t(), d.get_mpz_t());     // V1 (U2 - U1)
+  mpz_sub(z[4].get_mpz_t(), z[4].get_mpz_t(), z[0].get_mpz_t());
+  mpz_addmul(n.get_mpz_t(), z[4].get_mpz_t(), e.get_mpz_t());  // + (U - U1)(V2 - V1)
+  return make_ratio(n, d, K);
+}
+
+Rational ExactKernel::param_at(const Rational& a, const Rational& b, const Rational& x) {
+  thread_local mpz_class z[3], num, den;
+  mp_bitcnt_t K;
+  if (!dyadic_integers({&a, &b, &x}, z, K)) return (x - a) / (b - a);
+  mpz_sub(num.get_mpz_t(), z[2].get_mpz_t(), z[0].get_mpz_t());
+  mpz_sub(den.get_mpz_t(), z[1].get_mpz_t(), z[0].get_mpz_t());
+  return make_ratio(num, den, 0);
+}
+
 ExactKernel::Point ExactKernel::intersect_lines(const Point& p, const Point& q, const Point& a,
                                                 const Point& b) {
   const Rational t = param_line(p, q, a, b);

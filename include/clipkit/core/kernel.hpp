@@ -312,17 +312,24 @@ struct ExactKernel {
     return true;
   }
   static Rational y_at_x(const Point& p, const Point& q, const Rational& x) {
-    return p.y + (x - p.x) * (q.y - p.y) / (q.x - p.x);
+    return coord_at(p.x, p.y, q.x, q.y, x);
   }
   static Rational x_at_y(const Point& p, const Point& q, const Rational& y) {
-    return p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
+    return coord_at(p.y, p.x, q.y, q.x, y);
   }
   static Rational param_x(const Point& p, const Point& q, const Rational& x) {
-    return (x - p.x) / (q.x - p.x);
+    return param_at(p.x, q.x, x);
   }
   static Rational param_y(const Point& p, const Point& q, const Rational& y) {
-    return (y - p.y) / (q.y - p.y);
+    return param_at(p.y, q.y, y);
   }
+  // v1 + (u - u1)(v2 - v1)/(u2 - u1), and (u - u1)/(u2 - u1). When every input
+  // is dyadic (n / 2^k: all data that came from doubles or fixed point), the
+  // value is built in integers with one reduction at the end instead of one
+  // per rational operation.
+  static Rational coord_at(const Rational& u1, const Rational& v1, const Rational& u2,
+                           const Rational& v2, const Rational& u);
+  static Rational param_at(const Rational& a, const Rational& b, const Rational& x);
   static Point intersect_lines(const Point& p, const Point& q, const Point& a, const Point& b);
   static Rational param_line(const Point& p, const Point& q, const Point& a, const Point& b);
   static HP hpoint(const HP& p, const HP& q, int plane);
