@@ -11,7 +11,8 @@
 namespace clipkit::cli {
 namespace {
 
-constexpr const char* kDemoHelp = R"(usage: clipkit demo --out DIR [--cases N] [--seed S]
+constexpr const char* kDemoHelp =
+    R"(usage: clipkit demo --out DIR [--cases N] [--seed S] [--frac-bits F]
 
 Writes DIR/index.html (creating DIR and its parents if needed): a
 self-contained report (inline CSS and SVG) that walks the pipeline of the
@@ -24,6 +25,8 @@ options:
   --cases N      random cases per checked family, 1..10000000 (default 2000)
   --seed S       generator seed, an unsigned integer (default 1); the same
                  seed gives the same cases and the same page
+  --frac-bits F  fractional bits of the fixed kernel's grid, 0..24 (default 8);
+                 every kernel is always shown, so there is no --kernel here
   -h, --help     this text
 
 Prints one summary line (the path written, cases, mismatches) to stdout.
@@ -63,7 +66,8 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 int run_demo(const std::vector<std::string>& args, std::string& out) {
-  const ParsedArgs a = parse_args("demo", args, {{"out", true}, {"cases", true}, {"seed", true}});
+  const ParsedArgs a = parse_args(
+      "demo", args, {{"out", true}, {"cases", true}, {"seed", true}, {"frac-bits", true}});
   if (a.help) {
     out = kDemoHelp;
     return 0;
@@ -75,6 +79,7 @@ int run_demo(const std::vector<std::string>& args, std::string& out) {
   DemoOptions opt;
   opt.out_dir = a.get("out", "");
   if (opt.out_dir.empty()) throw CliError{"--out", "empty directory name"};
+  if (a.has("frac-bits")) opt.frac_bits = parse_frac_bits(a.get("frac-bits", ""));
   if (a.has("cases")) opt.cases = parse_count("--cases", a.get("cases", ""), 1, 10000000);
   if (a.has("seed")) {
     const std::string s = a.get("seed", "");

@@ -27,4 +27,17 @@ fi
 checks=$((checks + 1))
 "$CLIPKIT" demo --out "$WORK/y" --cases 300 >/dev/null 2>&1 || true
 cmp -s "$out/index.html" "$WORK/y/index.html" || fail "two runs with the same seed differ"
+
+# --frac-bits picks the fixed kernel's grid; out of range is a usage error.
+checks=$((checks + 1))
+rc=0
+"$CLIPKIT" demo --out "$WORK/z" --cases 200 --frac-bits 0 >"$WORK/out" 2>"$WORK/err" || rc=$?
+[[ $rc -eq 0 ]] || fail "demo --frac-bits 0 exit status $rc: $(cat "$WORK/err")"
+grep -q 'F = 0' "$WORK/z/index.html" || fail "index.html does not mention the fixed grid F = 0"
+checks=$((checks + 1))
+rc=0
+"$CLIPKIT" demo --out "$WORK/w" --frac-bits 25 >"$WORK/out" 2>"$WORK/err" || rc=$?
+[[ $rc -eq 2 ]] || fail "demo --frac-bits 25: exit status $rc, expected 2"
+grep -q '^clipkit: error: --frac-bits:' "$WORK/err" || fail "unexpected stderr: $(cat "$WORK/err")"
+[[ ! -s "$WORK/out" ]] || fail "stdout not empty on error"
 finish
