@@ -2,8 +2,8 @@
 
 namespace clipkit::fp {
 
-int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1, double d0,
-                        double d1) {
+Expansion diff_det_expansion(double a0, double a1, double b0, double b1, double c0, double c1,
+                             double d0, double d1) {
   double ah, al, bh, bl, ch, cl, dh, dl;
   two_diff(a0, a1, ah, al);
   two_diff(b0, b1, bh, bl);
@@ -18,7 +18,12 @@ int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, d
   e.add_product(-cl, dh);
   e.add_product(-ch, dl);
   e.add_product(-ch, dh);
-  return e.sign();
+  return e;
+}
+
+int diff_det_sign_exact(double a0, double a1, double b0, double b1, double c0, double c1, double d0,
+                        double d1) {
+  return diff_det_expansion(a0, a1, b0, b1, c0, c1, d0, d1).sign();
 }
 
 }  // namespace clipkit::fp

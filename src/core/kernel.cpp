@@ -9,21 +9,7 @@ using fp::Expansion;
 // (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x) as an exact expansion.
 Expansion orient_expansion(const Point2<double>& a, const Point2<double>& b,
                            const Point2<double>& p) {
-  double bxh, bxl, pyh, pyl, byh, byl, pxh, pxl;
-  fp::two_diff(b.x, a.x, bxh, bxl);
-  fp::two_diff(p.y, a.y, pyh, pyl);
-  fp::two_diff(b.y, a.y, byh, byl);
-  fp::two_diff(p.x, a.x, pxh, pxl);
-  Expansion e;
-  e.add_product(bxl, pyl);
-  e.add_product(bxl, pyh);
-  e.add_product(bxh, pyl);
-  e.add_product(bxh, pyh);
-  e.add_product(-byl, pxl);
-  e.add_product(-byl, pxh);
-  e.add_product(-byh, pxl);
-  e.add_product(-byh, pxh);
-  return e;
+  return fp::diff_det_expansion(b.x, a.x, p.y, a.y, b.y, a.y, p.x, a.x);
 }
 
 double clamp_to(double v, double a, double b) {

@@ -169,6 +169,10 @@ inline double exp_div(const Expansion& num, const Expansion& den) {
   return dd_div(nh, nl, dh, dl);
 }
 
+// (a0 - a1)(b0 - b1) - (c0 - c1)(d0 - d1) as an exact expansion (<= 16 terms).
+Expansion diff_det_expansion(double a0, double a1, double b0, double b1, double c0, double c1,
+                             double d0, double d1);
+
 // Exact sign of (a0 - a1)(b0 - b1) - (c0 - c1)(d0 - d1). The fast path uses
 // Shewchuk's orient2d bound: with every difference and product rounded once and
 // the final difference rounded once, |error| <= (3u + 16u^2)(|AB| + |CD|).

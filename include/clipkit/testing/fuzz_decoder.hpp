@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "clipkit/clip/line_clip.hpp"
+#include "clipkit/testing/hull.hpp"
 
 namespace clipkit::testing {
 
@@ -177,30 +178,6 @@ std::optional<typename K::Point> midpoint(const typename K::Point& a, const type
   const auto y = exact_value<K>((as_rational<K>(a.y) + as_rational<K>(b.y)) / 2);
   if (!x || !y) return std::nullopt;
   return typename K::Point{*x, *y};
-}
-
-// Counter-clockwise strictly convex hull (Andrew's monotone chain), exact.
-template <Kernel K>
-std::vector<typename K::Point> hull(std::vector<typename K::Point> pts) {
-  auto less = [](const typename K::Point& a, const typename K::Point& b) {
-    const int c = K::compare(a.x, b.x);
-    return c < 0 || (c == 0 && K::compare(a.y, b.y) < 0);
-  };
-  std::sort(pts.begin(), pts.end(), less);
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<typename K::Point> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {  // lower chain
-    while (k >= 2 && orient<K>(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i > 0; --i) {  // upper chain
-    while (k >= lower && orient<K>(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
 }
 
 }  // namespace detail
@@ -402,7 +379,7 @@ std::optional<ConvexWindow<K>> decode_convex_window(ByteReader& r) {
     seen.push_back(y);
     pts.push_back({x, y});
   }
-  auto ring = detail::hull<K>(std::move(pts));
+  auto ring = convex_hull<K>(std::move(pts));
   if (ring.size() < 3) return std::nullopt;
   const std::size_t i = r.consume_in_range<std::size_t>(0, ring.size() - 1);
   switch (r.consume_weighted({4, 1, 1})) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "clipkit/clip/line_clip.hpp"
+#include "clipkit/testing/hull.hpp"
 
 namespace clipkit::testing {
 
@@ -149,30 +150,6 @@ rc::Gen<std::pair<Box2<typename K::FT>, Segment2<typename K::FT>>> gen_rect_case
     const auto w = *gen_box<K>();
     return std::make_pair(w, *gen_segment_near<K>(w));
   });
-}
-
-// Convex hull (counter-clockwise, strictly convex) of grid points, exact.
-template <Kernel K>
-std::vector<typename K::Point> convex_hull(std::vector<typename K::Point> pts) {
-  auto less = [](const typename K::Point& a, const typename K::Point& b) {
-    const int c = K::compare(a.x, b.x);
-    return c < 0 || (c == 0 && K::compare(a.y, b.y) < 0);
-  };
-  std::sort(pts.begin(), pts.end(), less);
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<typename K::Point> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orient<K>(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && orient<K>(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
 }
 
 // A convex window: the hull of a few biased points, sometimes with an extra
