@@ -149,22 +149,30 @@ std::optional<std::string> param_violation(const typename K::Param& got, const R
   return os.str();
 }
 
+// The part of every clip contract that is about status: it equals the
+// oracle's, and an accepted input comes back unchanged. Returns true when the
+// coordinates still need checking; otherwise `bad` holds the verdict.
+inline bool status_holds(ClipStatus got, ClipStatus want, bool unchanged,
+                         std::optional<std::string>& bad) {
+  if (got != want) {
+    std::ostringstream os;
+    os << "status: got " << got << ", oracle " << want;
+    bad = os.str();
+    return false;
+  }
+  if (want == ClipStatus::accepted && !unchanged) bad = "accepted segment was changed";
+  return want == ClipStatus::clipped;
+}
+
 template <Kernel K>
 std::optional<std::string> line_clip_violation(const Segment2<typename K::FT>& in, double m,
                                                const LineClipResult<K>& got,
                                                const oracle::SegmentClip& want,
                                                double* ulps = nullptr) {
-  const ClipStatus ws = oracle_status(want.empty, want.t0, want.t1);
-  if (got.status != ws) {
-    std::ostringstream os;
-    os << "status: got " << got.status << ", oracle " << ws;
-    return os.str();
-  }
-  if (ws == ClipStatus::rejected) return std::nullopt;
-  if (ws == ClipStatus::accepted) {
-    if (got.segment == in) return std::nullopt;
-    return std::string("accepted segment was changed");
-  }
+  std::optional<std::string> bad;
+  if (!status_holds(got.status, oracle_status(want.empty, want.t0, want.t1), got.segment == in,
+                    bad))
+    return bad;
   for (auto v :
        {coordinate_violation<K>(got.segment.a.x, want.a.x, m, ulps, "start x"),
         coordinate_violation<K>(got.segment.a.y, want.a.y, m, ulps, "start y"),
@@ -180,16 +188,10 @@ std::optional<std::string> hclip_violation(const HSegment<typename K::FT>& in, d
                                            const HClipResult<K>& got,
                                            const oracle::HSegmentClip& want,
                                            double* ulps = nullptr) {
-  const ClipStatus ws = oracle_status(want.empty, want.t0, want.t1);
-  if (got.status != ws) {
-    std::ostringstream os;
-    os << "status: got " << got.status << ", oracle " << ws;
-    return os.str();
-  }
-  if (ws == ClipStatus::rejected) return std::nullopt;
-  if (ws == ClipStatus::accepted)
-    return got.segment == in ? std::nullopt
-                             : std::optional<std::string>("accepted segment was changed");
+  std::optional<std::string> bad;
+  if (!status_holds(got.status, oracle_status(want.empty, want.t0, want.t1), got.segment == in,
+                    bad))
+    return bad;
   static const char* names[2][4] = {{"start x", "start y", "start z", "start w"},
                                     {"end x", "end y", "end z", "end w"}};
   for (int i = 0; i < 4; ++i) {
