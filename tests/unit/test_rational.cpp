@@ -38,7 +38,7 @@ TEST(ParseRational, MalformedInputNamesTheText) {
   }
 }
 
-TEST(RoundingToDouble, NearestTiesToEven) {
+TEST(RationalRounding, NearestTiesToEven) {
   EXPECT_EQ(clipkit::round_to_double(Rational(1, 10)), 0.1);
   EXPECT_EQ(clipkit::round_to_double(Rational(1, 3)), 1.0 / 3.0);
   // 1 + 2^-53 is a tie between 1 and 1 + 2^-52: even mantissa wins (1).
@@ -53,7 +53,7 @@ TEST(RoundingToDouble, NearestTiesToEven) {
   EXPECT_EQ(clipkit::round_to_double(Rational(0)), 0.0);
 }
 
-TEST(RoundingToDouble, SubnormalsAndOverflow) {
+TEST(RationalRounding, SubnormalsAndOverflow) {
   const double tiny = std::numeric_limits<double>::denorm_min();
   EXPECT_EQ(clipkit::round_to_double(clipkit::rational_from_double(tiny)), tiny);
   EXPECT_EQ(clipkit::round_to_double(clipkit::rational_from_double(tiny) / 2), 0.0);  // tie -> 0
@@ -62,7 +62,7 @@ TEST(RoundingToDouble, SubnormalsAndOverflow) {
   EXPECT_TRUE(std::isinf(clipkit::round_to_double(huge)));
 }
 
-TEST(RoundingToDouble, RoundTripsEveryDouble) {
+TEST(RationalRounding, RoundTripsEveryDouble) {
   for (double v : {1.0, -0.1, 3.141592653589793, 1e-300, 1e300, 5e-324, 2.2250738585072014e-308})
     EXPECT_EQ(clipkit::round_to_double(clipkit::rational_from_double(v)), v);
 }
