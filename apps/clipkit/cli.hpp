@@ -101,17 +101,4 @@ std::string format_param(const typename K::Param& t, io::NumberStyle style) {
   }
 }
 
-// The exact value a kernel coordinate stands for, in the units the kernel
-// computes in (fixed: grid units, so that oracle answers compare directly).
-template <Kernel K>
-Rational kernel_value_units(const typename K::FT& v) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    return rational_from_double(v);
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    return Rational(static_cast<long>(v));
-  } else {
-    return v;
-  }
-}
-
 }  // namespace clipkit::cli

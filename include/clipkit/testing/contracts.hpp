@@ -11,7 +11,9 @@
 //          parameters within 2^-51 |t| + 2^-1074.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -149,76 +151,88 @@ std::optional<std::string> param_violation(const typename K::Param& got, const R
   return os.str();
 }
 
-// The part of every clip contract that is about status: it equals the
-// oracle's, and an accepted input comes back unchanged. Returns true when the
-// coordinates still need checking; otherwise `bad` holds the verdict.
-inline bool status_holds(ClipStatus got, ClipStatus want, bool unchanged,
-                         std::optional<std::string>& bad) {
-  if (got != want) {
+// Which part of a contract broke (for callers that count them separately).
+enum class Violation : std::uint8_t { none, status, changed, coordinate, parameter };
+
+namespace detail {
+
+// The contract of a clip result, shared by segments (4 coordinates) and
+// homogeneous segments (8): the status equals the oracle's; an accepted input
+// comes back unchanged; a clipped one has every coordinate, then both
+// parameters, within the kernel's promise.
+template <Kernel K, std::size_t N>
+std::optional<std::string> clip_violation(ClipStatus got_status, ClipStatus want_status,
+                                          bool unchanged,
+                                          const std::array<const typename K::FT*, N>& got,
+                                          const std::array<const Rational*, N>& want,
+                                          const std::array<const char*, N>& names,
+                                          const typename K::Param& t0, const typename K::Param& t1,
+                                          const Rational& w0, const Rational& w1, double m,
+                                          double* ulps, Violation* kind) {
+  auto fail = [kind](Violation v, std::optional<std::string> msg) {
+    if (kind) *kind = v;
+    return msg;
+  };
+  if (kind) *kind = Violation::none;
+  if (got_status != want_status) {
     std::ostringstream os;
-    os << "status: got " << got << ", oracle " << want;
-    bad = os.str();
-    return false;
+    os << "status: got " << got_status << ", oracle " << want_status;
+    return fail(Violation::status, os.str());
   }
-  if (want == ClipStatus::accepted && !unchanged) bad = "accepted segment was changed";
-  return want == ClipStatus::clipped;
+  if (want_status == ClipStatus::accepted && !unchanged)
+    return fail(Violation::changed, "accepted segment was changed");
+  if (want_status != ClipStatus::clipped) return std::nullopt;
+  for (std::size_t i = 0; i < N; ++i)
+    if (auto v = coordinate_violation<K>(*got[i], *want[i], m, ulps, names[i]))
+      return fail(Violation::coordinate, v);
+  if (auto v = param_violation<K>(t0, w0, "t0")) return fail(Violation::parameter, v);
+  if (auto v = param_violation<K>(t1, w1, "t1")) return fail(Violation::parameter, v);
+  return std::nullopt;
 }
+
+}  // namespace detail
 
 template <Kernel K>
 std::optional<std::string> line_clip_violation(const Segment2<typename K::FT>& in, double m,
                                                const LineClipResult<K>& got,
                                                const oracle::SegmentClip& want,
-                                               double* ulps = nullptr) {
-  std::optional<std::string> bad;
-  if (!status_holds(got.status, oracle_status(want.empty, want.t0, want.t1), got.segment == in,
-                    bad))
-    return bad;
-  for (auto v :
-       {coordinate_violation<K>(got.segment.a.x, want.a.x, m, ulps, "start x"),
-        coordinate_violation<K>(got.segment.a.y, want.a.y, m, ulps, "start y"),
-        coordinate_violation<K>(got.segment.b.x, want.b.x, m, ulps, "end x"),
-        coordinate_violation<K>(got.segment.b.y, want.b.y, m, ulps, "end y"),
-        param_violation<K>(got.t0, want.t0, "t0"), param_violation<K>(got.t1, want.t1, "t1")})
-    if (v) return v;
-  return std::nullopt;
+                                               double* ulps = nullptr, Violation* kind = nullptr) {
+  const auto& g = got.segment;
+  return detail::clip_violation<K, 4>(
+      got.status, oracle_status(want.empty, want.t0, want.t1), g == in,
+      {&g.a.x, &g.a.y, &g.b.x, &g.b.y}, {&want.a.x, &want.a.y, &want.b.x, &want.b.y},
+      {"start x", "start y", "end x", "end y"}, got.t0, got.t1, want.t0, want.t1, m, ulps, kind);
 }
 
 template <Kernel K>
 std::optional<std::string> hclip_violation(const HSegment<typename K::FT>& in, double m,
                                            const HClipResult<K>& got,
-                                           const oracle::HSegmentClip& want,
-                                           double* ulps = nullptr) {
-  std::optional<std::string> bad;
-  if (!status_holds(got.status, oracle_status(want.empty, want.t0, want.t1), got.segment == in,
-                    bad))
-    return bad;
-  static const char* names[2][4] = {{"start x", "start y", "start z", "start w"},
-                                    {"end x", "end y", "end z", "end w"}};
-  for (int i = 0; i < 4; ++i) {
-    if (auto v = coordinate_violation<K>(got.segment.a[i], want.a[i], m, ulps, names[0][i]))
-      return v;
-    if (auto v = coordinate_violation<K>(got.segment.b[i], want.b[i], m, ulps, names[1][i]))
-      return v;
-  }
-  if (auto v = param_violation<K>(got.t0, want.t0, "t0")) return v;
-  if (auto v = param_violation<K>(got.t1, want.t1, "t1")) return v;
-  return std::nullopt;
+                                           const oracle::HSegmentClip& want, double* ulps = nullptr,
+                                           Violation* kind = nullptr) {
+  const auto& g = got.segment;
+  return detail::clip_violation<K, 8>(
+      got.status, oracle_status(want.empty, want.t0, want.t1), g == in,
+      {&g.a.x, &g.a.y, &g.a.z, &g.a.w, &g.b.x, &g.b.y, &g.b.z, &g.b.w},
+      {&want.a.x, &want.a.y, &want.a.z, &want.a.w, &want.b.x, &want.b.y, &want.b.z, &want.b.w},
+      {"start x", "start y", "start z", "start w", "end x", "end y", "end z", "end w"}, got.t0,
+      got.t1, want.t0, want.t1, m, ulps, kind);
 }
 
 // Convenience: run the oracle on the kernel's exact input and check.
 template <Kernel K>
 std::optional<std::string> check_rect_clip(const Segment2<typename K::FT>& s,
                                            const Box2<typename K::FT>& w,
-                                           const LineClipResult<K>& got, double* ulps = nullptr) {
+                                           const LineClipResult<K>& got, double* ulps = nullptr,
+                                           Violation* kind = nullptr) {
   const auto want = oracle::clip_segment_rect(exact_of<K>(s), exact_of<K>(w));
   const double m = max_magnitude<K>({s.a.x, s.a.y, s.b.x, s.b.y, w.xmin, w.ymin, w.xmax, w.ymax});
-  return line_clip_violation<K>(s, m, got, want, ulps);
+  return line_clip_violation<K>(s, m, got, want, ulps, kind);
 }
 
 template <Kernel K>
 std::optional<std::string> check_convex_clip(const Segment2<typename K::FT>& s,
                                              const ConvexWindow<K>& w, const LineClipResult<K>& got,
-                                             double* ulps = nullptr) {
+                                             double* ulps = nullptr, Violation* kind = nullptr) {
   std::vector<Point2<Rational>> ring;
   double m = max_magnitude<K>({s.a.x, s.a.y, s.b.x, s.b.y});
   for (const auto& p : w.vertices()) {
@@ -226,16 +240,16 @@ std::optional<std::string> check_convex_clip(const Segment2<typename K::FT>& s,
     m = std::max(m, max_magnitude<K>({p.x, p.y}));
   }
   const auto want = oracle::clip_segment_convex(exact_of<K>(s), ring);
-  return line_clip_violation<K>(s, m, got, want, ulps);
+  return line_clip_violation<K>(s, m, got, want, ulps, kind);
 }
 
 template <Kernel K>
 std::optional<std::string> check_hclip(const HSegment<typename K::FT>& s, const HClipResult<K>& got,
-                                       double* ulps = nullptr) {
+                                       double* ulps = nullptr, Violation* kind = nullptr) {
   const auto want = oracle::clip_segment_homogeneous(exact_of<K>(s));
   double m = 0;
   for (int i = 0; i < 4; ++i) m = std::max(m, max_magnitude<K>({s.a[i], s.b[i]}));
-  return hclip_violation<K>(s, m, got, want, ulps);
+  return hclip_violation<K>(s, m, got, want, ulps, kind);
 }
 
 }  // namespace testing
