@@ -32,6 +32,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLIPKIT_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 
 # ---- the library ----
+file(GLOB CLIPKIT_CLIP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/clip/*.cpp)
 set(CLIPKIT_IO_SOURCES "")
 if(CLIPKIT_WITH_IO)
   file(GLOB CLIPKIT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
@@ -40,7 +41,7 @@ add_library(clipkit
   src/core/rational.cpp
   src/core/expansion.cpp
   src/core/kernel.cpp
-  src/clip/line_clip.cpp
+  ${CLIPKIT_CLIP_SOURCES}
   ${CLIPKIT_IO_SOURCES})
 add_library(clipkit::clipkit ALIAS clipkit)
 target_include_directories(clipkit PUBLIC

@@ -1,7 +1,8 @@
 # The CGAL-backed oracle: the only code in clipkit that includes CGAL. Its
 # translation units compile once and everything else links the result.
 find_package(CGAL REQUIRED)
-add_library(clipkit_oracle src/line_oracle.cpp)
+file(GLOB CLIPKIT_ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(clipkit_oracle ${CLIPKIT_ORACLE_SOURCES})
 add_library(clipkit::oracle ALIAS clipkit_oracle)
 target_include_directories(clipkit_oracle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

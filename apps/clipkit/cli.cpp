@@ -150,4 +150,16 @@ int parse_frac_bits(std::string_view text) {
   return static_cast<int>(parse_count("--frac-bits", text, 0, FixedKernel::kMaxFracBits));
 }
 
+Settings common_settings(const ParsedArgs& a) {
+  Settings s;
+  if (a.has("kernel")) s.kernel = parse_kernel(a.get("kernel", ""));
+  if (a.has("frac-bits")) s.frac_bits = parse_frac_bits(a.get("frac-bits", ""));
+  if (a.flag("decimal")) s.style = io::NumberStyle::decimal;
+  return s;
+}
+
+std::string input_line_where(std::size_t n) {
+  return "line " + std::to_string(n);
+}
+
 }  // namespace clipkit::cli

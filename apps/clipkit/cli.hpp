@@ -62,6 +62,16 @@ std::string_view kernel_name(KernelId k);
 int parse_frac_bits(std::string_view text);  // throws CliError{"--frac-bits", ...}
 long parse_count(std::string_view option, std::string_view text, long min, long max);
 
+// The options every geometry verb shares: --kernel, --frac-bits, --decimal.
+struct Settings {
+  KernelId kernel = KernelId::float_kernel;
+  int frac_bits = FixedKernel::kDefaultFracBits;
+  io::NumberStyle style = io::NumberStyle::exact;
+};
+Settings common_settings(const ParsedArgs& a);
+// "line N" (1-based), the <where> of an error in input line N.
+std::string input_line_where(std::size_t n);
+
 template <class F>
 decltype(auto) with_kernel(KernelId k, F&& f) {
   switch (k) {

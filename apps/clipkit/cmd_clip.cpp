@@ -1,8 +1,9 @@
-// clipkit clip, clipkit clip-homogeneous.
+// clipkit clip.
 #include <optional>
 
 #include "cli.hpp"
 #include "clipkit/clip/line_clip.hpp"
+#include "clipkit/clip/polygon_clip.hpp"
 #include "commands.hpp"
 
 namespace clipkit::cli {
@@ -10,11 +11,19 @@ namespace {
 
 constexpr const char* kClipHelp = R"(usage: clipkit clip --window WINDOW [options] [FILE|-]
 
-Clips line segments against a window. Reads one WKT LINESTRING with exactly
-two points per input line (from FILE, or stdin if FILE is '-' or absent) and
-writes one line per segment: the clipped LINESTRING (same direction as the
-input; a single point is written as a LINESTRING with two equal points), or
-'LINESTRING EMPTY' if no point of the segment is in the closed window.
+Clips line segments and polygons against a window. Reads one WKT geometry
+per input line (from FILE, or stdin if FILE is '-' or absent) and writes one
+line per geometry:
+  LINESTRING with exactly two points: the clipped LINESTRING (same direction
+    as the input; a single point is written as a LINESTRING with two equal
+    points), or 'LINESTRING EMPTY' if no point of it is in the closed window.
+  POLYGON or MULTIPOLYGON: a MULTIPOLYGON of the pieces of polygon ∩ window
+    (Sutherland-Hodgman with exact decisions; concave results are split into
+    their true pieces, holes kept; outer rings counter-clockwise, holes
+    clockwise, canonical order), or 'MULTIPOLYGON EMPTY'. Members of a
+    MULTIPOLYGON are clipped one by one. With --raw: per input polygon the
+    pipeline's single polygon, which may run along the window edge with
+    overlapping "bridge" edges (rings of fewer than 3 vertices are omitted).
 Empty lines and lines whose first non-blank character is '#' are skipped
 (they produce no output line).
 
@@ -23,6 +32,8 @@ options:
   --window 'POLYGON((...))'      convex window (either orientation; implies
                                  --algorithm cyrus-beck)
   --algorithm A    cohen-sutherland | liang-barsky (default) | cyrus-beck
+                   (for LINESTRING lines; polygons use Sutherland-Hodgman)
+  --raw            polygons: the pipeline's output, not split into pieces
   --kernel K       float (default) | fixed | exact
   --frac-bits F    fractional bits of the fixed kernel, 0..24 (default 8)
   --decimal        write fixed and exact coordinates as decimals instead of
@@ -35,56 +46,14 @@ float: nearest double; fixed: nearest multiple of 2^-F (ties to even);
 exact: unchanged. Output: float coordinates as the shortest round-trip
 decimal; fixed and exact as integers or p/q (or decimals with --decimal).
 
-example:
+examples:
   echo 'LINESTRING(-1 1/3, 2 1/3)' | clipkit clip --window 0,0,1,1 --kernel exact
   LINESTRING(0 1/3, 1 1/3)
+  echo 'POLYGON((-1 -1, 3 -1, 1 3, -1 -1))' | clipkit clip --window 0,0,2,2 --kernel exact
+  MULTIPOLYGON(((0 0, 2 0, 2 1, 3/2 2, 1/2 2, 0 1, 0 0)))
 
 exit status: 0 ok, 2 bad input or usage (nothing is written to stdout).
 )";
-
-constexpr const char* kHomogeneousHelp = R"(usage: clipkit clip-homogeneous [options] [FILE|-]
-
-Clips segments in homogeneous clip coordinates against the view volume
--w <= x <= w, -w <= y <= w, -w <= z <= w (before the perspective division).
-Each input line holds 8 numbers separated by blanks: the endpoints
-'x0 y0 z0 w0 x1 y1 z1 w1'. Each output line is either
-  x0 y0 z0 w0 x1 y1 z1 w1 t0 t1
-the clipped segment (input direction) followed by the parameters t0 <= t1 of
-its endpoints on the input segment a + t (b - a), or the single word
-  EMPTY
-when no point of the segment is in the volume. t0 = 0 and t1 = 1 means the
-segment was accepted unchanged. Empty lines and '#' lines are skipped.
-(0, 0, 0, 0) is not a homogeneous point and is an error.
-
-options:
-  --kernel K       float (default) | fixed | exact
-  --frac-bits F    fractional bits of the fixed kernel, 0..24 (default 8)
-  --decimal        decimals instead of p/q tokens (fixed and exact kernels)
-  -h, --help       this text
-
-Parameters are written as doubles by the float and fixed kernels (their
-parameter type) and exactly by the exact kernel.
-
-example:
-  echo '-2 0 0 1 2 0 0 1' | clipkit clip-homogeneous --kernel exact
-  -1 0 0 1 1 0 0 1 1/4 3/4
-
-exit status: 0 ok, 2 bad input or usage (nothing is written to stdout).
-)";
-
-struct Settings {
-  KernelId kernel = KernelId::float_kernel;
-  int frac_bits = FixedKernel::kDefaultFracBits;
-  io::NumberStyle style = io::NumberStyle::exact;
-};
-
-Settings common_settings(const ParsedArgs& a) {
-  Settings s;
-  if (a.has("kernel")) s.kernel = parse_kernel(a.get("kernel", ""));
-  if (a.has("frac-bits")) s.frac_bits = parse_frac_bits(a.get("frac-bits", ""));
-  if (a.flag("decimal")) s.style = io::NumberStyle::decimal;
-  return s;
-}
 
 // The --window argument: a box, or the vertices of a convex polygon.
 struct WindowSpec {
@@ -129,13 +98,70 @@ WindowSpec parse_window(const std::string& text) {
   return w;
 }
 
-std::string line_where(std::size_t n) {
-  return "line " + std::to_string(n);
+template <Kernel K>
+std::string format_multipolygon(const MultiPolygon<typename K::FT>& mp, const Settings& st) {
+  std::string out;
+  for (const auto& p : mp) {
+    std::string poly;
+    for (std::size_t r = 0; r < p.num_rings(); ++r) {
+      const auto& ring = p.ring(r);
+      if (ring.size() < 3) {
+        if (r == 0) break;  // a degenerate raw outer ring: the polygon is omitted
+        continue;
+      }
+      poly += poly.empty() ? "(" : ", (";
+      for (std::size_t i = 0; i <= ring.size(); ++i) {
+        const auto& q = ring[i % ring.size()];
+        if (i > 0) poly += ", ";
+        poly += format_coord<K>(q.x, st.frac_bits, st.style) + " " +
+                format_coord<K>(q.y, st.frac_bits, st.style);
+      }
+      poly += ")";
+    }
+    if (poly.empty()) continue;
+    out += out.empty() ? "(" : ", (";
+    out += poly + ")";
+  }
+  return out.empty() ? "MULTIPOLYGON EMPTY\n" : "MULTIPOLYGON(" + out + ")\n";
+}
+
+// One POLYGON or MULTIPOLYGON input line, clipped: the output line.
+template <Kernel K>
+std::string clip_polygon_line(const io::Geometry& g, const std::optional<Box2<typename K::FT>>& box,
+                              const std::optional<ConvexWindow<K>>& convex, bool raw,
+                              const Settings& st) {
+  using FT = typename K::FT;
+  MultiPolygon<FT> in;
+  for (std::size_t m = 0; m < g.polygons.size(); ++m) {
+    Ring<FT> outer;
+    std::vector<Ring<FT>> holes;
+    const auto& rings = g.polygons[m].rings;
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      Ring<FT> ring;
+      for (std::size_t i = 0; i + 1 < rings[r].size(); ++i) {  // drop the closing point
+        const std::string at =
+            (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
+            std::to_string(r + 1) + " point " + std::to_string(i + 1);
+        ring.push_back({K::from_rational(rings[r][i].x, st.frac_bits, at),
+                        K::from_rational(rings[r][i].y, st.frac_bits, at)});
+      }
+      if (r == 0) {
+        outer = std::move(ring);
+      } else {
+        holes.push_back(std::move(ring));
+      }
+    }
+    in.emplace_back(std::move(outer), std::move(holes));
+  }
+  PolygonClipOptions opt;
+  opt.mode = raw ? PolygonClipMode::raw : PolygonClipMode::split;
+  const MultiPolygon<FT> r = box ? clip<FT, K>(in, *box, opt) : clip<FT, K>(in, *convex, opt);
+  return format_multipolygon<K>(r, st);
 }
 
 template <Kernel K>
 void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& spec,
-                LineAlgorithm alg, const Settings& st, std::string& out) {
+                LineAlgorithm alg, bool raw, const Settings& st, std::string& out) {
   using FT = typename K::FT;
   const int F = st.frac_bits;
   std::optional<Box2<FT>> box;
@@ -165,12 +191,16 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
   }
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (skip_line(lines[i])) continue;
-    const std::string where = line_where(i + 1);
+    const std::string where = input_line_where(i + 1);
     try {
       const io::Geometry g = io::parse_wkt(lines[i]);
+      if (g.type == io::GeometryType::polygon || g.type == io::GeometryType::multipolygon) {
+        out += clip_polygon_line<K>(g, box, convex, raw, st);
+        continue;
+      }
       if (g.type != io::GeometryType::linestring || g.points.size() != 2)
         throw InvalidInput(
-            "expected a LINESTRING with exactly 2 points, got " +
+            "expected a LINESTRING with exactly 2 points, a POLYGON or a MULTIPOLYGON, got " +
             (g.empty() ? std::string(io::to_string(g.type)) + " EMPTY"
                        : (g.type == io::GeometryType::linestring
                               ? "a LINESTRING with " + std::to_string(g.points.size()) + " points"
@@ -196,47 +226,6 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
   }
 }
 
-template <Kernel K>
-void clip_homogeneous_lines(const std::vector<std::string_view>& lines, const Settings& st,
-                            std::string& out) {
-  using FT = typename K::FT;
-  const int F = st.frac_bits;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (skip_line(lines[i])) continue;
-    const std::string where = line_where(i + 1);
-    try {
-      const std::string_view line = lines[i];
-      FT v[8];
-      int count = 0;
-      std::size_t pos = 0;
-      for (;;) {
-        pos = line.find_first_not_of(" \t\f\v\r", pos);
-        if (pos == std::string_view::npos) break;
-        const std::size_t end = std::min(line.find_first_of(" \t\f\v\r", pos), line.size());
-        const std::string at = "column " + std::to_string(pos + 1);
-        const Rational q = parse_rational(line.substr(pos, end - pos), at);
-        if (count < 8) v[count] = K::from_rational(q, F, at);
-        ++count;
-        pos = end;
-      }
-      if (count != 8)
-        throw InvalidInput("expected 8 numbers (x0 y0 z0 w0 x1 y1 z1 w1), found " +
-                           std::to_string(count));
-      const HSegment<FT> s{{v[0], v[1], v[2], v[3]}, {v[4], v[5], v[6], v[7]}};
-      const HClipResult<K> r = clip<FT, K>(s);
-      if (r.status == ClipStatus::rejected) {
-        out += "EMPTY\n";
-        continue;
-      }
-      for (const auto* p : {&r.segment.a, &r.segment.b})
-        for (int k = 0; k < 4; ++k) out += format_coord<K>((*p)[k], F, st.style) + " ";
-      out += format_param<K>(r.t0, st.style) + " " + format_param<K>(r.t1, st.style) + "\n";
-    } catch (const InvalidInput& e) {
-      throw CliError{where, e.what()};
-    }
-  }
-}
-
 }  // namespace
 
 int run_clip(const std::vector<std::string>& args, std::string& out) {
@@ -245,6 +234,7 @@ int run_clip(const std::vector<std::string>& args, std::string& out) {
                                    {"algorithm", true},
                                    {"kernel", true},
                                    {"frac-bits", true},
+                                   {"raw", false},
                                    {"decimal", false}});
   if (a.help) {
     out = kClipHelp;
@@ -273,25 +263,11 @@ int run_clip(const std::vector<std::string>& args, std::string& out) {
   const auto lines = split_lines(text);
   with_kernel(st.kernel, [&]<Kernel K>() {
     try {
-      clip_lines<K>(lines, window, alg, st, out);
+      clip_lines<K>(lines, window, alg, a.flag("raw"), st, out);
     } catch (const InvalidInput& e) {
       throw error_at("--window", e);  // window conversion and validation
     }
   });
-  return 0;
-}
-
-int run_clip_homogeneous(const std::vector<std::string>& args, std::string& out) {
-  const ParsedArgs a = parse_args("clip-homogeneous", args,
-                                  {{"kernel", true}, {"frac-bits", true}, {"decimal", false}});
-  if (a.help) {
-    out = kHomogeneousHelp;
-    return 0;
-  }
-  const Settings st = common_settings(a);
-  const std::string text = read_input(input_path("clip-homogeneous", a));
-  const auto lines = split_lines(text);
-  with_kernel(st.kernel, [&]<Kernel K>() { clip_homogeneous_lines<K>(lines, st, out); });
   return 0;
 }
 

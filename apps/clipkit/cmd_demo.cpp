@@ -18,7 +18,8 @@ Writes DIR/index.html (creating DIR and its parents if needed): a
 self-contained report (inline CSS and SVG) that walks the pipeline of the
 seed chapter with figures computed in all three kernels, and a table of how
 each kernel and algorithm agreed with the exact CGAL oracle on N random,
-degenerate-biased cases per family. Chapters: 1. Line clipping.
+degenerate-biased cases per family. Chapters: 1. Line clipping, 2. Polygon
+clipping.
 
 options:
   --out DIR      output directory (required)
@@ -38,7 +39,7 @@ disagreement (the report is still written); 2 bad usage or a file error.
 )";
 
 using Chapter = void (*)(Report&, const DemoOptions&);
-constexpr Chapter kChapters[] = {chapter_line_clipping};
+constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping};
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   // Write a sibling temporary and rename it over the target: never half-written.

@@ -49,6 +49,12 @@ svg .lbl { font: 12px system-ui, sans-serif; fill: #1f2933; }
 svg .code { font: 11px ui-monospace, Menlo, Consolas, monospace; fill: #829ab1; }
 svg .plab { font: 11px system-ui, sans-serif; fill: #2b6cb0; }
 svg .title { font: 600 12px system-ui, sans-serif; fill: #52606d; }
+svg .pin { fill: none; stroke: #7b8794; stroke-width: 1.2; stroke-dasharray: 5 4; }
+svg .raw { fill: rgba(197, 48, 48, 0.15); fill-rule: evenodd; stroke: #c53030; stroke-width: 2; }
+svg .piece0 { fill: rgba(197, 48, 48, 0.25); stroke: #c53030; stroke-width: 2; }
+svg .piece1 { fill: rgba(47, 133, 90, 0.25); stroke: #2f855a; stroke-width: 2; }
+svg .piece2 { fill: rgba(107, 70, 193, 0.25); stroke: #6b46c1; stroke-width: 2; }
+svg .hole { fill: #fff; stroke: #c53030; stroke-width: 1.5; }
 )";
 
 std::string num(double v) {
@@ -220,6 +226,11 @@ std::string figure(const std::string& svg, std::string_view caption_html, std::s
   f += ">" + svg;
   if (!caption_html.empty()) f += "<figcaption>" + std::string(caption_html) + "</figcaption>";
   return f + "</figure>\n";
+}
+
+std::string kernel_label(KernelId k, int F) {
+  return k == KernelId::fixed_kernel ? "fixed (F = " + std::to_string(F) + ")"
+                                     : std::string(kernel_name(k));
 }
 
 }  // namespace clipkit::cli

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cli.hpp"
+
 namespace clipkit::cli {
 
 struct DemoOptions {
@@ -94,7 +96,11 @@ class Svg {
 std::string figure(const std::string& svg, std::string_view caption_html,
                    std::string_view cls = "");
 
+// "float", "fixed (F = 8)", "exact".
+std::string kernel_label(KernelId k, int F);
+
 // Chapters.
 void chapter_line_clipping(Report& r, const DemoOptions& opt);
+void chapter_polygon_clipping(Report& r, const DemoOptions& opt);
 
 }  // namespace clipkit::cli

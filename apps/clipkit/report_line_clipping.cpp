@@ -80,11 +80,6 @@ constexpr KernelId kKernels[] = {KernelId::float_kernel, KernelId::fixed_kernel,
 constexpr LineAlgorithm kAlgorithms[] = {LineAlgorithm::cohen_sutherland,
                                          LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck};
 
-std::string kernel_label(KernelId k, int F) {
-  return k == KernelId::fixed_kernel ? "fixed (F = " + std::to_string(F) + ")"
-                                     : std::string(kernel_name(k));
-}
-
 std::string wkt_in(const Segment2<Rational>& s) {
   return "LINESTRING(" + to_string(s.a.x) + " " + to_string(s.a.y) + ", " + to_string(s.b.x) + " " +
          to_string(s.b.y) + ")";

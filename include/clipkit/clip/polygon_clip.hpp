@@ -1,0 +1,157 @@
+// Polygon clipping against a convex window: Sutherland-Hodgman as a pipeline
+// of single-edge clippers, with exact decisions, single-rounding
+// constructions, bounding-box fast paths and splitting of concave results.
+//
+//   clip(polygon, box [, options])             rectangle window
+//   clip(polygon, convex_window [, options])   any strictly convex window
+//   clip(multipolygon, window [, options])     each member polygon in turn
+//   sutherland_hodgman_stages(ring, window)    the pipeline, stage by stage
+//
+// Modes (PolygonClipOptions::mode):
+//   split (default)  the true pieces of polygon ∩ window as a multipolygon
+//                    with holes, in canonical form (core/polygon.hpp) for the
+//                    exact kernel; see "Rounded kernels" below.
+//   raw              what the pipeline produces: per input polygon one
+//                    polygon whose rings are the pipeline's output for each
+//                    input ring, in input orientation, possibly running along
+//                    the window boundary with overlapping "bridge" edges
+//                    (signed areas still add up to the exact area).
+//
+// Decisions. Every vertex that passes through the pipeline is known
+// symbolically: an input vertex, a window corner, or the intersection of a
+// supporting line (an input edge or a window edge) with a window edge line.
+// Every in/out decision, every equality and collinearity test and every
+// ordering along the window boundary is an exact predicate on the input and
+// window coordinates, never on a rounded intermediate point. So the three
+// kernels make identical decisions and produce the same pieces, holes and
+// vertex sequences.
+//
+// Rounded kernels. Each output vertex is constructed once from input data
+// (input edge x window edge line) with the kernel's rounding (fixed: exact,
+// then nearest grid unit, ties to even; float: within 4 ulp(M), M the largest
+// input magnitude involved). The fixed and float results are the exact result
+// with each vertex rounded, put in canonical order; rounding may make two
+// consecutive vertices coincide or a sliver collapse, and that is kept (the
+// topology stays the exact one's). canonicalize() removes such leftovers.
+//
+// Input. Any rings, either orientation; repeated and collinear vertices,
+// vertices and edges on the window boundary, zero-area rings are valid. Each
+// input polygon is clipped on its own (members of a multipolygon are not
+// merged). The split result covers exactly the even-odd region of the
+// polygon's rings inside the window; a self-intersecting ring is clipped as a
+// boundary: its self-crossings are not turned into vertices (the pieces keep
+// them; use the boolean operations for a valid, noded result).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "clipkit/clip/line_clip.hpp"
+#include "clipkit/core/polygon.hpp"
+
+namespace clipkit {
+
+enum class PolygonClipMode : std::uint8_t { split, raw };
+
+std::string_view to_string(PolygonClipMode m);
+
+// Which path decided a polygon: its extent outside the window (rejected, no
+// per-edge work), inside it (accepted: returned as it is, in canonical form
+// for split mode), or straddling it (clipped by the pipeline).
+enum class PolygonPath : std::uint8_t { rejected_by_box, accepted_by_box, clipped };
+
+std::string_view to_string(PolygonPath p);
+
+struct PolygonClipOptions {
+  PolygonClipMode mode = PolygonClipMode::split;
+  bool box_fast_paths = true;   // false: always run the pipeline (for tests)
+  PolygonPath* path = nullptr;  // if set, receives the path taken (one polygon)
+};
+
+// Validation of a polygon's coordinates for kernel K (what, where, why).
+template <Kernel K>
+void validate_polygon(const Polygon<typename K::FT>& p, std::string_view where = "polygon");
+
+// The facade: validates, then clips.
+template <Kernel K>
+MultiPolygon<typename K::FT> clip_polygon(const Polygon<typename K::FT>& p,
+                                          const Box2<typename K::FT>& window,
+                                          const PolygonClipOptions& opt = {});
+template <Kernel K>
+MultiPolygon<typename K::FT> clip_polygon(const Polygon<typename K::FT>& p,
+                                          const ConvexWindow<K>& window,
+                                          const PolygonClipOptions& opt = {});
+
+template <class T, Kernel K = KernelFor_t<T>>
+MultiPolygon<T> clip(const Polygon<T>& p, const Box2<T>& window,
+                     const PolygonClipOptions& opt = {}) {
+  return clip_polygon<K>(p, window, opt);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+MultiPolygon<T> clip(const Polygon<T>& p, const ConvexWindow<K>& window,
+                     const PolygonClipOptions& opt = {}) {
+  return clip_polygon<K>(p, window, opt);
+}
+// Each member clipped on its own; the pieces of all members, in canonical
+// order (split mode) or in input order (raw mode). opt.path is not set.
+template <class T, Kernel K = KernelFor_t<T>>
+MultiPolygon<T> clip(const MultiPolygon<T>& mp, const Box2<T>& window,
+                     const PolygonClipOptions& opt = {});
+template <class T, Kernel K = KernelFor_t<T>>
+MultiPolygon<T> clip(const MultiPolygon<T>& mp, const ConvexWindow<K>& window,
+                     const PolygonClipOptions& opt = {});
+
+// The pipeline on one ring, stage by stage: element k is the ring after the
+// k-th single-edge clipper (rectangle: x >= xmin, x <= xmax, y >= ymin,
+// y <= ymax; convex window: its counter-clockwise edges in order). Element 0
+// is the input ring itself, so there are stages + 1 elements.
+template <Kernel K>
+std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename K::FT>& r,
+                                                            const Box2<typename K::FT>& window);
+template <Kernel K>
+std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename K::FT>& r,
+                                                            const ConvexWindow<K>& window);
+
+// Compiled once in src/clip/polygon_clip.cpp for the three kernels.
+#define CLIPKIT_EXTERN_POLYGON_CLIP(K)                                                           \
+  extern template void validate_polygon<K>(const Polygon<K::FT>&, std::string_view);             \
+  extern template MultiPolygon<K::FT> clip_polygon<K>(const Polygon<K::FT>&, const Box2<K::FT>&, \
+                                                      const PolygonClipOptions&);                \
+  extern template MultiPolygon<K::FT> clip_polygon<K>(                                           \
+      const Polygon<K::FT>&, const ConvexWindow<K>&, const PolygonClipOptions&);                 \
+  extern template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,      \
+                                                                        const Box2<K::FT>&);     \
+  extern template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,      \
+                                                                        const ConvexWindow<K>&);
+CLIPKIT_EXTERN_POLYGON_CLIP(FloatKernel)
+CLIPKIT_EXTERN_POLYGON_CLIP(FixedKernel)
+CLIPKIT_EXTERN_POLYGON_CLIP(ExactKernel)
+#undef CLIPKIT_EXTERN_POLYGON_CLIP
+
+template <class T, Kernel K>
+MultiPolygon<T> clip(const MultiPolygon<T>& mp, const Box2<T>& window,
+                     const PolygonClipOptions& opt) {
+  PolygonClipOptions o = opt;
+  o.path = nullptr;
+  MultiPolygon<T> out;
+  for (const auto& p : mp) {
+    auto r = clip_polygon<K>(p, window, o);
+    for (auto& q : r) out.push_back(std::move(q));
+  }
+  return opt.mode == PolygonClipMode::split ? canonical_order<K>(std::move(out)) : out;
+}
+template <class T, Kernel K>
+MultiPolygon<T> clip(const MultiPolygon<T>& mp, const ConvexWindow<K>& window,
+                     const PolygonClipOptions& opt) {
+  PolygonClipOptions o = opt;
+  o.path = nullptr;
+  MultiPolygon<T> out;
+  for (const auto& p : mp) {
+    auto r = clip_polygon<K>(p, window, o);
+    for (auto& q : r) out.push_back(std::move(q));
+  }
+  return opt.mode == PolygonClipMode::split ? canonical_order<K>(std::move(out)) : out;
+}
+
+}  // namespace clipkit

@@ -1,0 +1,1116 @@
+// Sutherland-Hodgman polygon clipping with symbolic vertices, and the split
+// of its output into the true pieces. See include/clipkit/clip/polygon_clip.hpp
+// for the contract and docs/ALGORITHMS.md "Polygon clipping" for the method.
+#include "clipkit/clip/polygon_clip.hpp"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace clipkit {
+
+std::string_view to_string(PolygonClipMode m) {
+  return m == PolygonClipMode::raw ? "raw" : "split";
+}
+
+std::string_view to_string(PolygonPath p) {
+  switch (p) {
+    case PolygonPath::rejected_by_box:
+      return "rejected_by_box";
+    case PolygonPath::accepted_by_box:
+      return "accepted_by_box";
+    case PolygonPath::clipped:
+      break;
+  }
+  return "clipped";
+}
+
+namespace {
+
+// Line ids: >= 0 is the input edge starting at input vertex id; < 0 is window
+// edge ~id (from window vertex ~id to the next, counter-clockwise).
+constexpr std::int32_t kNoLine = INT32_MIN;
+
+// A vertex in the pipeline. Exact (b == kNoLine): p is an input vertex or a
+// window corner, exactly. Otherwise p is the kernel's rounding of the
+// intersection of line a (the supporting line of the edge that was cut) with
+// window line b. `out` is the supporting line of the edge leaving the vertex
+// and `dir` its direction along that line (+1 from its first point to its
+// second, -1 against).
+template <class FT>
+struct V {
+  Point2<FT> p;
+  std::int32_t a = kNoLine, b = kNoLine;
+  std::int32_t out = kNoLine;
+  std::int32_t dir = 1;
+  std::int32_t on = kNoLine;  // a window line an exact vertex was found on
+};
+
+Rational to_exact(double v) {
+  return rational_from_double(v);
+}
+Rational to_exact(std::int32_t v) {
+  return Rational(v);
+}
+const Rational& to_exact(const Rational& v) {
+  return v;
+}
+
+mpz_class mpz_of(int128 v) {
+  const bool neg = v < 0;
+  const uint128 m = neg ? -static_cast<uint128>(v) : static_cast<uint128>(v);
+  mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
+  z <<= 64;
+  z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
+  return neg ? mpz_class(-z) : z;
+}
+
+// ---------------------------------------------------------------------------
+// Degree-4 predicate: sign(o(A) o(B) - o(C) o(D)), o(.) = orient of 3 points.
+// ---------------------------------------------------------------------------
+
+template <Kernel K>
+struct Tri {
+  const typename K::Point *a, *b, *c;
+};
+
+template <Kernel K>
+Rational orient_exact(const Tri<K>& t) {
+  const Rational ax = to_exact(t.a->x), ay = to_exact(t.a->y);
+  return (to_exact(t.b->x) - ax) * (to_exact(t.c->y) - ay) -
+         (to_exact(t.b->y) - ay) * (to_exact(t.c->x) - ax);
+}
+
+template <Kernel K>
+int orient_product_diff_sign(const Tri<K>& A, const Tri<K>& B, const Tri<K>& C, const Tri<K>& D) {
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    // Filter. Each orient o = t1 - t2 is off by at most e = (3u + 16u^2)(|t1| + |t2|)
+    // (Shewchuk's orient2d bound); the products and difference add
+    // 2.01u(|o_A o_B| + |o_C o_D|). An absolute 2^-1000 covers the subnormal range.
+    auto approx = [](const Tri<K>& t, double& e) {
+      const double t1 = (t.b->x - t.a->x) * (t.c->y - t.a->y);
+      const double t2 = (t.b->y - t.a->y) * (t.c->x - t.a->x);
+      e = (3.0 + 16.0 * fp::kEps) * fp::kEps * (std::fabs(t1) + std::fabs(t2));
+      return t1 - t2;
+    };
+    double ea, eb, ec, ed;
+    const double oa = approx(A, ea), ob = approx(B, eb), oc = approx(C, ec), od = approx(D, ed);
+    const double l = oa * ob, r = oc * od;
+    const double v = l - r;
+    const double err =
+        (std::fabs(oa) * eb + std::fabs(ob) * ea + ea * eb + std::fabs(oc) * ed +
+         std::fabs(od) * ec + ec * ed + 2.01 * fp::kEps * (std::fabs(l) + std::fabs(r))) *
+            (1.0 + 1e-6) +
+        0x1p-1000;
+    if (v > err) return 1;
+    if (-v > err) return -1;
+    return sgn(orient_exact(A) * orient_exact(B) - orient_exact(C) * orient_exact(D));
+  } else if constexpr (std::is_same_v<K, FixedKernel>) {
+    auto o = [](const Tri<K>& t) {
+      using i64 = std::int64_t;
+      return int128(i64(t.b->x) - t.a->x) * (i64(t.c->y) - t.a->y) -
+             int128(i64(t.b->y) - t.a->y) * (i64(t.c->x) - t.a->x);
+    };
+    const int128 oa = o(A), ob = o(B), oc = o(C), od = o(D);  // exact, |.| < 2^66
+    const double da = double(oa), db = double(ob), dc = double(oc), dd = double(od);
+    const double l = da * db, r = dc * dd, v = l - r;
+    const double err = 5.0 * fp::kEps * (std::fabs(l) + std::fabs(r));
+    if (v > err) return 1;
+    if (-v > err) return -1;
+    return sgn(mpz_class(mpz_of(oa) * mpz_of(ob) - mpz_of(oc) * mpz_of(od)));
+  } else {
+    return sgn(orient_exact(A) * orient_exact(B) - orient_exact(C) * orient_exact(D));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The clipping context: input vertices, window, line table, predicates.
+// ---------------------------------------------------------------------------
+
+template <Kernel K>
+class Clipper {
+ public:
+  using FT = typename K::FT;
+  using Point = typename K::Point;
+  using Vx = V<FT>;
+  using VRing = std::vector<Vx>;
+
+  // Window vertices counter-clockwise; `rect` when it is a box (vertex 0 at
+  // (xmin, ymin)), which selects the axis-aligned stages.
+  Clipper() = default;
+  Clipper(std::span<const Point> window, bool rect) { set_window(window, rect); }
+  void set_window(std::span<const Point> window, bool rect) {
+    win_.assign(window.begin(), window.end());
+    rect_ = rect;
+    win_mag_ = 0;
+    if constexpr (std::is_same_v<K, FloatKernel>)
+      for (const auto& w : win_) win_mag_ = std::max({win_mag_, std::fabs(w.x), std::fabs(w.y)});
+  }
+
+  // Loads the rings of one polygon. `clean`: drop repeated, collinear and
+  // spike vertices and orient the outer ring counter-clockwise and the holes
+  // clockwise (split mode); otherwise rings are taken as they are (raw mode).
+  void load(const Polygon<FT>& poly, bool clean) {
+    pts_.clear();
+    nxt_.clear();
+    ring_begin_.clear();
+    ring_is_hole_.clear();
+    for (std::size_t r = 0; r < poly.num_rings(); ++r) {
+      Ring<FT> ring = poly.ring(r);
+      if (clean) {
+        detail::remove_degenerate_vertices<K>(ring);
+        const int s = ring_area_sign<K>(ring);
+        if ((r == 0 && s < 0) || (r > 0 && s > 0)) std::reverse(ring.begin(), ring.end());
+      }
+      if (ring.empty()) continue;
+      const auto begin = static_cast<std::int32_t>(pts_.size());
+      ring_begin_.push_back(begin);
+      ring_is_hole_.push_back(r > 0);
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        pts_.push_back(ring[i]);
+        nxt_.push_back(i + 1 < ring.size() ? begin + static_cast<std::int32_t>(i) + 1 : begin);
+      }
+    }
+    ring_begin_.push_back(static_cast<std::int32_t>(pts_.size()));
+  }
+
+  std::size_t num_rings() const { return ring_begin_.size() - 1; }
+  bool ring_is_hole(std::size_t r) const { return ring_is_hole_[r]; }
+
+  VRing input_ring(std::size_t r) const {
+    VRing v;
+    v.reserve(static_cast<std::size_t>(ring_begin_[r + 1] - ring_begin_[r]) + 8);
+    for (std::int32_t i = ring_begin_[r]; i < ring_begin_[r + 1]; ++i)
+      v.push_back({pts_[i], kNoLine, kNoLine, i, 1});
+    return v;
+  }
+
+  std::size_t num_stages() const { return win_.size(); }
+
+  // One single-edge clipper: the ring against stage k's half-plane.
+  void stage(const VRing& in, VRing& out, std::size_t k) const {
+    out.clear();
+    const std::size_t n = in.size();
+    if (n == 0) return;
+    out.reserve(n + n / 2 + 4);
+    const std::int32_t line =
+        rect_ ? ~static_cast<std::int32_t>(kRectStageEdge[k]) : ~static_cast<std::int32_t>(k);
+    side_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) side_[i] = static_cast<signed char>(side(in[i], line));
+    bool patch_last = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t si = i == 0 ? n - 1 : i - 1;
+      const Vx& S = in[si];
+      const Vx& E = in[i];
+      const int ss = side_[si], se = side_[i];
+      if (se >= 0) {
+        if (ss < 0 && se > 0) {
+          out.push_back(cut(S, line));  // entering: continue along S's edge
+          out.back().out = S.out;
+          out.back().dir = S.dir;
+        } else if (ss == 0 && se == 0) {
+          mark_along(out, i == 0, patch_last, line, S, E);
+        }
+        out.push_back(E);
+        if (se == 0 && E.b == kNoLine) out.back().on = line;
+      } else if (ss > 0) {
+        out.push_back(cut(S, line));  // leaving: the boundary takes over
+        out.back().out = line;
+        out.back().dir = 0;
+      } else if (ss == 0) {
+        mark_along(out, i == 0, patch_last, line, S, E);
+      }
+    }
+    if (patch_last && !out.empty()) {
+      out.back().out = line;
+      out.back().dir = 0;
+    }
+  }
+
+  // The whole pipeline on one ring (its input vertices in `ring`); the result
+  // is left in `ring`. Uses a member buffer, so repeated calls do not allocate.
+  void run_pipeline(VRing& ring) const {
+    VRing& tmp = pipe_tmp_;
+    for (std::size_t k = 0; k < num_stages() && !ring.empty(); ++k) {
+      stage(ring, tmp, k);
+      ring.swap(tmp);
+    }
+  }
+  // Input ring r into `out`.
+  void input_ring(std::size_t r, VRing& out) const {
+    out.clear();
+    for (std::int32_t i = ring_begin_[r]; i < ring_begin_[r + 1]; ++i)
+      out.push_back({pts_[i], kNoLine, kNoLine, i, 1});
+  }
+
+  // Split mode: the pieces of the loaded polygon inside the window.
+  MultiPolygon<FT> split();
+
+  // Exact point of a vertex (for fallbacks).
+  Point2<Rational> exact(const Vx& v) const {
+    if constexpr (std::is_same_v<K, ExactKernel>) {
+      return v.p;
+    } else {
+      if (v.b == kNoLine) return {to_exact(v.p.x), to_exact(v.p.y)};
+      const Point2<Rational> p = rat(la(v.a)), q = rat(lb(v.a)), a = rat(la(v.b)), b = rat(lb(v.b));
+      return ExactKernel::intersect_lines(p, q, a, b);
+    }
+  }
+
+ private:
+  // Stage k of the rectangle pipeline clips against window edge kRectStageEdge[k]:
+  // x >= xmin (edge 3), x <= xmax (edge 1), y >= ymin (edge 0), y <= ymax (edge 2).
+  static constexpr int kRectStageEdge[4] = {3, 1, 0, 2};
+
+  const Point& la(std::int32_t id) const { return id >= 0 ? pts_[id] : win_[~id]; }
+  const Point& lb(std::int32_t id) const {
+    return id >= 0 ? pts_[nxt_[id]] : win_[(static_cast<std::size_t>(~id) + 1) % win_.size()];
+  }
+  Point2<Rational> rat(const Point& p) const { return {to_exact(p.x), to_exact(p.y)}; }
+
+  // S and E both on the clip line: the edge S -> E runs along it. The copy
+  // of S already emitted (or, for the wrap-around edge, the one emitted last)
+  // takes the window line as its outgoing line.
+  void mark_along(VRing& out, bool first, bool& patch_last, std::int32_t line, const Vx&,
+                  const Vx&) const {
+    if (first) {
+      patch_last = true;
+    } else if (!out.empty()) {
+      out.back().out = line;
+      out.back().dir = 0;
+    }
+  }
+
+  // Sign of the side of v relative to window line `line` (> 0 inside).
+  int side(const Vx& v, std::int32_t line) const {
+    const std::size_t e = static_cast<std::size_t>(~line);
+    if (v.a == line || v.b == line) return 0;
+    if (rect_) {
+      // Axis-aligned: edge 0 y >= ymin, 1 x <= xmax, 2 y <= ymax, 3 x >= xmin.
+      const bool vertical = e == 1 || e == 3;
+      const FT& c = vertical ? win_[e].x : win_[e].y;
+      const int sense = (e == 0 || e == 3) ? 1 : -1;
+      const FT& coord = vertical ? v.p.x : v.p.y;
+      // The coordinate across a vertical clip line is exact for every vertex
+      // (x stages come first, and their cuts have x = the clip line's x).
+      if (vertical || v.b == kNoLine || v.b == ~0 || v.b == ~2 || std::is_same_v<K, ExactKernel>)
+        return sense * K::compare(coord, c);
+      if constexpr (std::is_same_v<K, FixedKernel>) {
+        // Rounding to the grid is monotone and c is on the grid: a rounded
+        // value off c is on the same side as the exact one.
+        const int r = K::compare(coord, c);
+        if (r != 0) return sense * r;
+      }
+      // v = line a at x = v.p.x (exact): sign(y_a(x) - c).
+      const Point& p = la(v.a);
+      const Point& q = lb(v.a);
+      const int s = K::diff_det_sign(v.p.x, p.x, q.y, p.y, c, p.y, q.x, p.x) * K::compare(q.x, p.x);
+      return sense * s;
+    }
+    const Point& w0 = win_[e];
+    const Point& w1 = win_[(e + 1) % win_.size()];
+    if (v.b == kNoLine) return orient<K>(w0, w1, v.p);
+    return side_of_cross(v.a, v.b, w0, w1);
+  }
+
+  // Side of the intersection of lines a and b relative to line (c0, c1):
+  // with o_k = orient(b0, b1, a_k), r_k = orient(c0, c1, a_k), the point is
+  // a0 + t (a1 - a0) with t = o0 / (o0 - o1), and
+  // orient(c0, c1, X) = (o0 r1 - o1 r0) / (o0 - o1).
+  int side_of_cross(std::int32_t a, std::int32_t b, const Point& c0, const Point& c1) const {
+    const Point& a0 = la(a);
+    const Point& a1 = lb(a);
+    const Point& b0 = la(b);
+    const Point& b1 = lb(b);
+    const int num = orient_product_diff_sign<K>({&b0, &b1, &a0}, {&c0, &c1, &a1}, {&b0, &b1, &a1},
+                                                {&c0, &c1, &a0});
+    // sign(o0 - o1) = sign(cross(a1 - a0, b1 - b0)).
+    const int den = K::diff_det_sign(a1.x, a0.x, b1.y, b0.y, a1.y, a0.y, b1.x, b0.x);
+    return num * den;
+  }
+
+  // Where the edge leaving S crosses window line `line` (S and the edge's far
+  // end strictly on opposite sides). Constructed once from input data.
+  Vx cut(const Vx& S, std::int32_t line) const {
+    const std::int32_t L = S.out;
+    const std::size_t e = static_cast<std::size_t>(~line);
+    const std::size_t m = win_.size();
+    if (L < 0) {
+      // A boundary edge meets the next clip line: at a window corner if the
+      // lines are adjacent. Otherwise the point lies outside the window (two
+      // non-adjacent edge lines of a convex polygon meet outside it) and a
+      // later stage removes it; only its symbolic form is ever used.
+      const std::size_t f = static_cast<std::size_t>(~L);
+      if ((f + 1) % m == e) return {win_[e], kNoLine, kNoLine, kNoLine, 1};
+      if ((e + 1) % m == f) return {win_[f], kNoLine, kNoLine, kNoLine, 1};
+      return {S.p, L, line, kNoLine, 1};
+    }
+    const Point& p = la(L);
+    const Point& q = lb(L);
+    Point x;
+    if (rect_) {
+      if (e == 1 || e == 3) {
+        x = {win_[e].x, K::y_at_x(p, q, win_[e].x)};
+      } else {
+        x = {K::x_at_y(p, q, win_[e].y), win_[e].y};
+      }
+    } else {
+      x = K::intersect_lines(p, q, win_[e], win_[(e + 1) % m]);
+    }
+    return {x, L, line, kNoLine, 1};
+  }
+
+  // ----- exact comparisons of vertices -----
+
+  // Bound on |rounded - exact| per coordinate of v (float kernel): 4 ulp(M)
+  // <= 2^-49 M, M the largest magnitude among the two lines' points (the
+  // window's are precomputed).
+  double float_err(const Vx& v) const {
+    if (v.b == kNoLine) return 0;
+    const Point& p = la(v.a);
+    const Point& q = lb(v.a);
+    const double m = std::max({win_mag_, std::fabs(double(p.x)), std::fabs(double(p.y)),
+                               std::fabs(double(q.x)), std::fabs(double(q.y))});
+    return 0x1p-49 * m;
+  }
+
+  // Filtered comparison of coordinate `axis` (0 x, 1 y): the exact sign when
+  // the rounded coordinates decide it, 2 when they do not.
+  int compare_coord_filtered(const Vx& u, const Vx& v, int axis) const {
+    const FT& cu = axis == 0 ? u.p.x : u.p.y;
+    const FT& cv = axis == 0 ? v.p.x : v.p.y;
+    if constexpr (std::is_same_v<K, ExactKernel>) {
+      return K::compare(cu, cv);
+    } else {
+      if (u.b == kNoLine && v.b == kNoLine) return K::compare(cu, cv);
+      if constexpr (std::is_same_v<K, FixedKernel>) {
+        // Rounding to the nearest grid unit is monotone: different rounded
+        // values come from exact values in the same order.
+        const int c = K::compare(cu, cv);
+        return c != 0 ? c : 2;
+      } else {
+        const double d = double(cu) - double(cv);
+        const double bound = 2.0 * (float_err(u) + float_err(v));
+        if (d > bound) return 1;
+        if (-d > bound) return -1;
+        return 2;
+      }
+    }
+  }
+
+  // Exact comparison of coordinate `axis` of two vertices.
+  int compare_coord(const Vx& u, const Vx& v, int axis) const {
+    const int c = compare_coord_filtered(u, v, axis);
+    if (c != 2) return c;
+    return compare_exact(u, v, axis);
+  }
+  int compare_exact(const Vx& u, const Vx& v, int axis) const {
+    const Point2<Rational> eu = exact(u), ev = exact(v);
+    return axis == 0 ? sgn(Rational(eu.x - ev.x)) : sgn(Rational(eu.y - ev.y));
+  }
+
+  bool equal(const Vx& u, const Vx& v) const {
+    if constexpr (std::is_same_v<K, ExactKernel>) {
+      return u.p == v.p;
+    } else {
+      if (u.b == kNoLine && v.b == kNoLine) return u.p == v.p;
+      const int cx = compare_coord_filtered(u, v, 0);
+      if (cx == 1 || cx == -1) return false;
+      const int cy = compare_coord_filtered(u, v, 1);
+      if (cy == 1 || cy == -1) return false;
+      const Point2<Rational> eu = exact(u), ev = exact(v);
+      return eu == ev;
+    }
+  }
+
+  bool same_line(std::int32_t l1, std::int32_t l2) const {
+    if (l1 == l2) return true;
+    const Point& a = la(l1);
+    const Point& b = lb(l1);
+    return orient<K>(a, b, la(l2)) == 0 && orient<K>(a, b, lb(l2)) == 0;
+  }
+
+  // Sign of the dot product of the directions of lines l1 and l2.
+  int line_dot(std::int32_t l1, std::int32_t l2) const {
+    return dot_sign<K>(la(l1), lb(l1), la(l2), lb(l2));
+  }
+
+  // Removes repeated vertices and vertices whose two edges lie on one line,
+  // cyclically, keeping the outgoing line and direction of every edge right.
+  // `dir` must be set (+1/-1) on every vertex.
+  // `boundary_dirs`: the directions of edges along the window are known
+  // (traced rings); in raw pipeline output only their extent matters.
+  void cleanup(VRing& r, bool boundary_dirs) const;
+
+  // Direction of an edge as a vector: dir * (lb - la) of line `line`.
+  struct Dir {
+    std::int32_t line;
+    int sign;
+  };
+  int dir_half(const Dir& d) const {  // 0: angle in [0, pi), 1: [pi, 2 pi)
+    const int sy = d.sign * K::compare(lb(d.line).y, la(d.line).y);
+    const int sx = d.sign * K::compare(lb(d.line).x, la(d.line).x);
+    return (sy > 0 || (sy == 0 && sx > 0)) ? 0 : 1;
+  }
+  int dir_cross(const Dir& a, const Dir& b) const {
+    const Point& a0 = la(a.line);
+    const Point& a1 = lb(a.line);
+    const Point& b0 = la(b.line);
+    const Point& b1 = lb(b.line);
+    return a.sign * b.sign * K::diff_det_sign(a1.x, a0.x, b1.y, b0.y, a1.y, a0.y, b1.x, b0.x);
+  }
+  // Counter-clockwise angle order of directions from the positive x axis.
+  bool dir_less(const Dir& a, const Dir& b) const {
+    const int ha = dir_half(a), hb = dir_half(b);
+    if (ha != hb) return ha < hb;
+    return dir_cross(a, b) > 0;
+  }
+  // Turning number of a closed ring of edge directions (exact): the number of
+  // times the direction passes the positive x axis counter-clockwise, minus
+  // clockwise.
+  int turning_number(const VRing& r) const {
+    int wraps = 0;
+    const std::size_t n = r.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Dir d1{r[i].out, r[i].dir};
+      const Dir d2{r[(i + 1) % n].out, r[(i + 1) % n].dir};
+      const int turn = dir_cross(d1, d2);
+      if (turn > 0 && dir_less(d2, d1)) ++wraps;
+      if (turn < 0 && dir_less(d1, d2)) --wraps;
+    }
+    return wraps;
+  }
+
+  // Exact point-in-ring: +1 inside, 0 on the boundary, -1 outside.
+  static int point_in_ring(const Point2<Rational>& p, const std::vector<Point2<Rational>>& ring) {
+    bool inside = false;
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = ring[i];
+      const auto& b = ring[(i + 1) % n];
+      const int o = orient<ExactKernel>(a, b, p);
+      if (o == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+          std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y))
+        return 0;
+      if ((a.y > p.y) != (b.y > p.y)) {
+        // Crossing of the horizontal ray to the right of p.
+        if ((o > 0) == (b.y > a.y)) inside = !inside;
+      }
+    }
+    return inside ? 1 : -1;
+  }
+
+  std::vector<Point> win_;
+  bool rect_ = false;
+  double win_mag_ = 0;
+  // Scratch buffers of split(), kept between calls.
+  VRing abuf_, ring_buf_;
+  mutable VRing pipe_tmp_, clean_tmp_;
+  std::vector<std::size_t> jstart_, jends_, jfill_;
+  std::vector<Point> pts_;
+  std::vector<std::int32_t> nxt_;
+  std::vector<std::int32_t> ring_begin_;
+  std::vector<bool> ring_is_hole_;
+  mutable std::vector<signed char> side_;
+};
+
+template <Kernel K>
+void Clipper<K>::cleanup(VRing& r, bool boundary_dirs) const {
+  VRing& s = clean_tmp_;
+  s.clear();
+  s.reserve(r.size());
+  // Merging w into the edge u -> v -> w (v removed): the edge u -> w keeps
+  // u's line; its direction flips when v was the tip of a spike beyond u.
+  auto merged_dir = [&](const Vx& u, const Vx& v, const Vx& w) {
+    if (u.out < 0 && !boundary_dirs) return 1;  // raw boundary edges: extent only
+    if (u.dir * v.dir * line_dot(u.out, v.out) > 0) return u.dir;  // straight on
+    // Spike: w goes back past u or stops short of it. Compare along the line.
+    const Point& a = la(u.out);
+    const Point& b = lb(u.out);
+    const int axis = K::compare(a.x, b.x) != 0 ? 0 : 1;
+    const int along = (axis == 0 ? K::compare(b.x, a.x) : K::compare(b.y, a.y)) * u.dir;
+    const int c = compare_coord(w, u, axis) * along;  // > 0: w ahead of u
+    return c > 0 ? u.dir : -u.dir;
+  };
+  for (const Vx& v0 : r) {
+    Vx v = v0;
+    for (;;) {
+      if (!s.empty() && equal(s.back(), v)) {
+        s.back().out = v.out;
+        s.back().dir = v.dir;
+        goto next;
+      }
+      if (s.size() >= 2 && same_line(s[s.size() - 2].out, s.back().out)) {
+        const Vx mid = s.back();
+        s.pop_back();
+        s.back().dir = merged_dir(s.back(), mid, v);
+        continue;
+      }
+      break;
+    }
+    s.push_back(v);
+  next:;
+  }
+  while (s.size() >= 2) {
+    const std::size_t n = s.size();
+    if (equal(s[n - 1], s[0])) {
+      s.pop_back();  // s[n-2] -> s[0] is the old s[n-2] -> s[n-1]
+      continue;
+    }
+    if (n >= 3 && same_line(s[n - 2].out, s[n - 1].out)) {
+      const Vx mid = s[n - 1];
+      s.pop_back();
+      s.back().dir = merged_dir(s.back(), mid, s[0]);
+      continue;
+    }
+    if (n >= 3 && same_line(s[n - 1].out, s[0].out)) {
+      const Vx mid = s[0];
+      s.erase(s.begin());
+      s.back().dir = merged_dir(s.back(), mid, s[0]);
+      continue;
+    }
+    break;
+  }
+  if (s.size() < 3) s.clear();
+  r.swap(s);
+}
+
+template <Kernel K>
+MultiPolygon<typename K::FT> Clipper<K>::split() {
+  const std::size_t m = win_.size();
+  // Arcs: chains and boundary intervals, vertices [begin, end) of abuf
+  // (from the start junction vertex to the end junction vertex).
+  struct Arc {
+    std::size_t begin = 0, end = 0;
+    std::int32_t j0 = -1, j1 = -1;
+    std::size_t r0 = 0, r1 = 0;  // chains: the junction refs of their ends
+    bool used = false, interval = false;
+  };
+  VRing& abuf = abuf_;
+  abuf.clear();
+  struct BEdge {
+    std::size_t ru, rv;  // junction refs of its ends
+    std::int32_t line;
+  };
+  std::vector<VRing> outers, holes;
+  std::vector<Arc> arcs;
+  std::vector<BEdge> bedges;
+  // Junction refs: boundary-edge endpoints and window-boundary vertices of
+  // chains, located on the window boundary (see locate below).
+  struct JRef {
+    std::size_t edge;
+    int corner;  // 1: the corner starting `edge`; 0: inside the edge
+    Vx v;
+  };
+  std::vector<JRef> refs;
+  auto corner_ref = [&](std::size_t c) {
+    return JRef{c, 1, Vx{win_[c], kNoLine, kNoLine, kNoLine, 1}};
+  };
+  // The corner shared by window lines f and e (adjacent).
+  auto shared_corner = [&](std::size_t f, std::size_t e) { return (f + 1) % m == e ? e : f; };
+  auto locate = [&](const Vx& v, std::int32_t line) {
+    const std::size_t e = static_cast<std::size_t>(~line);
+    const std::size_t e1 = (e + 1) % m;
+    if (v.b == kNoLine) {
+      for (std::size_t c : {e, e1})
+        if (K::compare(v.p.x, win_[c].x) == 0 && K::compare(v.p.y, win_[c].y) == 0)
+          return corner_ref(c);
+      return JRef{e, 0, v};
+    }
+    const std::size_t fb = static_cast<std::size_t>(~v.b);
+    if (v.a < 0) return corner_ref(shared_corner(static_cast<std::size_t>(~v.a), fb));
+    if (fb != e) return corner_ref(shared_corner(fb, e));  // on two window lines
+    // On window line e: a corner iff line a passes through it.
+    for (std::size_t c : {e, e1})
+      if (orient<K>(la(v.a), lb(v.a), win_[c]) == 0) return corner_ref(c);
+    return JRef{e, 0, v};
+  };
+  auto add_ref = [&](const Vx& v, std::int32_t line) {
+    refs.push_back(locate(v, line));
+    return refs.size() - 1;
+  };
+  auto boundary_line = [](const Vx& v) { return v.b != kNoLine ? v.b : v.on; };
+
+  // 1. The pipeline on every ring; rings that never touch the window boundary
+  // are kept whole, the others are cut into chains (runs of edges inside the
+  // window between window-boundary vertices) and boundary edges (along a
+  // window edge).
+  for (std::size_t r = 0; r < num_rings(); ++r) {
+    VRing& ring = ring_buf_;
+    input_ring(r, ring);
+    run_pipeline(ring);
+    for (auto& v : ring)
+      if (v.dir == 0) v.dir = 1;  // boundary edges: only their extent matters
+    cleanup(ring, false);
+    if (ring.empty()) continue;
+    const std::size_t n = ring.size();
+    std::size_t first = n;
+    for (std::size_t i = 0; i < n && first == n; ++i)
+      if (ring[i].out < 0 || boundary_line(ring[i]) != kNoLine) first = i;
+    if (first == n) {
+      (ring_is_hole(r) ? holes : outers).push_back(ring);
+      continue;
+    }
+    std::rotate(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(first), ring.end());
+    // ring[0] is on the window boundary. Walk the ring once; `at_ref` is the
+    // junction ref of the current vertex when it is on the boundary.
+    std::size_t start_ref = 0, first_ref = 0;
+    std::size_t chain_begin = 0;
+    bool in_chain = false;
+    for (std::size_t i = 0; i <= n; ++i) {
+      const Vx& v = ring[i % n];
+      std::size_t here = SIZE_MAX;
+      if (i == n) {
+        here = first_ref;
+      } else if (i > 0 && ring[i - 1].out < 0) {
+        here = bedges.back().rv;  // the end of the boundary edge just walked
+      } else if (v.out < 0 || boundary_line(v) != kNoLine) {
+        here = add_ref(v, v.out < 0 && boundary_line(v) == kNoLine ? v.out : boundary_line(v));
+      }
+      if (i == 0) first_ref = here;
+      if (here != SIZE_MAX && in_chain) {
+        abuf.push_back(v);
+        Arc a;
+        a.begin = chain_begin;
+        a.end = abuf.size();
+        a.r0 = start_ref;
+        a.r1 = here;
+        arcs.push_back(a);
+        in_chain = false;
+      }
+      if (i == n) break;
+      if (v.out < 0) {
+        const std::size_t rv = add_ref(ring[(i + 1) % n], v.out);
+        bedges.push_back({here, rv, v.out});
+      } else {
+        if (!in_chain) {
+          start_ref = here;
+          chain_begin = abuf.size();
+          in_chain = true;
+        }
+        abuf.push_back(v);
+      }
+    }
+  }
+
+  // 2. Junctions: the refs and the window corners, sorted counter-clockwise
+  // from corner 0 and merged where they coincide.
+  for (std::size_t c = 0; c < m; ++c) refs.push_back(corner_ref(c));
+  auto along_axis = [&](std::size_t e) {
+    const Point& a = win_[e];
+    const Point& b = win_[(e + 1) % m];
+    const int cx = K::compare(b.x, a.x);
+    return cx != 0 ? std::pair<int, int>{0, cx} : std::pair<int, int>{1, K::compare(b.y, a.y)};
+  };
+  auto ref_cmp = [&](const JRef& x, const JRef& y) {
+    if (x.edge != y.edge) return x.edge < y.edge ? -1 : 1;
+    if (x.corner != y.corner) return x.corner > y.corner ? -1 : 1;
+    if (x.corner) return 0;
+    const auto [axis, sense] = along_axis(x.edge);
+    return compare_coord(x.v, y.v, axis) * sense;
+  };
+  std::vector<std::size_t> order(refs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return ref_cmp(refs[a], refs[b]) < 0; });
+  std::vector<std::int32_t> jid(refs.size());
+  std::vector<Vx> jv;              // representative vertex of each junction
+  std::vector<std::size_t> jedge;  // window edge of the interval starting there
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const JRef& x = refs[order[k]];
+    if (k == 0 || ref_cmp(refs[order[k - 1]], x) != 0) {
+      jv.push_back(x.v);
+      jedge.push_back(x.edge);
+    }
+    jid[order[k]] = static_cast<std::int32_t>(jv.size() - 1);
+  }
+  const auto J = static_cast<std::int32_t>(jv.size());  // >= m; junction 0 is corner 0
+
+  // 3. Net coverage of each interval (junction k to k + 1) by the boundary
+  // edges, counter-clockwise positive: the winding number just inside the
+  // window there. Emit |coverage| boundary arcs in its direction.
+  std::vector<long> cov(static_cast<std::size_t>(J) + 1, 0);
+  for (std::size_t i = 0; i < bedges.size(); ++i) {
+    std::int32_t ju = jid[bedges[i].ru], jw = jid[bedges[i].rv];
+    if (static_cast<std::size_t>(~bedges[i].line) == m - 1) {  // ends at corner 0 = J
+      if (ju == 0) ju = J;
+      if (jw == 0) jw = J;
+    }
+    if (ju == jw) continue;
+    const int d = ju < jw ? 1 : -1;
+    cov[static_cast<std::size_t>(std::min(ju, jw))] += d;
+    cov[static_cast<std::size_t>(std::max(ju, jw))] -= d;
+  }
+  long c = 0;
+  for (std::int32_t k = 0; k < J; ++k) {
+    c += cov[static_cast<std::size_t>(k)];
+    if (c == 0) continue;
+    const std::int32_t k1 = (k + 1) % J;
+    const auto e = static_cast<std::int32_t>(jedge[static_cast<std::size_t>(k)]);
+    for (long t = 0; t < std::labs(c); ++t) {
+      Arc a;
+      a.j0 = c > 0 ? k : k1;
+      a.j1 = c > 0 ? k1 : k;
+      Vx s = jv[static_cast<std::size_t>(a.j0)];
+      s.out = ~e;
+      s.dir = c > 0 ? 1 : -1;
+      a.begin = abuf.size();
+      abuf.push_back(s);
+      abuf.push_back(jv[static_cast<std::size_t>(a.j1)]);
+      a.end = abuf.size();
+      a.interval = true;
+      arcs.push_back(a);
+    }
+  }
+  for (auto& a : arcs)
+    if (a.j0 < 0) {
+      a.j0 = jid[a.r0];
+      a.j1 = jid[a.r1];
+    }
+
+  // 4. At each junction every incoming arc continues with the first outgoing
+  // arc clockwise from its reversed direction (the sharpest left turn): the
+  // region stays on the left and pieces touching at a point stay apart.
+  // Matched as parentheses in clockwise order (twice around the junction).
+  // The arc ends at each junction, bucketed by junction (counting sort).
+  std::vector<std::size_t>& start = jstart_;
+  std::vector<std::size_t>& ends = jends_;
+  start.assign(static_cast<std::size_t>(J) + 1, 0);
+  for (const auto& a : arcs) {
+    ++start[static_cast<std::size_t>(a.j0) + 1];
+    ++start[static_cast<std::size_t>(a.j1) + 1];
+  }
+  for (std::size_t j = 0; j < static_cast<std::size_t>(J); ++j) start[j + 1] += start[j];
+  ends.resize(2 * arcs.size());
+  {
+    std::vector<std::size_t>& fill = jfill_;
+    fill.assign(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < arcs.size(); ++i) {
+      ends[fill[static_cast<std::size_t>(arcs[i].j0)]++] = 2 * i;      // outgoing
+      ends[fill[static_cast<std::size_t>(arcs[i].j1)]++] = 2 * i + 1;  // incoming
+    }
+  }
+  auto ray_dir = [&](std::size_t code) -> Dir {
+    const Arc& a = arcs[code / 2];
+    if (code % 2 == 0) return {abuf[a.begin].out, abuf[a.begin].dir};
+    const Vx& from = abuf[a.end - 2];
+    return {from.out, -from.dir};  // pointing back along the arc
+  };
+  std::vector<std::size_t> next_arc(arcs.size(), SIZE_MAX);
+  std::vector<char> out_taken(arcs.size(), 0), stacked(arcs.size(), 0);
+  std::vector<std::size_t> stack;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(J); ++j) {
+    const std::span<std::size_t> rays(ends.data() + start[j], start[j + 1] - start[j]);
+    if (rays.size() == 2) {  // one in, one out: nothing to choose
+      const std::size_t in = rays[0] % 2 ? rays[0] : rays[1];
+      const std::size_t outc = rays[0] % 2 ? rays[1] : rays[0];
+      if (in % 2 == 1 && outc % 2 == 0) {
+        next_arc[in / 2] = outc / 2;
+        continue;
+      }
+    }
+    std::sort(rays.begin(), rays.end(), [&](std::size_t x, std::size_t y) {
+      const Dir dx = ray_dir(x), dy = ray_dir(y);
+      if (dir_less(dy, dx)) return true;  // clockwise: decreasing angle
+      if (dir_less(dx, dy)) return false;
+      return (x % 2) > (y % 2);  // incoming first on ties
+    });
+    stack.clear();
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t code : rays) {
+        const std::size_t arc = code / 2;
+        if (code % 2 == 1) {
+          if (next_arc[arc] == SIZE_MAX && !stacked[arc]) {
+            stack.push_back(arc);
+            stacked[arc] = 1;
+          }
+        } else if (!out_taken[arc] && !stack.empty()) {
+          next_arc[stack.back()] = arc;
+          out_taken[arc] = 1;
+          stacked[stack.back()] = 0;
+          stack.pop_back();
+        }
+      }
+  }
+
+  // 5. Trace the rings; counter-clockwise ones are outer rings, clockwise
+  // ones holes.
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    if (arcs[i].used) continue;
+    VRing ring;
+    std::size_t a = i;
+    bool has_interval = false;
+    while (a != SIZE_MAX && !arcs[a].used) {
+      arcs[a].used = true;
+      has_interval |= arcs[a].interval;
+      const Vx& junction = jv[static_cast<std::size_t>(arcs[a].j0)];
+      Vx first = abuf[arcs[a].begin];
+      first.p = junction.p;
+      first.a = junction.a;
+      first.b = junction.b;
+      ring.push_back(first);
+      ring.insert(ring.end(), abuf.begin() + static_cast<std::ptrdiff_t>(arcs[a].begin + 1),
+                  abuf.begin() + static_cast<std::ptrdiff_t>(arcs[a].end - 1));
+      a = next_arc[a];
+    }
+    if (a != i) continue;  // not closed: impossible for balanced input
+    cleanup(ring, true);
+    if (ring.empty()) continue;
+    // A ring that runs along the window boundary (counter-clockwise there,
+    // with the region inside the window on its left) bounds its region from
+    // outside: an outer ring. Others are decided by their turning number.
+    (has_interval || turning_number(ring) >= 0 ? outers : holes).push_back(std::move(ring));
+  }
+
+  // 6. Holes into the pieces that contain them.
+  auto coords = [](const VRing& r) {
+    Ring<FT> c;
+    c.reserve(r.size());
+    for (const auto& v : r) c.push_back(v.p);
+    return c;
+  };
+  std::vector<std::vector<Ring<FT>>> hole_of(outers.size());
+  if (outers.size() == 1) {
+    for (const auto& h : holes) hole_of[0].push_back(coords(h));
+  } else if (!holes.empty()) {
+    std::vector<std::vector<Point2<Rational>>> ex(outers.size());
+    for (std::size_t o = 0; o < outers.size(); ++o)
+      for (const auto& v : outers[o]) ex[o].push_back(exact(v));
+    const std::size_t num_pieces = outers.size();
+    for (auto& h : holes) {
+      std::size_t found = SIZE_MAX;
+      for (std::size_t o = 0; o < num_pieces && found == SIZE_MAX; ++o) {
+        for (const auto& v : h) {
+          const int s = point_in_ring(exact(v), ex[o]);
+          if (s == 0) continue;
+          if (s > 0) found = o;
+          break;
+        }
+      }
+      if (found != SIZE_MAX) {
+        hole_of[found].push_back(coords(h));
+      } else {
+        // Inside no piece (only for invalid input): a piece of its own.
+        std::reverse(h.begin(), h.end());
+        outers.push_back(h);
+        hole_of.emplace_back();
+      }
+    }
+  }
+  MultiPolygon<FT> out;
+  out.reserve(outers.size());
+  for (std::size_t o = 0; o < outers.size(); ++o)
+    out.emplace_back(coords(outers[o]), std::move(hole_of[o]));
+  return canonical_order<K>(std::move(out));
+}
+
+template <Kernel K>
+std::array<typename K::Point, 4> rect_window(const Box2<typename K::FT>& b) {
+  return {{{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}}};
+}
+
+// One clipper per thread and kernel, so its buffers are reused across calls.
+template <Kernel K>
+Clipper<K>& thread_clipper(std::span<const typename K::Point> window, bool rect) {
+  thread_local Clipper<K> c;
+  c.set_window(window, rect);
+  return c;
+}
+
+// Box fast paths. Rejected: the extent is disjoint from the window.
+// Accepted: the extent lies in the closed window; `strictly` when it does not
+// touch the window boundary either (then no vertex is on it, and the split
+// result is the polygon itself in canonical form; a polygon touching the
+// boundary may run along it with overlapping edges that split mode resolves).
+template <Kernel K>
+PolygonPath box_path(const Box2<typename K::FT>& e, const Box2<typename K::FT>& w, bool& strictly) {
+  if (K::compare(e.xmax, w.xmin) < 0 || K::compare(e.xmin, w.xmax) > 0 ||
+      K::compare(e.ymax, w.ymin) < 0 || K::compare(e.ymin, w.ymax) > 0)
+    return PolygonPath::rejected_by_box;
+  const int a = K::compare(e.xmin, w.xmin), b = K::compare(w.xmax, e.xmax);
+  const int c = K::compare(e.ymin, w.ymin), d = K::compare(w.ymax, e.ymax);
+  if (a >= 0 && b >= 0 && c >= 0 && d >= 0) {
+    strictly = a > 0 && b > 0 && c > 0 && d > 0;
+    return PolygonPath::accepted_by_box;
+  }
+  return PolygonPath::clipped;
+}
+
+template <Kernel K>
+PolygonPath box_path(const Box2<typename K::FT>& e, const ConvexWindow<K>& w, bool& strictly) {
+  const auto& v = w.vertices();
+  const std::size_t m = v.size();
+  const typename K::Point c[4] = {
+      {e.xmin, e.ymin}, {e.xmax, e.ymin}, {e.xmax, e.ymax}, {e.xmin, e.ymax}};
+  bool all_in = true, all_strict = true;
+  for (std::size_t i = 0; i < m; ++i) {
+    int out = 0;
+    for (const auto& p : c) {
+      const int s = orient<K>(v[i], v[(i + 1) % m], p);
+      if (s < 0) {
+        ++out;
+        all_in = false;
+      }
+      if (s <= 0) all_strict = false;
+    }
+    if (out == 4) return PolygonPath::rejected_by_box;
+  }
+  strictly = all_strict;
+  return all_in ? PolygonPath::accepted_by_box : PolygonPath::clipped;
+}
+
+template <Kernel K, class Window>
+MultiPolygon<typename K::FT> clip_impl(const Polygon<typename K::FT>& p, const Window& w,
+                                       std::span<const typename K::Point> wv, bool rect,
+                                       const PolygonClipOptions& opt) {
+  using FT = typename K::FT;
+  PolygonPath path = PolygonPath::clipped;
+  bool strictly = false;
+  MultiPolygon<FT> out;
+  if (p.empty()) {
+    path = PolygonPath::rejected_by_box;
+  } else if (opt.box_fast_paths) {
+    path = box_path<K>(p.extent(), w, strictly);
+    if (path == PolygonPath::accepted_by_box && opt.mode == PolygonClipMode::split && !strictly)
+      path = PolygonPath::clipped;
+  }
+  if (opt.path) *opt.path = path;
+  if (p.empty() || path == PolygonPath::rejected_by_box) return out;
+  if (opt.mode == PolygonClipMode::raw) {
+    if (path == PolygonPath::accepted_by_box) return {p};
+    Clipper<K>& c = thread_clipper<K>(wv, rect);
+    c.load(p, false);
+    Ring<FT> outer;
+    std::vector<Ring<FT>> holes;
+    for (std::size_t r = 0; r < c.num_rings(); ++r) {
+      auto ring = c.input_ring(r);
+      c.run_pipeline(ring);
+      Ring<FT> coords;
+      for (const auto& v : ring) coords.push_back(v.p);
+      if (!c.ring_is_hole(r)) {
+        outer = std::move(coords);
+      } else if (!coords.empty()) {
+        holes.push_back(std::move(coords));
+      }
+    }
+    if (outer.empty() && holes.empty()) return out;
+    out.emplace_back(std::move(outer), std::move(holes));
+    return out;
+  }
+  if (path == PolygonPath::accepted_by_box) return canonicalize<K>(p);
+  Clipper<K>& c = thread_clipper<K>(wv, rect);
+  c.load(p, true);
+  return c.split();
+}
+
+}  // namespace
+
+template <Kernel K>
+void validate_polygon(const Polygon<typename K::FT>& p, std::string_view where) {
+  if constexpr (std::is_same_v<K, ExactKernel>) {
+    (void)p;
+    (void)where;
+  } else {
+    for (std::size_t r = 0; r < p.num_rings(); ++r) {
+      const auto& ring = p.ring(r);
+      bool ok = true;
+      for (const auto& v : ring) {
+        if constexpr (std::is_same_v<K, FloatKernel>) {
+          ok &= FloatKernel::in_domain(v.x) & FloatKernel::in_domain(v.y);
+        } else {
+          ok &= (v.x >= -FixedKernel::kMaxUnits) & (v.y >= -FixedKernel::kMaxUnits);
+        }
+      }
+      if (ok) continue;
+      for (std::size_t i = 0; i < ring.size(); ++i) {  // name the first bad one
+        const std::string at = std::string(where) + " ring " + std::to_string(r + 1) + " vertex " +
+                               std::to_string(i + 1);
+        validate_coordinate<K>(ring[i].x, at);
+        validate_coordinate<K>(ring[i].y, at);
+      }
+    }
+  }
+}
+
+template <Kernel K>
+MultiPolygon<typename K::FT> clip_polygon(const Polygon<typename K::FT>& p,
+                                          const Box2<typename K::FT>& window,
+                                          const PolygonClipOptions& opt) {
+  validate_window<K>(window);
+  validate_polygon<K>(p);
+  const auto wv = rect_window<K>(window);
+  return clip_impl<K>(p, window, std::span<const typename K::Point>(wv), true, opt);
+}
+
+template <Kernel K>
+MultiPolygon<typename K::FT> clip_polygon(const Polygon<typename K::FT>& p,
+                                          const ConvexWindow<K>& window,
+                                          const PolygonClipOptions& opt) {
+  validate_polygon<K>(p);
+  return clip_impl<K>(p, window, std::span<const typename K::Point>(window.vertices()), false, opt);
+}
+
+namespace {
+template <Kernel K>
+std::vector<Ring<typename K::FT>> stages_impl(const Ring<typename K::FT>& r,
+                                              std::span<const typename K::Point> wv, bool rect) {
+  using FT = typename K::FT;
+  Clipper<K> c(wv, rect);
+  c.load(Polygon<FT>(r), false);
+  std::vector<Ring<FT>> out;
+  out.push_back(r);
+  if (c.num_rings() == 0) {
+    for (std::size_t k = 0; k < c.num_stages(); ++k) out.emplace_back();
+    return out;
+  }
+  auto ring = c.input_ring(0);
+  typename Clipper<K>::VRing tmp;
+  for (std::size_t k = 0; k < c.num_stages(); ++k) {
+    c.stage(ring, tmp, k);
+    ring.swap(tmp);
+    Ring<FT> coords;
+    for (const auto& v : ring) coords.push_back(v.p);
+    out.push_back(std::move(coords));
+  }
+  return out;
+}
+}  // namespace
+
+template <Kernel K>
+std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename K::FT>& r,
+                                                            const Box2<typename K::FT>& window) {
+  validate_window<K>(window);
+  validate_polygon<K>(Polygon<typename K::FT>(r), "ring");
+  const auto wv = rect_window<K>(window);
+  return stages_impl<K>(r, std::span<const typename K::Point>(wv), true);
+}
+
+template <Kernel K>
+std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename K::FT>& r,
+                                                            const ConvexWindow<K>& window) {
+  validate_polygon<K>(Polygon<typename K::FT>(r), "ring");
+  return stages_impl<K>(r, std::span<const typename K::Point>(window.vertices()), false);
+}
+
+#define CLIPKIT_INSTANTIATE_POLYGON_CLIP(K)                                                   \
+  template void validate_polygon<K>(const Polygon<K::FT>&, std::string_view);                 \
+  template MultiPolygon<K::FT> clip_polygon<K>(const Polygon<K::FT>&, const Box2<K::FT>&,     \
+                                               const PolygonClipOptions&);                    \
+  template MultiPolygon<K::FT> clip_polygon<K>(const Polygon<K::FT>&, const ConvexWindow<K>&, \
+                                               const PolygonClipOptions&);                    \
+  template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,          \
+                                                                 const Box2<K::FT>&);         \
+  template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,          \
+                                                                 const ConvexWindow<K>&);
+CLIPKIT_INSTANTIATE_POLYGON_CLIP(FloatKernel)
+CLIPKIT_INSTANTIATE_POLYGON_CLIP(FixedKernel)
+CLIPKIT_INSTANTIATE_POLYGON_CLIP(ExactKernel)
+#undef CLIPKIT_INSTANTIATE_POLYGON_CLIP
+
+}  // namespace clipkit

@@ -1,0 +1,265 @@
+// Polygon clipping against convex windows: the seed's concave polygon, the
+// bounding-box cases, degenerate input, and canonicalize().
+#include <gtest/gtest.h>
+
+#include "clipkit/clip/polygon_clip.hpp"
+
+namespace clipkit {
+namespace {
+
+template <class K>
+struct PolygonClipTest : ::testing::Test {};
+using Kernels = ::testing::Types<FloatKernel, FixedKernel, ExactKernel>;
+TYPED_TEST_SUITE(PolygonClipTest, Kernels);
+
+template <Kernel K>
+typename K::FT num(long v) {
+  return typename K::FT(v);
+}
+
+template <Kernel K>
+Ring<typename K::FT> ring(std::initializer_list<std::pair<long, long>> pts) {
+  Ring<typename K::FT> r;
+  for (auto [x, y] : pts) r.push_back({num<K>(x), num<K>(y)});
+  return r;
+}
+
+template <Kernel K>
+Box2<typename K::FT> box(long x0, long y0, long x1, long y1) {
+  return {num<K>(x0), num<K>(y0), num<K>(x1), num<K>(y1)};
+}
+
+// The seed's Figure 7.10: a concave polygon (a comb whose back lies above
+// the window) that the window cuts into three pieces.
+template <Kernel K>
+Polygon<typename K::FT> seed_comb() {
+  return Polygon<typename K::FT>(ring<K>({{11, 14},
+                                          {0, 14},
+                                          {0, 12},
+                                          {1, 12},
+                                          {1, 5},
+                                          {2, 5},
+                                          {2, 12},
+                                          {4, 12},
+                                          {4, 5},
+                                          {5, 5},
+                                          {5, 12},
+                                          {7, 12},
+                                          {7, 5},
+                                          {8, 5},
+                                          {8, 12},
+                                          {11, 12}}));
+}
+
+TYPED_TEST(PolygonClipTest, SeedConcavePolygonSplitsIntoThreePieces) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  PolygonPath path{};
+  const auto r = clip_polygon<K>(seed_comb<K>(), box<K>(0, 0, 10, 10), {.path = &path});
+  EXPECT_EQ(path, PolygonPath::clipped);
+  const MultiPolygon<FT> expected = {
+      Polygon<FT>(ring<K>({{1, 5}, {2, 5}, {2, 10}, {1, 10}})),
+      Polygon<FT>(ring<K>({{4, 5}, {5, 5}, {5, 10}, {4, 10}})),
+      Polygon<FT>(ring<K>({{7, 5}, {8, 5}, {8, 10}, {7, 10}})),
+  };
+  EXPECT_EQ(r, expected);
+}
+
+TYPED_TEST(PolygonClipTest, SeedConcavePolygonRawIsOnePolygonWithBridges) {
+  using K = TypeParam;
+  const auto r =
+      clip_polygon<K>(seed_comb<K>(), box<K>(0, 0, 10, 10), {.mode = PolygonClipMode::raw});
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].holes().empty());
+  const auto& outer = r[0].outer();
+  // Three teeth of 4 vertices each, joined along y = 10 by bridge edges that
+  // run back and forth: the ring's area is still exactly the pieces' 15.
+  EXPECT_EQ(outer.size(), 12u);
+  EXPECT_EQ(twice_signed_area<K>(outer), Rational(30));
+  int on_top = 0;
+  for (const auto& p : outer) on_top += p.y == num<K>(10);
+  EXPECT_EQ(on_top, 6);
+  // Splitting the raw result gives the split result.
+  EXPECT_EQ(clip_polygon<K>(r[0], box<K>(0, 0, 10, 10)),
+            clip_polygon<K>(seed_comb<K>(), box<K>(0, 0, 10, 10)));
+}
+
+TYPED_TEST(PolygonClipTest, PipelineStageByStage) {
+  using K = TypeParam;
+  const auto stages = sutherland_hodgman_stages<K>(seed_comb<K>().outer(), box<K>(0, 0, 10, 10));
+  ASSERT_EQ(stages.size(), 5u);
+  EXPECT_EQ(stages[0], seed_comb<K>().outer());
+  // x >= 0 and x <= 10 leave the comb's back cut at x = 10 only; y >= 0
+  // changes nothing; y <= 10 cuts the teeth off the back.
+  EXPECT_EQ(stages[1].size(), 16u);
+  EXPECT_EQ(stages[2].size(), 16u);
+  EXPECT_EQ(stages[3], stages[2]);
+  EXPECT_EQ(stages[4].size(), 12u);
+}
+
+TYPED_TEST(PolygonClipTest, BoundingBoxFastPaths) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  const auto w = box<K>(0, 0, 10, 10);
+  PolygonPath path{};
+  // Above the window (the seed's Figure 7.19, left): no per-edge work.
+  const Polygon<FT> above(ring<K>({{2, 12}, {6, 11}, {4, 15}}));
+  EXPECT_TRUE(clip_polygon<K>(above, w, {.path = &path}).empty());
+  EXPECT_EQ(path, PolygonPath::rejected_by_box);
+  // Inside: returned as it is, in canonical form (here: counter-clockwise,
+  // starting at the smallest vertex).
+  const Polygon<FT> inside(ring<K>({{6, 3}, {2, 2}, {4, 8}}));
+  const auto r = clip_polygon<K>(inside, w, {.path = &path});
+  EXPECT_EQ(path, PolygonPath::accepted_by_box);
+  EXPECT_EQ(r, MultiPolygon<FT>{Polygon<FT>(ring<K>({{2, 2}, {6, 3}, {4, 8}}))});
+  EXPECT_EQ(r, clip_polygon<K>(inside, w, {.box_fast_paths = false}));
+  // Raw mode returns an accepted polygon unchanged.
+  EXPECT_EQ(clip_polygon<K>(inside, w, {.mode = PolygonClipMode::raw}), MultiPolygon<FT>{inside});
+  // Straddling: clipped in detail.
+  const Polygon<FT> straddle(ring<K>({{-5, 2}, {5, 2}, {5, 6}}));
+  const auto s = clip_polygon<K>(straddle, w, {.path = &path});
+  EXPECT_EQ(path, PolygonPath::clipped);
+  EXPECT_EQ(s, clip_polygon<K>(straddle, w, {.box_fast_paths = false}));
+  // The extent is cached in the polygon.
+  EXPECT_EQ(straddle.extent(), box<K>(-5, 2, 5, 6));
+}
+
+TYPED_TEST(PolygonClipTest, PolygonEnclosingTheWindowGivesTheWindow) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  const Polygon<FT> big(ring<K>({{-20, -20}, {30, -20}, {30, 30}, {-20, 30}}));
+  EXPECT_EQ(clip_polygon<K>(big, box<K>(0, 0, 10, 10)),
+            MultiPolygon<FT>{Polygon<FT>(ring<K>({{0, 0}, {10, 0}, {10, 10}, {0, 10}}))});
+  // A diamond around the window: its edges miss the window entirely.
+  const Polygon<FT> diamond(ring<K>({{5, -20}, {30, 5}, {5, 30}, {-20, 5}}));
+  EXPECT_EQ(clip_polygon<K>(diamond, box<K>(0, 0, 10, 10)),
+            MultiPolygon<FT>{Polygon<FT>(ring<K>({{0, 0}, {10, 0}, {10, 10}, {0, 10}}))});
+}
+
+TYPED_TEST(PolygonClipTest, HoleCutByTheWindowEdgeOpensTheOuterRing) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  // A square with a square hole; the window's right edge runs through the hole.
+  const Polygon<FT> p(ring<K>({{0, 0}, {10, 0}, {10, 10}, {0, 10}}),
+                      {ring<K>({{3, 3}, {3, 7}, {7, 7}, {7, 3}})});
+  const auto r = clip_polygon<K>(p, box<K>(-1, -1, 5, 11));
+  EXPECT_EQ(r, MultiPolygon<FT>{Polygon<FT>(
+                   ring<K>({{0, 0}, {5, 0}, {5, 3}, {3, 3}, {3, 7}, {5, 7}, {5, 10}, {0, 10}}))});
+  // A window that keeps the hole whole.
+  const auto whole = clip_polygon<K>(p, box<K>(1, 1, 9, 9));
+  EXPECT_EQ(whole, MultiPolygon<FT>{Polygon<FT>(ring<K>({{1, 1}, {9, 1}, {9, 9}, {1, 9}}),
+                                                {ring<K>({{3, 3}, {3, 7}, {7, 7}, {7, 3}})})});
+  // A window inside the hole: nothing.
+  EXPECT_TRUE(clip_polygon<K>(p, box<K>(4, 4, 6, 6)).empty());
+  // Split pieces each keep their own hole.
+  const Polygon<FT> two_holes(
+      ring<K>({{0, 0}, {20, 0}, {20, 4}, {0, 4}}),
+      {ring<K>({{1, 1}, {1, 2}, {2, 2}, {2, 1}}), ring<K>({{15, 1}, {15, 2}, {16, 2}, {16, 1}})});
+  const ConvexWindow<K> v = ConvexWindow<K>::make(ring<K>({{-1, -10}, {30, -10}, {-1, 21}}));
+  const auto pieces = clip_polygon<K>(two_holes, v);
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_EQ(pieces[0].holes().size(), 2u);
+}
+
+TYPED_TEST(PolygonClipTest, DegenerateInput) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  const auto w = box<K>(0, 0, 10, 10);
+  // Repeated and collinear vertices, an edge along the window edge, a vertex
+  // on a corner, clockwise orientation: one clean counter-clockwise square.
+  const Polygon<FT> messy(ring<K>(
+      {{0, 0}, {0, 5}, {0, 5}, {0, 10}, {5, 10}, {12, 10}, {12, 0}, {12, 0}, {6, 0}, {3, 0}}));
+  EXPECT_EQ(clip_polygon<K>(messy, w),
+            MultiPolygon<FT>{Polygon<FT>(ring<K>({{0, 0}, {10, 0}, {10, 10}, {0, 10}}))});
+  // Zero area: nothing in split mode, a degenerate ring in raw mode.
+  const Polygon<FT> flat(ring<K>({{-5, 5}, {15, 5}, {5, 5}}));
+  EXPECT_TRUE(clip_polygon<K>(flat, w).empty());
+  // Only touching the window along an edge or at a point: nothing.
+  const Polygon<FT> touch(ring<K>({{10, 0}, {20, 0}, {20, 10}, {10, 10}}));
+  EXPECT_TRUE(clip_polygon<K>(touch, w).empty());
+  const Polygon<FT> corner(ring<K>({{10, 10}, {20, 10}, {20, 20}}));
+  EXPECT_TRUE(clip_polygon<K>(corner, w).empty());
+  // Two pieces touching at one point on the window edge stay two pieces.
+  const Polygon<FT> bow(ring<K>({{2, 12}, {2, 8}, {5, 10}, {8, 8}, {8, 12}}));
+  const auto b = clip_polygon<K>(bow, w);
+  EXPECT_EQ(b, (MultiPolygon<FT>{Polygon<FT>(ring<K>({{2, 8}, {5, 10}, {2, 10}})),
+                                 Polygon<FT>(ring<K>({{5, 10}, {8, 8}, {8, 10}}))}));
+  // An empty polygon: nothing, in both modes.
+  EXPECT_TRUE(clip_polygon<K>(Polygon<FT>(), w).empty());
+  EXPECT_TRUE(clip_polygon<K>(Polygon<FT>(), w, {.mode = PolygonClipMode::raw}).empty());
+}
+
+TYPED_TEST(PolygonClipTest, SelfIntersectingInputIsClippedAsABoundary) {
+  using K = TypeParam;
+  using FT = typename K::FT;
+  // A bow-tie crossing at (5, 5), cut by x <= 8: the even-odd region inside
+  // the window is the left triangle and a trapezoid of the right one; the
+  // self-crossing stays in the boundary (it is not a vertex).
+  const Polygon<FT> bowtie(ring<K>({{0, 0}, {10, 10}, {10, 0}, {0, 10}}));
+  const auto r = clip_polygon<K>(bowtie, box<K>(-1, -1, 8, 11));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].outer(), ring<K>({{0, 0}, {8, 8}, {8, 2}, {0, 10}}));
+}
+
+TYPED_TEST(PolygonClipTest, ConvexWindowClipsLikeTheBox) {
+  using K = TypeParam;
+  const auto w = box<K>(0, 0, 10, 10);
+  const ConvexWindow<K> cw = as_convex_window<K>(w);
+  EXPECT_EQ(clip_polygon<K>(seed_comb<K>(), cw), clip_polygon<K>(seed_comb<K>(), w));
+  EXPECT_EQ(clip_polygon<K>(seed_comb<K>(), cw, {.mode = PolygonClipMode::raw}),
+            clip_polygon<K>(seed_comb<K>(), w, {.mode = PolygonClipMode::raw}));
+}
+
+TEST(PolygonClipRounding, FixedVerticesAreTheExactOnesRounded) {
+  // A triangle whose cut points are not on the grid (frac bits 0 here: the
+  // grid is the integers).
+  using FT = std::int32_t;
+  const Polygon<FT> t(Ring<FT>{{0, 0}, {30, 10}, {0, 20}});
+  const auto f = clip_polygon<FixedKernel>(t, Box2<FT>{0, 0, 10, 20});
+  const Polygon<Rational> te(Ring<Rational>{{0, 0}, {30, 10}, {0, 20}});
+  const auto e = clip_polygon<ExactKernel>(te, Box2<Rational>{0, 0, 10, 20});
+  ASSERT_EQ(e.size(), 1u);
+  // Exact: (0,0) (10,10/3) (10,50/3) (0,20).
+  EXPECT_EQ(e[0].outer()[1], (Point2<Rational>{10, Rational(10, 3)}));
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].outer(), (Ring<FT>{{0, 0}, {10, 3}, {10, 17}, {0, 20}}));
+}
+
+TEST(PolygonClipValidation, BadCoordinatesAreNamed) {
+  const Polygon<double> p(Ring<double>{{0, 0}, {1, 0}, {std::nan(""), 1}});
+  try {
+    clip_polygon<FloatKernel>(p, Box2<double>{0, 0, 1, 1});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("polygon ring 1 vertex 3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(clip_polygon<FloatKernel>(Polygon<double>(Ring<double>{{0, 0}, {1, 0}, {0, 1}}),
+                                         Box2<double>{1, 0, 0, 1}),
+               InvalidInput);
+}
+
+TEST(Canonicalize, RemovesDegeneraciesAndOrders) {
+  using K = ExactKernel;
+  using FT = Rational;
+  // Clockwise, repeated vertex, collinear vertex, a spike, starting anywhere.
+  const Polygon<FT> p(
+      ring<K>({{4, 4}, {4, 0}, {4, 0}, {2, 0}, {0, 0}, {0, 2}, {-3, 2}, {0, 2}, {0, 4}}),
+      {ring<K>({{1, 1}, {2, 1}, {2, 2}, {1, 2}})});
+  const auto c = canonicalize<K>(p);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].outer(), ring<K>({{0, 0}, {4, 0}, {4, 4}, {0, 4}}));
+  EXPECT_EQ(c[0].holes(), std::vector<Ring<FT>>{ring<K>({{1, 1}, {1, 2}, {2, 2}, {2, 1}})});
+  EXPECT_EQ(canonicalize<K>(c), c);  // idempotent
+  // Pieces sorted; all-collinear rings dropped.
+  const MultiPolygon<FT> mp = {Polygon<FT>(ring<K>({{5, 0}, {6, 0}, {5, 1}})),
+                               Polygon<FT>(ring<K>({{0, 0}, {1, 0}, {2, 0}})),
+                               Polygon<FT>(ring<K>({{0, 0}, {1, 0}, {0, 1}}))};
+  const auto cm = canonicalize<K>(mp);
+  ASSERT_EQ(cm.size(), 2u);
+  EXPECT_EQ(cm[0].outer()[0], (Point2<FT>{0, 0}));
+  EXPECT_EQ(cm[1].outer()[0], (Point2<FT>{5, 0}));
+  EXPECT_EQ(area<K>(cm), Rational(1));
+}
+
+}  // namespace
+}  // namespace clipkit
