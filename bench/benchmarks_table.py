@@ -4,9 +4,10 @@
     clipkit_bench --benchmark_out=run.json --benchmark_out_format=json ...
     bench/benchmarks_table.py run.json
 
-One table per workload: ns per item (from the median's items_per_second, which
-Google Benchmark computes from CPU time), the coefficient of variation, the
-`kept` counter, ratios against the anchors, and the line_clip_rect targets.
+One table per workload: time per item (from the median's items_per_second,
+which Google Benchmark computes from CPU time; ns per segment for
+line_clip_rect, µs per polygon for polygon_clip_rect), the coefficient of
+variation, the result counter, ratios against the anchors, and the targets.
 """
 import json
 import sys
@@ -20,15 +21,36 @@ TARGETS = {
         ("clipkit_fixed_liang_barsky", "naive_liang_barsky", 1.5),
         ("clipkit_exact_liang_barsky", "cgal_epeck", 1.0),
     ],
+    "polygon_clip_rect": [
+        ("clipkit_float", "geos_cliprect", 0.2),
+        ("clipkit_fixed", "geos_cliprect", 0.2),
+        ("clipkit_exact", "cgal_epeck", 0.2),
+    ],
 }
-ANCHORS = {"line_clip_rect": ["naive_liang_barsky", "cgal_epeck", "memcpy"]}
+# (implementation, limit): time per item of impl <= limit, in the table's unit.
+ABSOLUTE_TARGETS = {
+    "polygon_clip_rect": [("clipkit_float", 20.0), ("clipkit_fixed", 20.0)],
+}
+ANCHORS = {
+    "line_clip_rect": ["naive_liang_barsky", "cgal_epeck", "memcpy"],
+    "polygon_clip_rect": ["geos_cliprect", "boost", "clipper1", "cgal_epeck"],
+}
+# workload -> (item, unit, seconds per unit, count counter, result counter, result header)
+UNITS = {
+    "line_clip_rect": ("segment", "ns", 1e-9, "segments", "kept", "non-empty"),
+    "polygon_clip_rect": ("polygon", "µs", 1e-6, "polygons", "pieces", "pieces"),
+}
+DEFAULT_UNITS = ("item", "ns", 1e-9, "items", "kept", "kept")
 
 
 def load(path):
     with open(path) as f:
         data = json.load(f)
     runs = defaultdict(dict)  # workload -> impl -> {aggregate: entry}
-    for b in data["benchmarks"]:
+    # Registration order (family_index), also under --benchmark_enable_random_interleaving.
+    benchmarks = sorted(enumerate(data["benchmarks"]),
+                        key=lambda ib: (ib[1].get("family_index", 0), ib[0]))
+    for _, b in benchmarks:
         name = b.get("run_name", b["name"])
         workload, _, impl = name.partition("/")
         agg = b.get("aggregate_name", "single")
@@ -36,37 +58,52 @@ def load(path):
     return data.get("context", {}), runs
 
 
-def ns_per_item(entry):
-    return 1e9 / entry["items_per_second"]
-
-
 def main(path):
     context, runs = load(path)
     for workload, impls in runs.items():
-        anchors = [a for a in ANCHORS.get(workload, []) if a in impls]
+        item, unit, seconds, count_key, result_key, result_head = UNITS.get(
+            workload, DEFAULT_UNITS)
         stat = {}
+        errors = {}
         for impl, aggs in impls.items():
             e = aggs.get("median", aggs.get("single"))
+            if e.get("error_occurred"):
+                errors[impl] = e.get("error_message", "error")
+                continue
             cv = aggs.get("cv")
-            stat[impl] = (ns_per_item(e), cv["cpu_time"] if cv else None, e.get("kept"),
-                          e.get("segments"))
+            per_item = 1 / e["items_per_second"] / seconds
+            stat[impl] = (per_item, cv["cpu_time"] if cv else None, e.get(result_key),
+                          e.get(count_key), e.get("area_rel_err"))
+        anchors = [a for a in ANCHORS.get(workload, []) if a in stat]
+        has_area = any(s[4] is not None for s in stat.values())
         print(f"### {workload}\n")
-        head = "| implementation | segments | ns/segment | cv | non-empty |" + "".join(
-            f" vs {a} |" for a in anchors)
+        head = f"| implementation | {count_key} | {unit}/{item} | cv | {result_head} |"
+        if has_area:
+            head += " area vs exact |"
+        head += "".join(f" vs {a} |" for a in anchors)
         print(head)
-        print("|" + "---|" * (5 + len(anchors)))
-        for impl, (ns, cv, kept, n) in stat.items():
-            cells = [impl, f"{int(n):,}" if n else "", f"{ns:.1f}",
+        print("|" + "---|" * (5 + int(has_area) + len(anchors)))
+        for impl, (t, cv, kept, n, rel) in stat.items():
+            cells = [impl, f"{int(n):,}" if n else "", f"{t:.1f}",
                      f"{100 * cv:.1f}%" if cv is not None else "",
                      f"{int(kept)}" if kept is not None else ""]
-            cells += [f"{ns / stat[a][0]:.2f}x" for a in anchors]
+            if has_area:
+                cells.append("" if rel is None else ("equal" if rel == 0 else f"{rel:.1e}"))
+            cells += [f"{t / stat[a][0]:.2f}x" for a in anchors]
             print("| " + " | ".join(cells) + " |")
+        for impl, msg in errors.items():
+            print(f"| {impl} | ERROR: {msg} |")
         print()
         for impl, anchor, limit in TARGETS.get(workload, []):
             if impl in stat and anchor in stat:
                 r = stat[impl][0] / stat[anchor][0]
                 verdict = "met" if r <= limit else "NOT met"
                 print(f"- {impl} <= {limit}x {anchor}: {r:.2f}x, {verdict}")
+        for impl, limit in ABSOLUTE_TARGETS.get(workload, []):
+            if impl in stat:
+                t = stat[impl][0]
+                verdict = "met" if t <= limit else "NOT met"
+                print(f"- {impl} <= {limit:g} {unit}/{item}: {t:.1f} {unit}/{item}, {verdict}")
         print()
 
 

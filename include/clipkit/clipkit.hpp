@@ -2,7 +2,10 @@
 #pragma once
 
 #include "clipkit/clip/line_clip.hpp"
+#include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/clip/polygon_homogeneous.hpp"
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/geometry.hpp"
 #include "clipkit/core/kernel.hpp"
+#include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"

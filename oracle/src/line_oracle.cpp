@@ -6,32 +6,24 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
 
+#include "cgal_exact.hpp"
+
 #include <boost/variant/get.hpp>
 #include <stdexcept>
 
 namespace clipkit::oracle {
 namespace {
 
-using Q = CGAL::Gmpq;
-using EK = CGAL::Simple_cartesian<Q>;
-using P2 = EK::Point_2;
+using cgal::EK;
+using cgal::P2;
+using cgal::Q;
 using S2 = EK::Segment_2;
 using L2 = EK::Line_2;
 
-Q to_q(const Rational& r) {
-  return Q(r.get_mpq_t());
-}
-Rational from_q(const Q& q) {
-  Rational r;
-  mpq_set(r.get_mpq_t(), q.mpq());
-  return r;
-}
-P2 to_p(const Point2<Rational>& p) {
-  return P2(to_q(p.x), to_q(p.y));
-}
-Point2<Rational> from_p(const P2& p) {
-  return {from_q(p.x()), from_q(p.y())};
-}
+using cgal::from_p;
+using cgal::from_q;
+using cgal::to_p;
+using cgal::to_q;
 
 // Parameter of a point r on the line of s (s not degenerate).
 Rational param_of(const Segment2<Rational>& s, const Point2<Rational>& r) {

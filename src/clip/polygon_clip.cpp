@@ -157,21 +157,40 @@ class Clipper {
   // spike vertices and orient the outer ring counter-clockwise and the holes
   // clockwise (split mode); otherwise rings are taken as they are (raw mode).
   void load(const Polygon<FT>& poly, bool clean) {
+    skip_.assign(num_stages(), 0);
+    if (!poly.empty()) {
+      const Box2<FT>& e = poly.extent();
+      const Point c[4] = {{e.xmin, e.ymin}, {e.xmax, e.ymin}, {e.xmax, e.ymax}, {e.xmin, e.ymax}};
+      for (std::size_t k = 0; k < num_stages(); ++k) {
+        const std::int32_t line =
+            rect_ ? ~static_cast<std::int32_t>(kRectStageEdge[k]) : ~static_cast<std::int32_t>(k);
+        bool inside = true;
+        for (const Point& q : c)
+          inside = inside && side(Vx{q, kNoLine, kNoLine, kNoLine, 1}, line) > 0;
+        skip_[k] = inside;
+      }
+    }
     pts_.clear();
     nxt_.clear();
     ring_begin_.clear();
     ring_is_hole_.clear();
+    // In split mode an outer ring that collapses leaves its holes as regions
+    // of their own (the even-odd rule; only for invalid input), as in
+    // canonicalize(): they are then loaded as outer rings.
+    bool outer_collapsed = false;
     for (std::size_t r = 0; r < poly.num_rings(); ++r) {
       Ring<FT> ring = poly.ring(r);
+      const bool hole = r > 0 && !outer_collapsed;
       if (clean) {
         detail::remove_degenerate_vertices<K>(ring);
+        if (r == 0 && ring.empty()) outer_collapsed = true;
         const int s = ring_area_sign<K>(ring);
-        if ((r == 0 && s < 0) || (r > 0 && s > 0)) std::reverse(ring.begin(), ring.end());
+        if ((!hole && s < 0) || (hole && s > 0)) std::reverse(ring.begin(), ring.end());
       }
       if (ring.empty()) continue;
       const auto begin = static_cast<std::int32_t>(pts_.size());
       ring_begin_.push_back(begin);
-      ring_is_hole_.push_back(r > 0);
+      ring_is_hole_.push_back(hole);
       for (std::size_t i = 0; i < ring.size(); ++i) {
         pts_.push_back(ring[i]);
         nxt_.push_back(i + 1 < ring.size() ? begin + static_cast<std::int32_t>(i) + 1 : begin);
@@ -238,6 +257,9 @@ class Clipper {
   void run_pipeline(VRing& ring) const {
     VRing& tmp = pipe_tmp_;
     for (std::size_t k = 0; k < num_stages() && !ring.empty(); ++k) {
+      // Every vertex the pipeline makes lies in the polygon's extent; a stage
+      // whose open half-plane contains the extent changes nothing.
+      if (skip_[k]) continue;
       stage(ring, tmp, k);
       ring.swap(tmp);
     }
@@ -471,20 +493,55 @@ class Clipper {
     if (ha != hb) return ha < hb;
     return dir_cross(a, b) > 0;
   }
-  // Turning number of a closed ring of edge directions (exact): the number of
-  // times the direction passes the positive x axis counter-clockwise, minus
-  // clockwise.
-  int turning_number(const VRing& r) const {
-    int wraps = 0;
+  // Exact sign of the signed area of the ring of exact points behind `r`.
+  // Filter: the area of the rounded ring, off by at most
+  // sum_i e_i |q_{i+1} - q_{i-1}|_1 + 2 sum_i e_i e_{i+1} (e_i the rounding
+  // bound of vertex i, twice-area units) plus the evaluation error; else exact.
+  int area_sign(const VRing& r) const {
     const std::size_t n = r.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Dir d1{r[i].out, r[i].dir};
-      const Dir d2{r[(i + 1) % n].out, r[(i + 1) % n].dir};
-      const int turn = dir_cross(d1, d2);
-      if (turn > 0 && dir_less(d2, d1)) ++wraps;
-      if (turn < 0 && dir_less(d1, d2)) --wraps;
+    if constexpr (!std::is_same_v<K, ExactKernel>) {
+      double perturb = 0, twice = 0, eval = 0;
+      auto err = [&](const Vx& v) {
+        if constexpr (std::is_same_v<K, FixedKernel>) {
+          return v.b == kNoLine ? 0.0 : 0.5;
+        } else {
+          return float_err(v);
+        }
+      };
+      int128 exact_twice = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vx& a = r[i];
+        const Vx& b = r[(i + 1) % n];
+        const Vx& z = r[(i + n - 1) % n];
+        const double ea = err(a);
+        if (ea != 0)
+          perturb += ea * (std::fabs(double(b.p.x) - double(z.p.x)) +
+                           std::fabs(double(b.p.y) - double(z.p.y))) +
+                     2 * ea * err(b);
+        if constexpr (std::is_same_v<K, FixedKernel>) {
+          exact_twice += int128(a.p.x) * b.p.y - int128(a.p.y) * b.p.x;
+        } else {
+          const double l = a.p.x * b.p.y, q = a.p.y * b.p.x;
+          twice += l - q;
+          eval += std::fabs(l) + std::fabs(q);
+        }
+      }
+      double bound = perturb * (1 + 1e-9);
+      if constexpr (std::is_same_v<K, FixedKernel>) {
+        twice = double(exact_twice);
+        bound += std::fabs(twice) * 0x1p-52;
+      } else {
+        bound += (double(n) + 8) * 1.01 * fp::kEps * eval;
+      }
+      if (double(n) * fp::kEps < 0.01) {
+        if (twice > bound) return 1;
+        if (-twice > bound) return -1;
+      }
     }
-    return wraps;
+    Ring<Rational> ex;
+    ex.reserve(n);
+    for (const auto& v : r) ex.push_back(exact(v));
+    return sgn(twice_signed_area<ExactKernel>(ex));
   }
 
   // Exact point-in-ring: +1 inside, 0 on the boundary, -1 outside.
@@ -517,6 +574,7 @@ class Clipper {
   std::vector<std::int32_t> nxt_;
   std::vector<std::int32_t> ring_begin_;
   std::vector<bool> ring_is_hole_;
+  std::vector<char> skip_;  // stages that cannot change the loaded polygon
   mutable std::vector<signed char> side_;
 };
 
@@ -546,7 +604,12 @@ void Clipper<K>::cleanup(VRing& r, bool boundary_dirs) const {
         s.back().dir = v.dir;
         goto next;
       }
-      if (s.size() >= 2 && same_line(s[s.size() - 2].out, s.back().out)) {
+      // Two consecutive input edges are never collinear (the input was
+      // cleaned): only other pairs need the test.
+      if (s.size() >= 2 &&
+          !(s[s.size() - 2].out >= 0 && s.back().out >= 0 &&
+            nxt_[static_cast<std::size_t>(s[s.size() - 2].out)] == s.back().out) &&
+          same_line(s[s.size() - 2].out, s.back().out)) {
         const Vx mid = s.back();
         s.pop_back();
         s.back().dir = merged_dir(s.back(), mid, v);
@@ -590,7 +653,7 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     std::size_t begin = 0, end = 0;
     std::int32_t j0 = -1, j1 = -1;
     std::size_t r0 = 0, r1 = 0;  // chains: the junction refs of their ends
-    bool used = false, interval = false;
+    bool used = false;
   };
   VRing& abuf = abuf_;
   abuf.clear();
@@ -764,7 +827,6 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
       abuf.push_back(s);
       abuf.push_back(jv[static_cast<std::size_t>(a.j1)]);
       a.end = abuf.size();
-      a.interval = true;
       arcs.push_back(a);
     }
   }
@@ -845,10 +907,8 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     if (arcs[i].used) continue;
     VRing ring;
     std::size_t a = i;
-    bool has_interval = false;
     while (a != SIZE_MAX && !arcs[a].used) {
       arcs[a].used = true;
-      has_interval |= arcs[a].interval;
       const Vx& junction = jv[static_cast<std::size_t>(arcs[a].j0)];
       Vx first = abuf[arcs[a].begin];
       first.p = junction.p;
@@ -862,10 +922,10 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     if (a != i) continue;  // not closed: impossible for balanced input
     cleanup(ring, true);
     if (ring.empty()) continue;
-    // A ring that runs along the window boundary (counter-clockwise there,
-    // with the region inside the window on its left) bounds its region from
-    // outside: an outer ring. Others are decided by their turning number.
-    (has_interval || turning_number(ring) >= 0 ? outers : holes).push_back(std::move(ring));
+    // Outer rings are the counter-clockwise ones (exact area sign; for valid
+    // input the pieces' outer rings, and for a self-crossing ring the sign
+    // canonicalize() orients it by).
+    (area_sign(ring) >= 0 ? outers : holes).push_back(std::move(ring));
   }
 
   // 6. Holes into the pieces that contain them.
@@ -875,6 +935,9 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     for (const auto& v : r) c.push_back(v.p);
     return c;
   };
+  // With one piece every hole is its hole (for valid input it lies inside;
+  // for invalid input the even-odd region of the rings is the same either
+  // way); with several, each goes to the piece that contains it.
   std::vector<std::vector<Ring<FT>>> hole_of(outers.size());
   if (outers.size() == 1) {
     for (const auto& h : holes) hole_of[0].push_back(coords(h));
@@ -905,9 +968,13 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
   }
   MultiPolygon<FT> out;
   out.reserve(outers.size());
-  for (std::size_t o = 0; o < outers.size(); ++o)
-    out.emplace_back(coords(outers[o]), std::move(hole_of[o]));
-  return canonical_order<K>(std::move(out));
+  for (std::size_t o = 0; o < outers.size(); ++o) {
+    Ring<FT> outer = coords(outers[o]);
+    canonical_ring_order<K>(outer, hole_of[o]);
+    out.emplace_back(std::move(outer), std::move(hole_of[o]));
+  }
+  sort_polygons<K>(out);
+  return out;
 }
 
 template <Kernel K>
@@ -1022,9 +1089,9 @@ void validate_polygon(const Polygon<typename K::FT>& p, std::string_view where) 
       bool ok = true;
       for (const auto& v : ring) {
         if constexpr (std::is_same_v<K, FloatKernel>) {
-          ok &= FloatKernel::in_domain(v.x) & FloatKernel::in_domain(v.y);
+          ok &= (int(FloatKernel::in_domain(v.x)) & int(FloatKernel::in_domain(v.y))) != 0;
         } else {
-          ok &= (v.x >= -FixedKernel::kMaxUnits) & (v.y >= -FixedKernel::kMaxUnits);
+          ok &= (int(v.x >= -FixedKernel::kMaxUnits) & int(v.y >= -FixedKernel::kMaxUnits)) != 0;
         }
       }
       if (ok) continue;

@@ -16,9 +16,9 @@ LINESTRING(0 0)" 'clipkit: error: line 7: column 11: a LINESTRING needs at least
 expect_error "three points" 'LINESTRING(0 0, 1 1, 2 2)' \
   'clipkit: error: line 1: expected a LINESTRING with exactly 2 points' clip --window 0,0,1,1
 expect_error "not a linestring" 'POINT(0 0)' \
-  'clipkit: error: line 1: expected a LINESTRING with exactly 2 points, got a POINT' clip --window 0,0,1,1
+  'clipkit: error: line 1: expected a LINESTRING with exactly 2 points, a POLYGON or a MULTIPOLYGON, got a POINT' clip --window 0,0,1,1
 expect_error "empty linestring" 'LINESTRING EMPTY' \
-  'clipkit: error: line 1: expected a LINESTRING with exactly 2 points, got LINESTRING EMPTY' \
+  'clipkit: error: line 1: expected a LINESTRING with exactly 2 points, a POLYGON or a MULTIPOLYGON, got LINESTRING EMPTY' \
   clip --window 0,0,1,1
 expect_error "3D coordinate" 'LINESTRING(0 0 1, 1 1 1)' 'clipkit: error: line 1: column 16: expected' \
   clip --window 0,0,1,1

@@ -129,29 +129,30 @@ CLIPKIT_EXTERN_POLYGON_CLIP(FixedKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(ExactKernel)
 #undef CLIPKIT_EXTERN_POLYGON_CLIP
 
-template <class T, Kernel K>
-MultiPolygon<T> clip(const MultiPolygon<T>& mp, const Box2<T>& window,
-                     const PolygonClipOptions& opt) {
+namespace detail {
+template <Kernel K, class Window>
+MultiPolygon<typename K::FT> clip_each(const MultiPolygon<typename K::FT>& mp, const Window& window,
+                                       const PolygonClipOptions& opt) {
   PolygonClipOptions o = opt;
   o.path = nullptr;
-  MultiPolygon<T> out;
+  MultiPolygon<typename K::FT> out;
   for (const auto& p : mp) {
     auto r = clip_polygon<K>(p, window, o);
     for (auto& q : r) out.push_back(std::move(q));
   }
   return opt.mode == PolygonClipMode::split ? canonical_order<K>(std::move(out)) : out;
 }
+}  // namespace detail
+
+template <class T, Kernel K>
+MultiPolygon<T> clip(const MultiPolygon<T>& mp, const Box2<T>& window,
+                     const PolygonClipOptions& opt) {
+  return detail::clip_each<K>(mp, window, opt);
+}
 template <class T, Kernel K>
 MultiPolygon<T> clip(const MultiPolygon<T>& mp, const ConvexWindow<K>& window,
                      const PolygonClipOptions& opt) {
-  PolygonClipOptions o = opt;
-  o.path = nullptr;
-  MultiPolygon<T> out;
-  for (const auto& p : mp) {
-    auto r = clip_polygon<K>(p, window, o);
-    for (auto& q : r) out.push_back(std::move(q));
-  }
-  return opt.mode == PolygonClipMode::split ? canonical_order<K>(std::move(out)) : out;
+  return detail::clip_each<K>(mp, window, opt);
 }
 
 }  // namespace clipkit

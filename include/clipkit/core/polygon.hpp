@@ -243,6 +243,26 @@ void remove_degenerate_vertices(Ring<typename K::FT>& r) {
 
 }  // namespace detail
 
+// Canonical order of one polygon's rings, in place: each ring rotated to its
+// smallest rotation, holes sorted.
+template <Kernel K>
+void canonical_ring_order(Ring<typename K::FT>& outer, std::vector<Ring<typename K::FT>>& holes) {
+  detail::rotate_to_min<K>(outer);
+  for (auto& h : holes) detail::rotate_to_min<K>(h);
+  std::sort(holes.begin(), holes.end(), detail::ring_less<K>);
+}
+
+// Sorts polygons whose rings are already in canonical order.
+template <Kernel K>
+void sort_polygons(MultiPolygon<typename K::FT>& mp) {
+  using FT = typename K::FT;
+  std::sort(mp.begin(), mp.end(), [](const Polygon<FT>& a, const Polygon<FT>& b) {
+    if (a.outer() != b.outer()) return detail::ring_less<K>(a.outer(), b.outer());
+    return std::lexicographical_compare(a.holes().begin(), a.holes().end(), b.holes().begin(),
+                                        b.holes().end(), detail::ring_less<K>);
+  });
+}
+
 // Reorders a multipolygon into canonical order without touching vertices:
 // rings rotated to their smallest rotation, holes sorted, polygons sorted.
 template <Kernel K>
@@ -253,16 +273,10 @@ MultiPolygon<typename K::FT> canonical_order(MultiPolygon<typename K::FT> mp) {
   for (auto& p : mp) {
     Ring<FT> outer = p.outer();
     std::vector<Ring<FT>> holes = p.holes();
-    detail::rotate_to_min<K>(outer);
-    for (auto& h : holes) detail::rotate_to_min<K>(h);
-    std::sort(holes.begin(), holes.end(), detail::ring_less<K>);
+    canonical_ring_order<K>(outer, holes);
     out.emplace_back(std::move(outer), std::move(holes));
   }
-  std::sort(out.begin(), out.end(), [](const Polygon<FT>& a, const Polygon<FT>& b) {
-    if (a.outer() != b.outer()) return detail::ring_less<K>(a.outer(), b.outer());
-    return std::lexicographical_compare(a.holes().begin(), a.holes().end(), b.holes().begin(),
-                                        b.holes().end(), detail::ring_less<K>);
-  });
+  sort_polygons<K>(out);
   return out;
 }
 

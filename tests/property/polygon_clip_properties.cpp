@@ -1,0 +1,417 @@
+// Polygon clipping laws (clip/polygon_clip.hpp), for every kernel and window
+// type, against the CGAL oracles (Boolean_set_operations_2 for valid input,
+// the arrangement even-odd / winding oracle for any input) and between
+// modes, paths, window types and kernels. Sized by RC_PARAMS=max_success=N
+// (see tests/CMakeLists.txt).
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "clipkit/testing/polygon_contracts.hpp"
+#include "clipkit/testing/polygon_generators.hpp"
+
+namespace ck = clipkit;
+namespace ckt = clipkit::testing;
+using ck::PolygonClipMode;
+using ck::PolygonClipOptions;
+
+namespace {
+
+using ER = ck::Rational;
+using EMP = ck::MultiPolygon<ER>;
+
+// ---- windows ----
+
+struct BoxWindow {
+  template <ck::Kernel K>
+  static ck::Box2<typename K::FT> gen() {
+    return *ckt::gen_box<K>();
+  }
+};
+struct ConvexWindowGen {
+  template <ck::Kernel K>
+  static ck::ConvexWindow<K> gen() {
+    return *ckt::gen_convex_window<K>();
+  }
+};
+
+template <ck::Kernel K, class Window>
+ck::MultiPolygon<typename K::FT> run(const ck::MultiPolygon<typename K::FT>& p, const Window& w,
+                                     PolygonClipMode mode, bool fast = true) {
+  PolygonClipOptions o;
+  o.mode = mode;
+  o.box_fast_paths = fast;
+  return ck::clip<typename K::FT, K>(p, w, o);
+}
+
+template <class MP>
+std::string show(const MP& mp) {
+  return ckt::text_of(mp);
+}
+
+// Fails with the input and both sides when a != b.
+template <class In, class MP>
+void expect_same(const In& input, const MP& a, const MP& b, const std::string& what) {
+  if (a == b) return;
+  RC_FAIL(what + "\n  input: " + show(input) + "\n  left:  " + show(a) + "\n  right: " + show(b));
+}
+
+// Equal, or (exact kernel) the same pieces up to how they touch at points.
+bool same_pieces(const EMP& a, const EMP& b) {
+  return a == b || ckt::detail::pinch_equivalent(a, b);
+}
+
+// ---- against the oracles ----
+
+// Split mode: the pieces of P ∩ W (BSO oracle; even-odd oracle for invalid P).
+template <ck::Kernel K, class WG>
+void split_matches_oracle() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  const auto got = run<K>(p, w, PolygonClipMode::split);
+  if (auto bad = ckt::check_polygon_clip<K>(p, w, got, PolygonClipMode::split)) RC_FAIL(*bad);
+}
+
+// Raw mode: the winding identity for any P, the area identity for valid P.
+template <ck::Kernel K, class WG>
+void raw_matches_oracle() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  const auto got = run<K>(p, w, PolygonClipMode::raw);
+  if (auto bad = ckt::check_polygon_clip<K>(p, w, got, PolygonClipMode::raw)) RC_FAIL(*bad);
+}
+
+// Self-intersecting, overlapping and zero-area rings: the even-odd region
+// (split) and the winding integral (raw) of the oracle.
+template <ck::Kernel K, class WG>
+void any_rings_match_even_odd_oracle() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_any_polygons<K>(ckt::exact_window<K>(w));
+  const auto oracle = ckt::make_polygon_oracle<K>(p, w);
+  for (auto mode : {PolygonClipMode::split, PolygonClipMode::raw})
+    if (auto bad = oracle.check(run<K>(p, w, mode), mode)) RC_FAIL(*bad);
+}
+
+// ---- algebraic laws ----
+
+// Exact: splitting the raw result gives the split result (the raw rings'
+// bridges cancel). Rounded kernels: the raw result, the most degenerate input
+// there is (overlapping bridge edges along the window), is itself clipped to
+// contract by split mode.
+template <ck::Kernel K, class WG>
+void split_of_raw_is_split() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_valid_polygons<K>(ckt::exact_window<K>(w));
+  const auto raw = run<K>(p, w, PolygonClipMode::raw);
+  const auto again = run<K>(raw, w, PolygonClipMode::split);
+  if constexpr (std::is_same_v<K, ck::ExactKernel>) {
+    const auto split = run<K>(p, w, PolygonClipMode::split);
+    if (!same_pieces(again, split))
+      RC_FAIL("split(raw(P)) != split(P)\n  input: " + show(p) + "\n  raw: " + show(raw) +
+              "\n  split(raw): " + show(again) + "\n  split: " + show(split));
+  } else {
+    if (auto bad = ckt::check_polygon_clip<K>(raw, w, again, PolygonClipMode::split))
+      RC_FAIL("split of raw: " + *bad);
+  }
+}
+
+// A window related to w (its hull with a few points near it), as a ring.
+ck::ConvexWindow<ck::ExactKernel> gen_overlapping_window(const std::vector<ck::Point2<ER>>& w) {
+  std::vector<ck::Point2<ER>> pts;
+  const int n = *rc::gen::inRange(3, 7);
+  for (int i = 0; i < n; ++i) pts.push_back(*ckt::polygen::gen_related_point<ck::ExactKernel>(w));
+  auto hull = ckt::convex_hull<ck::ExactKernel>(pts);
+  RC_PRE(hull.size() >= 3);
+  return ck::ConvexWindow<ck::ExactKernel>::make(hull);
+}
+
+// Two exact results cover the same region: the even-odd region of all their
+// rings together (their symmetric difference) is empty.
+inline bool same_region(const EMP& a, const EMP& b) {
+  auto rings = ck::oracle::rings_of(a);
+  for (auto& r : ck::oracle::rings_of(b)) rings.push_back(std::move(r));
+  return ck::oracle::even_odd_area(rings) == 0;
+}
+
+// clip(clip(P, W1), W2) == clip(P, W1 ∩ W2) (exact; W1 ∩ W2 by the oracle).
+void clip_composes() {
+  using K = ck::ExactKernel;
+  const auto w1 = *ckt::gen_convex_window<K>();
+  const auto r1 = ckt::exact_window<K>(w1);
+  const auto w2 = gen_overlapping_window(r1);
+  const auto r2 = ckt::exact_window<K>(w2);
+  const auto w12 = ck::oracle::intersect_convex({ck::Polygon<ER>(r1)}, r2);
+  RC_PRE(w12.size() == 1u);
+  const auto w = ck::ConvexWindow<K>::make(w12[0].outer());
+  const auto p = *ckt::gen_polygons<K>(r1);
+  const auto twice = run<K>(run<K>(p, w1, PolygonClipMode::split), w2, PolygonClipMode::split);
+  const auto once = run<K>(p, w, PolygonClipMode::split);
+  // Invalid input (holes outside their outer ring, rings touching with the
+  // wrong orientation) may come back with pinch points represented
+  // differently; its region must still be the same.
+  if (!ck::oracle::is_valid_polygon_set(p)) {
+    RC_ASSERT(same_region(twice, once));
+    return;
+  }
+  if (!same_pieces(twice, once))
+    RC_FAIL("clip(clip(P, W1), W2) != clip(P, W1 ∩ W2)\n  input: " + show(p) +
+            "\n  W1 ∩ W2: " + show(w12) + "\n  twice: " + show(twice) + "\n  once:  " + show(once));
+}
+
+// area(P ∩ W) <= min(area(P), area(W)) (exact), and equality when the window
+// contains P.
+template <class WG>
+void area_is_bounded() {
+  using K = ck::ExactKernel;
+  const auto w = WG::template gen<K>();
+  const auto r = ckt::exact_window<K>(w);
+  const auto p = *ckt::gen_valid_polygons<K>(r);
+  const auto got = run<K>(p, w, PolygonClipMode::split);
+  const ER a = ck::area<K>(got);
+  const ER ap = ck::area<K>(ck::canonicalize<K>(p));
+  const ER aw = ck::area<K>(EMP{ck::Polygon<ER>(r)});
+  RC_ASSERT(a <= ap);
+  RC_ASSERT(a <= aw);
+  RC_ASSERT(a >= 0);
+}
+
+// Exact: clip(clip(P, W), W) == clip(P, W), every window, any input.
+// Rounded kernels, rectangles, valid input: the rounded vertices stay in the
+// closed window (the cut coordinate is exact, the other rounds between grid
+// values), so the second clip returns the result in canonical form. (Not for
+// invalid input: a rounded piece of a self-intersecting ring may run along
+// the window boundary twice and is split there again.)
+template <ck::Kernel K, class WG>
+void clip_is_idempotent() {
+  const auto w = WG::template gen<K>();
+  const auto r = ckt::exact_window<K>(w);
+  const auto p = std::is_same_v<K, ck::ExactKernel> ? *ckt::gen_polygons<K>(r)
+                                                    : *ckt::gen_valid_polygons<K>(r);
+  const auto once = run<K>(p, w, PolygonClipMode::split);
+  const auto twice = run<K>(once, w, PolygonClipMode::split);
+  if constexpr (std::is_same_v<K, ck::ExactKernel>) {
+    // As in clip_composes: invalid input keeps its region, not necessarily
+    // its representation at pinch points.
+    if (!ck::oracle::is_valid_polygon_set(p)) {
+      RC_ASSERT(same_region(twice, once));
+      return;
+    }
+    expect_same(p, twice, once, "clip(clip(P, W), W) == clip(P, W)");
+  } else {
+    expect_same(p, twice, ck::canonicalize<K>(once),
+                "clip(clip(P, W), W) == canonicalize(clip(P, W))");
+  }
+}
+
+// The bounding-box fast paths are an optimisation only: the same result
+// with and without them, both modes.
+template <ck::Kernel K, class WG>
+void fast_paths_change_nothing() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  for (auto mode : {PolygonClipMode::split, PolygonClipMode::raw}) {
+    const auto fast = run<K>(p, w, mode, true);
+    const auto full = run<K>(p, w, mode, false);
+    expect_same(p, fast, full, std::string(ck::to_string(mode)) + ": fast paths == full pipeline");
+  }
+}
+
+// The rectangle path and the convex path on the same rectangle agree (split).
+template <ck::Kernel K>
+void box_equals_convex_window() {
+  const auto w = *ckt::gen_box<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  const auto boxed = run<K>(p, w, PolygonClipMode::split);
+  const auto convex = run<K>(p, ck::as_convex_window<K>(w), PolygonClipMode::split);
+  expect_same(p, boxed, convex, "rectangle path == convex path");
+}
+
+// Grid input, which every kernel represents exactly, gets the same decisions:
+// the fixed result is the exact one with every vertex rounded (both modes:
+// raw in place, split then canonical order), the float one has the exact
+// one's structure with every vertex within 4 ulp(M).
+template <class WG>
+void kernels_agree_on_grid_input() {
+  using FK = ck::FixedKernel;
+  using DK = ck::FloatKernel;
+  using XK = ck::ExactKernel;
+  const auto w = WG::template gen<FK>();
+  const auto p = *ckt::gen_polygons<FK>(ckt::exact_window<FK>(w));
+  auto conv = [](const auto& mp, auto f) {
+    using T = decltype(f(std::int32_t{}));
+    ck::MultiPolygon<T> out;
+    for (const auto& q : mp) {
+      auto ring = [&](const ck::Ring<std::int32_t>& r) {
+        ck::Ring<T> o;
+        for (const auto& v : r) o.push_back({f(v.x), f(v.y)});
+        return o;
+      };
+      std::vector<ck::Ring<T>> holes;
+      for (const auto& h : q.holes()) holes.push_back(ring(h));
+      out.emplace_back(ring(q.outer()), std::move(holes));
+    }
+    return out;
+  };
+  auto to_d = [](std::int32_t v) { return double(v); };
+  auto to_e = [](std::int32_t v) { return ER(v); };
+  const auto pd = conv(p, to_d);
+  const auto pe = conv(p, to_e);
+  auto window_as = [&](auto f, auto kernel) {
+    using KK = decltype(kernel);
+    if constexpr (std::is_same_v<WG, BoxWindow>) {
+      return ck::Box2<typename KK::FT>{f(w.xmin), f(w.ymin), f(w.xmax), f(w.ymax)};
+    } else {
+      std::vector<typename KK::Point> v;
+      for (const auto& q : w.vertices()) v.push_back({f(q.x), f(q.y)});
+      return ck::ConvexWindow<KK>::make(v);
+    }
+  };
+  const auto wd = window_as(to_d, DK{});
+  const auto we = window_as(to_e, XK{});
+  double m = ckt::polygon_magnitude<FK>(p);
+  for (const auto& q : ckt::exact_window<FK>(w))
+    m = std::max({m, std::fabs(ck::round_to_double(q.x)), std::fabs(ck::round_to_double(q.y))});
+  const ER delta = ckt::rounding_bound<DK>(m);
+  for (auto mode : {PolygonClipMode::split, PolygonClipMode::raw}) {
+    const auto rx = run<FK>(p, w, mode);
+    const auto rd = run<DK>(pd, wd, mode);
+    const auto re = run<XK>(pe, we, mode);
+    if (mode == PolygonClipMode::split) {
+      expect_same(p, rx, ckt::round_vertices<FK>(re), "fixed split == exact split rounded");
+    } else {
+      // Raw: vertex for vertex, in pipeline order.
+      RC_ASSERT(rx.size() == re.size());
+      for (std::size_t i = 0; i < rx.size(); ++i) {
+        RC_ASSERT(rx[i].num_rings() == re[i].num_rings());
+        for (std::size_t k = 0; k < rx[i].num_rings(); ++k) {
+          const auto& a = rx[i].ring(k);
+          const auto& b = re[i].ring(k);
+          RC_ASSERT(a.size() == b.size());
+          for (std::size_t j = 0; j < a.size(); ++j) {
+            RC_ASSERT(ER(a[j].x) == ER(ck::round_to_grid_mpz(b[j].x, 0)));
+            RC_ASSERT(ER(a[j].y) == ER(ck::round_to_grid_mpz(b[j].y, 0)));
+            RC_ASSERT(ckt::detail::coordinate_close<DK>(rd[i].ring(k)[j].x, b[j].x, delta));
+            RC_ASSERT(ckt::detail::coordinate_close<DK>(rd[i].ring(k)[j].y, b[j].y, delta));
+          }
+        }
+      }
+      RC_ASSERT(rd.size() == re.size());
+      continue;
+    }
+    if (auto bad = ckt::detail::multipolygon_close<DK>(rd, re, delta))
+      RC_FAIL("float vs exact: " + *bad + "\n  float: " + show(rd) + "\n  exact: " + show(re));
+  }
+}
+
+// Raw mode returns, per ring, the last stage of the published pipeline.
+template <ck::Kernel K, class WG>
+void raw_is_the_pipeline() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  for (const auto& q : p) {
+    const auto raw = run<K>({q}, w, PolygonClipMode::raw, false);
+    std::vector<ck::Ring<typename K::FT>> want;
+    for (std::size_t i = 0; i < q.num_rings(); ++i)
+      want.push_back(ck::sutherland_hodgman_stages<K>(q.ring(i), w).back());
+    std::vector<ck::Ring<typename K::FT>> got;
+    for (const auto& r : raw)
+      for (std::size_t i = 0; i < r.num_rings(); ++i) got.push_back(r.ring(i));
+    // Rings the pipeline empties may be left out of the raw polygon.
+    std::vector<ck::Ring<typename K::FT>> nonempty;
+    for (const auto& r : want)
+      if (!r.empty()) nonempty.push_back(r);
+    RC_ASSERT(got == want || got == nonempty);
+  }
+}
+
+}  // namespace
+
+#define CLIPKIT_POLYGON_PROPS(NAME)                    \
+  RC_GTEST_PROP(PolygonClipFloat, NAME##_box, ()) {    \
+    NAME<ck::FloatKernel, BoxWindow>();                \
+  }                                                    \
+  RC_GTEST_PROP(PolygonClipFloat, NAME##_convex, ()) { \
+    NAME<ck::FloatKernel, ConvexWindowGen>();          \
+  }                                                    \
+  RC_GTEST_PROP(PolygonClipFixed, NAME##_box, ()) {    \
+    NAME<ck::FixedKernel, BoxWindow>();                \
+  }                                                    \
+  RC_GTEST_PROP(PolygonClipFixed, NAME##_convex, ()) { \
+    NAME<ck::FixedKernel, ConvexWindowGen>();          \
+  }                                                    \
+  RC_GTEST_PROP(PolygonClipExact, NAME##_box, ()) {    \
+    NAME<ck::ExactKernel, BoxWindow>();                \
+  }                                                    \
+  RC_GTEST_PROP(PolygonClipExact, NAME##_convex, ()) { \
+    NAME<ck::ExactKernel, ConvexWindowGen>();          \
+  }
+
+CLIPKIT_POLYGON_PROPS(split_matches_oracle)
+CLIPKIT_POLYGON_PROPS(raw_matches_oracle)
+CLIPKIT_POLYGON_PROPS(fast_paths_change_nothing)
+CLIPKIT_POLYGON_PROPS(raw_is_the_pipeline)
+
+RC_GTEST_PROP(PolygonClipExact, any_rings_match_even_odd_oracle_box, ()) {
+  any_rings_match_even_odd_oracle<ck::ExactKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipExact, any_rings_match_even_odd_oracle_convex, ()) {
+  any_rings_match_even_odd_oracle<ck::ExactKernel, ConvexWindowGen>();
+}
+RC_GTEST_PROP(PolygonClipFixed, any_rings_match_even_odd_oracle_box, ()) {
+  any_rings_match_even_odd_oracle<ck::FixedKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipFloat, any_rings_match_even_odd_oracle_convex, ()) {
+  any_rings_match_even_odd_oracle<ck::FloatKernel, ConvexWindowGen>();
+}
+
+RC_GTEST_PROP(PolygonClipExact, split_of_raw_is_split_box, ()) {
+  split_of_raw_is_split<ck::ExactKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipExact, split_of_raw_is_split_convex, ()) {
+  split_of_raw_is_split<ck::ExactKernel, ConvexWindowGen>();
+}
+RC_GTEST_PROP(PolygonClipFixed, split_of_raw_is_split_box, ()) {
+  split_of_raw_is_split<ck::FixedKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipFloat, split_of_raw_is_split_convex, ()) {
+  split_of_raw_is_split<ck::FloatKernel, ConvexWindowGen>();
+}
+
+RC_GTEST_PROP(PolygonClipExact, clip_composes, ()) {
+  clip_composes();
+}
+RC_GTEST_PROP(PolygonClipExact, area_is_bounded_box, ()) {
+  area_is_bounded<BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipExact, area_is_bounded_convex, ()) {
+  area_is_bounded<ConvexWindowGen>();
+}
+
+RC_GTEST_PROP(PolygonClipExact, clip_is_idempotent_box, ()) {
+  clip_is_idempotent<ck::ExactKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipExact, clip_is_idempotent_convex, ()) {
+  clip_is_idempotent<ck::ExactKernel, ConvexWindowGen>();
+}
+RC_GTEST_PROP(PolygonClipFixed, clip_is_idempotent_box, ()) {
+  clip_is_idempotent<ck::FixedKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipFloat, clip_is_idempotent_box, ()) {
+  clip_is_idempotent<ck::FloatKernel, BoxWindow>();
+}
+
+RC_GTEST_PROP(PolygonClipFloat, box_equals_convex_window, ()) {
+  box_equals_convex_window<ck::FloatKernel>();
+}
+RC_GTEST_PROP(PolygonClipFixed, box_equals_convex_window, ()) {
+  box_equals_convex_window<ck::FixedKernel>();
+}
+RC_GTEST_PROP(PolygonClipExact, box_equals_convex_window, ()) {
+  box_equals_convex_window<ck::ExactKernel>();
+}
+
+RC_GTEST_PROP(PolygonClip, kernels_agree_on_grid_input_box, ()) {
+  kernels_agree_on_grid_input<BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClip, kernels_agree_on_grid_input_convex, ()) {
+  kernels_agree_on_grid_input<ConvexWindowGen>();
+}
