@@ -33,21 +33,27 @@ pkg_check_modules(CLIPKIT_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 
 # ---- the library ----
 file(GLOB CLIPKIT_CLIP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/clip/*.cpp)
+file(GLOB CLIPKIT_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/raster/*.cpp)
 set(CLIPKIT_IO_SOURCES "")
 if(CLIPKIT_WITH_IO)
   file(GLOB CLIPKIT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+  find_package(PNG REQUIRED)  # io/image: PNG output
 endif()
 add_library(clipkit
   src/core/rational.cpp
   src/core/expansion.cpp
   src/core/kernel.cpp
   ${CLIPKIT_CLIP_SOURCES}
+  ${CLIPKIT_RASTER_SOURCES}
   ${CLIPKIT_IO_SOURCES})
 add_library(clipkit::clipkit ALIAS clipkit)
 target_include_directories(clipkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(clipkit PUBLIC PkgConfig::CLIPKIT_GMP)
+if(CLIPKIT_WITH_IO)
+  target_link_libraries(clipkit PRIVATE PNG::PNG)
+endif()
 clipkit_warnings(clipkit)
 target_compile_features(clipkit PUBLIC cxx_std_20)
 set_target_properties(clipkit PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -26,6 +26,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/clipkitConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clipkitConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/clipkitConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/clipkit)
+# The static library's io/image objects need libpng.
+set(CLIPKIT_PC_PNG "")
+if(CLIPKIT_WITH_IO)
+  set(CLIPKIT_PC_PNG " libpng")
+endif()
 # The .pc file finds the prefix relative to itself, so `cmake --install --prefix` works.
 file(RELATIVE_PATH CLIPKIT_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/clipkit.pc.in ${CMAKE_CURRENT_BINARY_DIR}/clipkit.pc @ONLY)

@@ -13,7 +13,8 @@ if(TARGET clipkit_oracle)
     report.cpp
     report_line_clipping.cpp
     polygon_agreement.cpp
-    report_polygon_clipping.cpp)
+    report_polygon_clipping.cpp
+    report_bitmap.cpp)
   target_link_libraries(clipkit_cli PRIVATE clipkit_oracle)
   target_compile_definitions(clipkit_cli PRIVATE CLIPKIT_HAVE_ORACLE=1)
 endif()

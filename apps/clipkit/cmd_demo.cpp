@@ -19,7 +19,8 @@ self-contained report (inline CSS and SVG) that walks the pipeline of the
 seed chapter with figures computed in all three kernels, and a table of how
 each kernel and algorithm agreed with the exact CGAL oracle on N random,
 degenerate-biased cases per family. Chapters: 1. Line clipping, 2. Polygon
-clipping.
+clipping, 3. Bitmaps (the seed's program; also writes DIR/bitmap-0.png,
+bitmap-1.png and bitmap-2.png).
 
 options:
   --out DIR      output directory (required)
@@ -39,7 +40,7 @@ disagreement (the report is still written); 2 bad usage or a file error.
 )";
 
 using Chapter = void (*)(Report&, const DemoOptions&);
-constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping};
+constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping, chapter_bitmaps};
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   // Write a sibling temporary and rename it over the target: never half-written.

@@ -570,6 +570,10 @@ class Clipper {
   VRing abuf_, ring_buf_;
   mutable VRing pipe_tmp_, clean_tmp_;
   std::vector<std::size_t> jstart_, jends_, jfill_;
+  struct Key {
+    double pos, err;  // position along the window edge and its rounding bound
+  };
+  std::vector<Key> keys_;
   std::vector<Point> pts_;
   std::vector<std::int32_t> nxt_;
   std::vector<std::int32_t> ring_begin_;
@@ -771,17 +775,55 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     const int cx = K::compare(b.x, a.x);
     return cx != 0 ? std::pair<int, int>{0, cx} : std::pair<int, int>{1, K::compare(b.y, a.y)};
   };
-  auto ref_cmp = [&](const JRef& x, const JRef& y) {
+  // Sort keys: the position along the edge as a double (signed so that it
+  // grows counter-clockwise) with its rounding bound; ties within the bound
+  // are decided exactly.
+  std::vector<Key>& keys = keys_;
+  keys.resize(refs.size());
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    const JRef& x = refs[i];
+    if (x.corner || std::is_same_v<K, ExactKernel>) {
+      keys[i] = {0, 0};
+      continue;
+    }
+    const auto [axis, sense] = along_axis(x.edge);
+    const FT& c = axis == 0 ? x.v.p.x : x.v.p.y;
+    if constexpr (!std::is_same_v<K, ExactKernel>) {
+      keys[i].pos = sense * double(c);  // exact: |int32| < 2^53, or a double
+      if constexpr (std::is_same_v<K, FloatKernel>) {
+        keys[i].err = float_err(x.v);
+      } else {
+        keys[i].err = 0;
+      }
+    }
+  }
+  auto ref_cmp_keyed = [&](std::size_t a, std::size_t b) {
+    const JRef& x = refs[a];
+    const JRef& y = refs[b];
     if (x.edge != y.edge) return x.edge < y.edge ? -1 : 1;
     if (x.corner != y.corner) return x.corner > y.corner ? -1 : 1;
     if (x.corner) return 0;
+    if constexpr (!std::is_same_v<K, ExactKernel>) {
+      const double d = keys[a].pos - keys[b].pos;
+      if constexpr (std::is_same_v<K, FixedKernel>) {
+        if (d != 0) return d > 0 ? 1 : -1;  // rounding to the grid is monotone
+      } else {
+        const double bound = 2.0 * (keys[a].err + keys[b].err);
+        if (d > bound) return 1;
+        if (-d > bound) return -1;
+      }
+    }
     const auto [axis, sense] = along_axis(x.edge);
     return compare_coord(x.v, y.v, axis) * sense;
+  };
+  auto ref_cmp = [&](const JRef& x, const JRef& y) {
+    return ref_cmp_keyed(static_cast<std::size_t>(&x - refs.data()),
+                         static_cast<std::size_t>(&y - refs.data()));
   };
   std::vector<std::size_t> order(refs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return ref_cmp(refs[a], refs[b]) < 0; });
+            [&](std::size_t a, std::size_t b) { return ref_cmp_keyed(a, b) < 0; });
   std::vector<std::int32_t> jid(refs.size());
   std::vector<Vx> jv;              // representative vertex of each junction
   std::vector<std::size_t> jedge;  // window edge of the interval starting there

@@ -21,6 +21,10 @@ else
   grep -q "^wrote $out/index.html: .* 300 cases .* 0 mismatches$" "$WORK/out" ||
     fail "unexpected summary: $(cat "$WORK/out")"
   [[ ! -e "$out/index.html.tmp" ]] || fail "temporary file left behind"
+  for i in 0 1 2; do
+    [[ -s "$out/bitmap-$i.png" ]] || fail "demo did not write $out/bitmap-$i.png"
+  done
+  grep -q 'Polygon clipping' "$out/index.html" || fail "index.html has no 'Polygon clipping' chapter"
 fi
 
 # Deterministic: the same seed writes the same page.

@@ -29,6 +29,11 @@
 //   boundary edges after splitting every edge at every vertex on it; rounded
 //   kernels: the rounding of such an exact result, found by mapping every
 //   result vertex back to an oracle vertex that rounds to it) it is accepted.
+//   For the rounded kernels that representation is pinned: when the result
+//   is not the oracle's rounding, clipkit's exact result on the same input
+//   must match the oracle as above, and the rounded result must be that
+//   exact result rounded (fixed: exactly; float: within delta), since all
+//   three kernels take the same decisions.
 // Split mode, exact kernel, any members: the result is in canonical form
 // (result == canonicalize(result)).
 // Split mode, any members (also the fallback for invalid ones):
@@ -394,70 +399,6 @@ inline bool pinch_equivalent(const MultiPolygon<Rational>& a, const MultiPolygon
   return oracle::even_odd_area(both) == 0;
 }
 
-// Whether `got` (a rounded result) is the rounding of an exact multipolygon
-// that is pinch-equivalent to `want`: every result vertex is replaced by an
-// oracle vertex it may be the rounding of (fixed: rounds to it exactly;
-// float: within delta), trying the combinations where that is ambiguous.
-template <Kernel K>
-bool unrounds_to_pinch_equivalent(const MultiPolygon<typename K::FT>& got,
-                                  const MultiPolygon<Rational>& want, const Rational& delta) {
-  using P = Point2<Rational>;
-  std::vector<P> verts;
-  for (const auto& r : oracle::rings_of(want)) verts.insert(verts.end(), r.begin(), r.end());
-  std::sort(verts.begin(), verts.end(), ::clipkit::detail::lex_less<P>);
-  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  auto is_rounding = [&](const typename K::FT& g, const Rational& v) {
-    if constexpr (std::is_same_v<K, FixedKernel>) {
-      return round_exact<K>(v) == g;
-    } else {
-      return coordinate_close<K>(g, v, delta);
-    }
-  };
-  // Candidates per result vertex, in ring order.
-  std::vector<std::vector<std::size_t>> cand;
-  for (const auto& p : got)
-    for (std::size_t i = 0; i < p.num_rings(); ++i)
-      for (const auto& g : p.ring(i)) {
-        std::vector<std::size_t> c;
-        for (std::size_t k = 0; k < verts.size(); ++k)
-          if (is_rounding(g.x, verts[k].x) && is_rounding(g.y, verts[k].y)) c.push_back(k);
-        if (c.empty()) return false;
-        // Nearest first (L-infinity), so the first combination tried is the
-        // nearest assignment.
-        auto dist = [&](std::size_t k) {
-          const Rational dx = abs(Rational(exact_of<K>(g.x) - verts[k].x));
-          const Rational dy = abs(Rational(exact_of<K>(g.y) - verts[k].y));
-          return dx < dy ? dy : dx;
-        };
-        std::stable_sort(c.begin(), c.end(),
-                         [&](std::size_t a, std::size_t b) { return dist(a) < dist(b); });
-        cand.push_back(std::move(c));
-      }
-  std::vector<std::size_t> pick(cand.size(), 0);
-  for (int tries = 0; tries < 256; ++tries) {
-    MultiPolygon<Rational> exact;
-    std::size_t at = 0;
-    for (const auto& p : got) {
-      if (p.num_rings() == 0) continue;
-      std::vector<Ring<Rational>> rings;
-      for (std::size_t i = 0; i < p.num_rings(); ++i) {
-        Ring<Rational> r;
-        for (std::size_t j = 0; j < p.ring(i).size(); ++j, ++at)
-          r.push_back(verts[cand[at][pick[at]]]);
-        rings.push_back(std::move(r));
-      }
-      Ring<Rational> outer = std::move(rings[0]);
-      rings.erase(rings.begin());
-      exact.emplace_back(std::move(outer), std::move(rings));
-    }
-    if (vertex_canonical(exact) && pinch_equivalent(exact, want)) return true;
-    std::size_t k = 0;  // next combination (odometer)
-    while (k < pick.size() && ++pick[k] == cand[k].size()) pick[k++] = 0;
-    if (k == pick.size()) return false;
-  }
-  return false;
-}
-
 }  // namespace detail
 
 // The oracle answers for one (input, window) pair, computed once and shared
@@ -481,6 +422,11 @@ class PolygonClipOracle {
   double magnitude() const { return m_; }
   const MultiPolygon<Rational>& exact_input() const { return input_; }
   const std::vector<Point2<Rational>>& window_ring() const { return window_; }
+
+  // clipkit's exact kernel on the same (converted) input and window.
+  MultiPolygon<Rational> exact_result() const {
+    return clip<Rational, ExactKernel>(input_, ConvexWindow<ExactKernel>::make(window_));
+  }
 
   // The oracle's pieces (valid input only).
   const MultiPolygon<Rational>& pieces() const {
@@ -512,15 +458,32 @@ class PolygonClipOracle {
           return std::string("result differs from the oracle and is not in canonical form");
         if (detail::pinch_equivalent(result, want)) return std::nullopt;
         return std::string("result differs from the oracle");
-      } else if constexpr (std::is_same_v<K, FixedKernel>) {
-        if (result == round_vertices<K>(want)) return std::nullopt;
-        if (detail::unrounds_to_pinch_equivalent<K>(result, want, delta_)) return std::nullopt;
-        return std::string("result differs from the oracle with each vertex rounded to the grid");
       } else {
-        auto bad = detail::multipolygon_close<K>(result, want, delta_);
-        if (bad && detail::unrounds_to_pinch_equivalent<K>(result, want, delta_))
+        if constexpr (std::is_same_v<K, FixedKernel>) {
+          if (result == round_vertices<K>(want)) return std::nullopt;
+        } else {
+          if (!detail::multipolygon_close<K>(result, want, delta_)) return std::nullopt;
+        }
+        // The rounded kernels make the exact kernel's decisions: their result
+        // is the exact result (checked against the oracle here, up to how
+        // pieces touching at a point are written) with each vertex rounded.
+        // Comparing with it pins the pinch representation the oracle leaves
+        // open.
+        const MultiPolygon<Rational> exact = exact_result();
+        if (exact != want &&
+            !(detail::vertex_canonical(exact) && canonical_order<ExactKernel>(exact) == exact &&
+              detail::pinch_equivalent(exact, want)))
+          return std::string("the exact kernel's result differs from the oracle");
+        if constexpr (std::is_same_v<K, FixedKernel>) {
+          if (result == round_vertices<K>(exact)) return std::nullopt;
+          return std::string(
+              "result differs from the exact result with each vertex rounded to "
+              "the grid");
+        } else {
+          auto bad = detail::multipolygon_close<K>(result, exact, delta_);
+          if (bad) return "against the exact result: " + *bad;
           return std::nullopt;
-        return bad;
+        }
       }
     }
     // Any input: the even-odd region of all result rings together is the

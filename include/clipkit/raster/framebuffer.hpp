@@ -1,0 +1,124 @@
+// RGBA8 framebuffer with a depth plane and the 16 OpenGL logic ops.
+//
+// Coordinates are OpenGL window coordinates: the origin is the lower-left
+// corner, pixel (i, j) covers [i, i + 1) x [j, j + 1) and has its centre at
+// (i + 1/2, j + 1/2); row j = 0 is the bottom row. Storage is row-major from
+// the bottom row up (row j starts at index j * width), like glReadPixels.
+//
+// Writes of fragments go through the framebuffer's logic op (glLogicOp with
+// GL_COLOR_LOGIC_OP enabled), applied bitwise to every channel of RGBA8,
+// alpha included. The default op is COPY, which is what a framebuffer with
+// logic ops disabled (and no blending) does.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clipkit::raster {
+
+struct Rgba8 {
+  std::uint8_t r = 0, g = 0, b = 0, a = 0;
+  friend bool operator==(const Rgba8&, const Rgba8&) = default;
+};
+
+// glColor4f-style conversion of a [0, 1] colour component to 8 bits: the GL
+// spec maps c to c * (2^8 - 1) rounded to the nearest integer; clipkit computes
+// that product exactly and breaks an exact tie to even (the only double with
+// one is 0.5 -> 127.5 -> 128). Throws InvalidInput for NaN or a value outside [0, 1].
+std::uint8_t unorm8(double c);
+Rgba8 rgba_from_unit(double r, double g, double b, double a = 1.0);
+
+// The 16 logic ops (and_, or_, xor_ carry an underscore: and/or/xor are
+// C++ alternative tokens). The enumerator's value is the low nibble of the GL enum
+// (GL_CLEAR = 0x1500 ... GL_SET = 0x150F) and is also the op's truth table:
+// bit 3 - 2*s - d of the value (s = source bit, d = destination bit) is the
+// result, i.e. bit 0 is the result for (s, d) = (1, 1), bit 1 for (1, 0),
+// bit 2 for (0, 1), bit 3 for (0, 0).
+enum class LogicOp : std::uint8_t {
+  clear = 0x0,          // 0
+  and_ = 0x1,           // s & d
+  and_reverse = 0x2,    // s & ~d
+  copy = 0x3,           // s
+  and_inverted = 0x4,   // ~s & d
+  noop = 0x5,           // d
+  xor_ = 0x6,           // s ^ d
+  or_ = 0x7,            // s | d
+  nor = 0x8,            // ~(s | d)
+  equiv = 0x9,          // ~(s ^ d)
+  invert = 0xA,         // ~d
+  or_reverse = 0xB,     // s | ~d
+  copy_inverted = 0xC,  // ~s
+  or_inverted = 0xD,    // ~s | d
+  nand = 0xE,           // ~(s & d)
+  set = 0xF,            // all ones
+};
+
+// The OpenGL enum value (0x1500 + op).
+inline unsigned gl_enum(LogicOp op) {
+  return 0x1500u + static_cast<unsigned>(op);
+}
+// "CLEAR", "AND", ..., "SET" (the GL names without the GL_ prefix).
+std::string_view to_string(LogicOp op);
+
+// One byte through an op: s is the incoming (source) value, d the stored one.
+std::uint8_t apply_logic_op(LogicOp op, std::uint8_t s, std::uint8_t d);
+Rgba8 apply_logic_op(LogicOp op, Rgba8 s, Rgba8 d);
+
+class Framebuffer {
+ public:
+  // Limits: 1 <= width, height <= 65536 and width * height <= 2^28 pixels.
+  // Throws InvalidInput otherwise. Colour starts as (0, 0, 0, 0), depth as 1.
+  Framebuffer(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool contains(int i, int j) const { return i >= 0 && j >= 0 && i < width_ && j < height_; }
+
+  // glClear(GL_COLOR_BUFFER_BIT) / (GL_DEPTH_BUFFER_BIT): not affected by the
+  // logic op (as in GL). Depth must be in [0, 1] (InvalidInput otherwise).
+  void clear(Rgba8 c);
+  void clear_depth(float z);
+
+  // Checked access: InvalidInput naming (i, j) and the size when outside.
+  Rgba8 pixel(int i, int j) const;
+  void set_pixel(int i, int j, Rgba8 c);  // raw store, ignores the logic op
+  float depth(int i, int j) const;
+  void set_depth(int i, int j, float z);  // z in [0, 1]
+
+  // Fragment write through the logic op: pixel = op(c, pixel). Pixels outside
+  // the framebuffer are ignored (clipped), as GL discards such fragments.
+  void write(int i, int j, Rgba8 c) {
+    if (contains(i, j)) {
+      Rgba8& p = color_[index(i, j)];
+      p = apply_logic_op(op_, c, p);
+    }
+  }
+
+  LogicOp logic_op() const { return op_; }
+  void set_logic_op(LogicOp op) { op_ = op; }
+
+  // Bottom row first, width() pixels per row.
+  const std::vector<Rgba8>& colors() const { return color_; }
+  const std::vector<float>& depths() const { return depth_; }
+
+  friend bool operator==(const Framebuffer& a, const Framebuffer& b) {
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.color_ == b.color_ &&
+           a.depth_ == b.depth_;
+  }
+
+ private:
+  std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(width_) +
+           static_cast<std::size_t>(i);
+  }
+  void check(int i, int j, const char* what) const;
+
+  int width_, height_;
+  LogicOp op_ = LogicOp::copy;
+  std::vector<Rgba8> color_;
+  std::vector<float> depth_;
+};
+
+}  // namespace clipkit::raster
