@@ -10,3 +10,9 @@ target_include_directories(clipkit_oracle PUBLIC
 target_link_libraries(clipkit_oracle PUBLIC clipkit PRIVATE CGAL::CGAL)
 clipkit_warnings(clipkit_oracle)
 set_target_properties(clipkit_oracle PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# CGAL's arrangement handles downcast Arr_face to the arrangement's Face, a
+# derived class that adds no members: formally undefined, and flagged by
+# UBSan's vptr check (ASan+UBSan and fuzz builds) inside CGAL's own code.
+# Exempt this one translation unit from that one check; every other check stays.
+set_source_files_properties(src/polygon_oracle.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
