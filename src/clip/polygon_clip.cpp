@@ -234,7 +234,7 @@ class Clipper {
           out.back().out = S.out;
           out.back().dir = S.dir;
         } else if (ss == 0 && se == 0) {
-          mark_along(out, i == 0, patch_last, line, S, E);
+          mark_along(out, i == 0, patch_last, line);
         }
         out.push_back(E);
         if (se == 0 && E.b == kNoLine) out.back().on = line;
@@ -243,7 +243,7 @@ class Clipper {
         out.back().out = line;
         out.back().dir = 0;
       } else if (ss == 0) {
-        mark_along(out, i == 0, patch_last, line, S, E);
+        mark_along(out, i == 0, patch_last, line);
       }
     }
     if (patch_last && !out.empty()) {
@@ -299,8 +299,7 @@ class Clipper {
   // S and E both on the clip line: the edge S -> E runs along it. The copy
   // of S already emitted (or, for the wrap-around edge, the one emitted last)
   // takes the window line as its outgoing line.
-  void mark_along(VRing& out, bool first, bool& patch_last, std::int32_t line, const Vx&,
-                  const Vx&) const {
+  void mark_along(VRing& out, bool first, bool& patch_last, std::int32_t line) const {
     if (first) {
       patch_last = true;
     } else if (!out.empty()) {
@@ -816,10 +815,6 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     const auto [axis, sense] = along_axis(x.edge);
     return compare_coord(x.v, y.v, axis) * sense;
   };
-  auto ref_cmp = [&](const JRef& x, const JRef& y) {
-    return ref_cmp_keyed(static_cast<std::size_t>(&x - refs.data()),
-                         static_cast<std::size_t>(&y - refs.data()));
-  };
   std::vector<std::size_t> order(refs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
@@ -829,7 +824,7 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
   std::vector<std::size_t> jedge;  // window edge of the interval starting there
   for (std::size_t k = 0; k < order.size(); ++k) {
     const JRef& x = refs[order[k]];
-    if (k == 0 || ref_cmp(refs[order[k - 1]], x) != 0) {
+    if (k == 0 || ref_cmp_keyed(order[k - 1], order[k]) != 0) {
       jv.push_back(x.v);
       jedge.push_back(x.edge);
     }

@@ -140,7 +140,7 @@ std::string write_png(std::FILE* f, const Framebuffer& fb, bool alpha) {
 void write_image(const std::string& path, const Framebuffer& fb, const ImageOptions& options) {
   const ImageFormat format = image_format_for_path(path);
   std::vector<char> tmpl(path.begin(), path.end());
-  const std::string suffix = ".tmp-XXXXXX";
+  const std::string suffix = ".tmp-XXXXXX";  // mkstemp replaces the six X
   tmpl.insert(tmpl.end(), suffix.begin(), suffix.end());
   tmpl.push_back('\0');
   const int fd = ::mkstemp(tmpl.data());

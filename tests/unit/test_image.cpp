@@ -16,6 +16,7 @@
 #include "clipkit/core/error.hpp"
 #include "clipkit/io/image.hpp"
 #include "clipkit/raster/bitmap.hpp"
+#include "raster_test_util.hpp"
 
 namespace ck = clipkit;
 namespace rs = clipkit::raster;
@@ -53,14 +54,7 @@ std::vector<std::uint8_t> slurp(const std::string& path) {
 
 rs::Framebuffer random_framebuffer(int w, int h, unsigned seed) {
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> byte(0, 255);
-  rs::Framebuffer fb(w, h);
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i)
-      fb.set_pixel(
-          i, j,
-          Rgba8{static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
-                static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng))});
+  rs::Framebuffer fb = rs::test::random_framebuffer(w, h, rng);
   fb.set_pixel(0, 0, Rgba8{0, 255, 0, 0});  // colour under alpha 0 must survive too
   return fb;
 }

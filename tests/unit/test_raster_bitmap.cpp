@@ -10,6 +10,7 @@
 #include "clipkit/core/error.hpp"
 #include "clipkit/raster/bitmap.hpp"
 #include "clipkit/raster/framebuffer.hpp"
+#include "raster_test_util.hpp"
 
 namespace ck = clipkit;
 namespace rs = clipkit::raster;
@@ -33,17 +34,7 @@ std::uint8_t by_truth_table(unsigned code, std::uint8_t s, std::uint8_t d) {
   return static_cast<std::uint8_t>(r);
 }
 
-rs::Framebuffer random_framebuffer(int w, int h, std::mt19937& rng) {
-  rs::Framebuffer fb(w, h);
-  std::uniform_int_distribution<int> byte(0, 255);
-  for (int j = 0; j < h; ++j)
-    for (int i = 0; i < w; ++i)
-      fb.set_pixel(
-          i, j,
-          Rgba8{static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
-                static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng))});
-  return fb;
-}
+using rs::test::random_framebuffer;
 
 // Packs a logical bitmap (bit(r, c), r from the bottom) the way glBitmap reads it.
 std::vector<std::uint8_t> pack(int w, int h, int alignment, bool lsb_first,

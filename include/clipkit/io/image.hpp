@@ -9,9 +9,10 @@
 // 0 is the bottom (OpenGL window coordinates).
 //
 // Nothing is half-written: the image goes to a temporary file in the target's
-// directory (path + ".tmp-XXXXXX"), which is flushed, closed and then renamed
-// over `path`; on any failure the temporary file is removed and the previous
-// content of `path`, if any, is untouched.
+// directory (path + ".tmp-" + six random characters, made by mkstemp), which
+// is flushed, closed and then renamed over `path`; on any failure the
+// temporary file is removed and the previous content of `path`, if any, is
+// untouched.
 //
 // Errors: clipkit::InvalidInput whose message names the path and the reason
 // (an unsupported extension, a directory that cannot be written, a write
