@@ -5,6 +5,8 @@ find_package(CGAL REQUIRED)
 find_package(Boost REQUIRED)
 find_package(GEOS 3.10 CONFIG REQUIRED)  # GEOSCoordSeq_copyFromBuffer_r is 3.10+
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # Clipper1
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # Mesa's llvmpipe, off-screen
 
 # The CGAL anchors are one object library: it compiles once, and
 # CGAL::CGAL's interface flags (-frounding-math) apply to it only, not to the
@@ -16,16 +18,27 @@ add_library(clipkit_bench_cgal OBJECT
 target_link_libraries(clipkit_bench_cgal PUBLIC clipkit PRIVATE CGAL::CGAL)
 clipkit_warnings(clipkit_bench_cgal)
 
+# The Cairo and OSMesa anchors likewise: one translation unit, so their
+# include paths (glib, pixman, ...) stay out of the others. GL entry points
+# come from OSMesaGetProcAddress, so libGL is not linked.
+add_library(clipkit_bench_raster_anchors OBJECT raster_anchors.cpp)
+target_link_libraries(clipkit_bench_raster_anchors PUBLIC clipkit
+                      PRIVATE PkgConfig::CAIRO PkgConfig::OSMESA)
+clipkit_warnings(clipkit_bench_raster_anchors)
+
 add_executable(clipkit_bench
   main.cpp
   line_clip_rect.cpp
   polygon_clip_rect.cpp
   polygon_anchors.cpp
-  polygon_anchors_boost.cpp)
+  polygon_anchors_boost.cpp
+  raster_fill.cpp
+  raster_triangles.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor
 # libraries' headers are exempt from -Wall -Wextra -Wpedantic -Werror.
-target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit benchmark::benchmark
-                      Boost::headers GEOS::geos_c PkgConfig::POLYCLIPPING)
+target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit_bench_raster_anchors
+                      clipkit benchmark::benchmark Boost::headers GEOS::geos_c
+                      PkgConfig::POLYCLIPPING)
 clipkit_warnings(clipkit_bench)
 # Boost 1.74's geometry headers include a deprecated Boost header (a #pragma message).
 set_source_files_properties(polygon_anchors_boost.cpp PROPERTIES

@@ -308,52 +308,21 @@ const std::vector<Impl>& impls() {
   return v;
 }
 
-// Per implementation, prepared once and checked once, however many times
-// Google Benchmark calls the benchmark function.
-struct State {
-  Prepared prepared;
-  Verdict verdict;
-  std::string error;  // an exception from preparing or checking
-};
+using State = CheckedState<Prepared, Verdict>;
 
 State& state_of(const Impl& impl) {
-  static std::map<const Impl*, std::unique_ptr<State>> states;
-  auto& s = states[&impl];
-  if (!s) {
-    s = std::make_unique<State>();
-    try {
-      s->prepared = impl.prepare();
-      s->verdict = s->prepared.check();
-      std::cerr << "clipkit_bench: " << s->verdict.message << "\n";
-    } catch (const std::exception& e) {
-      s->error = std::string("polygon_clip_rect/") + impl.name + ": " + e.what();
-      std::cerr << "clipkit_bench: error: " << s->error << "\n";
-    }
-  }
-  return *s;
+  return checked_state<Prepared, Verdict>(&impl, std::string("polygon_clip_rect/") + impl.name,
+                                          [&] { return impl.prepare(); });
 }
 
 void run(benchmark::State& bstate, const Impl& impl) {
   State& s = state_of(impl);
-  if (!s.error.empty()) {
-    bstate.SkipWithError(s.error.c_str());
-    return;
-  }
-  if (!s.verdict.ok) {
-    bstate.SkipWithError(s.verdict.message.c_str());
-    return;
-  }
   Totals t;
-  try {
-    for (auto _ : bstate) {
-      t = s.prepared.pass();
-      benchmark::DoNotOptimize(t);
-    }
-  } catch (const std::exception& e) {
-    s.error = e.what();
-    bstate.SkipWithError(s.error.c_str());
+  if (!run_checked(bstate, s, [&] {
+        t = s.prepared.pass();
+        benchmark::DoNotOptimize(t);
+      }))
     return;
-  }
   const auto n = static_cast<double>(impl.polygons);
   bstate.SetItemsProcessed(static_cast<std::int64_t>(bstate.iterations()) *
                            static_cast<std::int64_t>(impl.polygons));

@@ -13,7 +13,8 @@
 //   - the box fast paths change nothing (box_fast_paths on == off);
 //   - rectangle windows: the rectangle path == the convex path on
 //     as_convex_window(box) (split);
-//   - exact kernel: idempotence, clip(clip(P, W), W) == clip(P, W).
+//   - exact kernel: idempotence, clip(clip(P, W), W) == clip(P, W) for valid
+//     input, the same even-odd region for invalid input.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -68,10 +69,15 @@ void fuzz_window(ckt::ByteReader& bytes, const Window& w) {
     }
     if constexpr (std::is_same_v<K, ck::ExactKernel>) {
       if (mode == PolygonClipMode::split) {
+        // Valid input: the same pieces. Invalid input keeps its region but
+        // not necessarily its representation where it touches itself (a
+        // vertex on another edge is a pinch only the second clip sees).
         const auto again = run<K>(fast, w, mode, true);
-        check.expect_true(again == fast, "split idempotence", [&] {
-          return "once " + ckt::text_of(fast) + "\n        twice " + ckt::text_of(again);
-        });
+        const bool same = oracle.valid() ? again == fast : ckt::same_even_odd_region(again, fast);
+        check.expect_true(
+            same, oracle.valid() ? "split idempotence" : "split idempotence (region)", [&] {
+              return "once " + ckt::text_of(fast) + "\n        twice " + ckt::text_of(again);
+            });
       }
     }
   }

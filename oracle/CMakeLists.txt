@@ -15,4 +15,4 @@ set_target_properties(clipkit_oracle PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # derived class that adds no members: formally undefined, and flagged by
 # UBSan's vptr check (ASan+UBSan and fuzz builds) inside CGAL's own code.
 # Exempt this one translation unit from that one check; every other check stays.
-set_source_files_properties(src/polygon_oracle.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+set_source_files_properties(src/polygon_oracle.cpp src/raster_oracle.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

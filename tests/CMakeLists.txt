@@ -12,27 +12,27 @@ target_link_libraries(clipkit_unit_tests PRIVATE clipkit clipkit_oracle GTest::g
 clipkit_warnings(clipkit_unit_tests)
 gtest_discover_tests(clipkit_unit_tests DISCOVERY_TIMEOUT 60)
 
-# Polygon-clipping properties run an exact CGAL boolean operation and an
-# arrangement per case (about 100x a line case), so they get a tenth of the
-# cases (CLIPKIT_POLYGON_PROPERTY_CASES, at least 100) in their own binary.
+# Polygon-clipping and raster-oracle properties run an exact CGAL boolean
+# operation or an arrangement per case (about 100x a line case), so they get a
+# tenth of the cases (CLIPKIT_POLYGON_PROPERTY_CASES, at least 100) in their own binary.
 math(EXPR CLIPKIT_POLYGON_CASES_DEFAULT "${CLIPKIT_PROPERTY_CASES} / 10")
 if(CLIPKIT_POLYGON_CASES_DEFAULT LESS 100)
   set(CLIPKIT_POLYGON_CASES_DEFAULT 100)
 endif()
 set(CLIPKIT_POLYGON_PROPERTY_CASES ${CLIPKIT_POLYGON_CASES_DEFAULT})
-set(CLIPKIT_POLYGON_PROPERTY_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/property/polygon_clip_properties.cpp)
-if(EXISTS ${CLIPKIT_POLYGON_PROPERTY_SOURCE})
-  add_executable(clipkit_polygon_property_tests ${CLIPKIT_POLYGON_PROPERTY_SOURCE})
-  target_link_libraries(clipkit_polygon_property_tests PRIVATE clipkit clipkit_testing
-                        clipkit_oracle GTest::gtest_main)
-  clipkit_warnings(clipkit_polygon_property_tests)
-  gtest_discover_tests(clipkit_polygon_property_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT
-      "RC_PARAMS=max_success=${CLIPKIT_POLYGON_PROPERTY_CASES} seed=20261214")
-endif()
+set(CLIPKIT_POLYGON_PROPERTY_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/property/polygon_clip_properties.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/property/raster_oracle_properties.cpp)
+add_executable(clipkit_polygon_property_tests ${CLIPKIT_POLYGON_PROPERTY_SOURCES})
+target_link_libraries(clipkit_polygon_property_tests PRIVATE clipkit clipkit_testing
+                      clipkit_oracle GTest::gtest_main)
+clipkit_warnings(clipkit_polygon_property_tests)
+gtest_discover_tests(clipkit_polygon_property_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT
+    "RC_PARAMS=max_success=${CLIPKIT_POLYGON_PROPERTY_CASES} seed=20261214")
 
 file(GLOB CLIPKIT_PROPERTY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/property/*.cpp)
-list(REMOVE_ITEM CLIPKIT_PROPERTY_TESTS ${CLIPKIT_POLYGON_PROPERTY_SOURCE})
+list(REMOVE_ITEM CLIPKIT_PROPERTY_TESTS ${CLIPKIT_POLYGON_PROPERTY_SOURCES})
 if(CLIPKIT_PROPERTY_TESTS)
   add_executable(clipkit_property_tests ${CLIPKIT_PROPERTY_TESTS})
   target_link_libraries(clipkit_property_tests PRIVATE clipkit clipkit_testing clipkit_oracle

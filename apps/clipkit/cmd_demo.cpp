@@ -20,7 +20,8 @@ seed chapter with figures computed in all three kernels, and a table of how
 each kernel and algorithm agreed with the exact CGAL oracle on N random,
 degenerate-biased cases per family. Chapters: 1. Line clipping, 2. Polygon
 clipping, 3. Bitmaps (the seed's program; also writes DIR/bitmap-0.png,
-bitmap-1.png and bitmap-2.png).
+bitmap-1.png and bitmap-2.png), 4. Rasterization (DDA and Bresenham, fill
+rules, the tie rule, a triangle mesh, agreement with the coverage oracle).
 
 options:
   --out DIR      output directory (required)
@@ -40,7 +41,8 @@ disagreement (the report is still written); 2 bad usage or a file error.
 )";
 
 using Chapter = void (*)(Report&, const DemoOptions&);
-constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping, chapter_bitmaps};
+constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping, chapter_bitmaps,
+                                 chapter_rasterization};
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   // Write a sibling temporary and rename it over the target: never half-written.

@@ -22,13 +22,14 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: clipkit <verb> [options]
 
-Robust clipping in three number kernels (float, fixed, exact). Geometry is
-read and written as WKT, one geometry per line; numbers are exact decimals or
-p/q rationals.
+Robust clipping and rasterization in three number kernels (float, fixed,
+exact). Geometry is read and written as WKT, one geometry per line; numbers
+are exact decimals or p/q rationals.
 
 verbs:
   clip               clip WKT line segments against a box or convex polygon
   clip-homogeneous   clip segments in homogeneous clip coordinates (x y z w)
+  raster             fill polygons and draw lines into an image (PNG, netpbm)
   demo               write an HTML report with figures and an oracle check
 
 Run 'clipkit <verb> --help' for the options of a verb.
@@ -56,6 +57,7 @@ int dispatch(const std::vector<std::string>& argv, std::string& out) {
   }
   if (verb == "clip") return run_clip(rest, out);
   if (verb == "clip-homogeneous") return run_clip_homogeneous(rest, out);
+  if (verb == "raster") return run_raster(rest, out);
   if (verb == "demo") {
 #ifdef CLIPKIT_HAVE_ORACLE
     return run_demo(rest, out);

@@ -55,6 +55,13 @@ svg .piece0 { fill: rgba(197, 48, 48, 0.25); stroke: #c53030; stroke-width: 2; }
 svg .piece1 { fill: rgba(47, 133, 90, 0.25); stroke: #2f855a; stroke-width: 2; }
 svg .piece2 { fill: rgba(107, 70, 193, 0.25); stroke: #6b46c1; stroke-width: 2; }
 svg .hole { fill: #fff; stroke: #c53030; stroke-width: 1.5; }
+svg .pxg { fill: #fff; stroke: #d9e2ec; stroke-width: 0.6; }
+svg .px0 { fill: rgba(197, 48, 48, 0.55); stroke: #d9e2ec; stroke-width: 0.6; }
+svg .px1 { fill: rgba(47, 133, 90, 0.55); stroke: #d9e2ec; stroke-width: 0.6; }
+svg .px2 { fill: rgba(43, 108, 176, 0.55); stroke: #d9e2ec; stroke-width: 0.6; }
+svg .pxbad { fill: #1f2933; }
+svg .pxmiss { fill: #fff; stroke: #c53030; stroke-width: 2; }
+svg .ctr { fill: #9fb3c8; }
 )";
 
 std::string num(double v) {

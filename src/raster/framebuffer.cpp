@@ -1,6 +1,8 @@
 #include "clipkit/raster/framebuffer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/rational.hpp"
@@ -181,6 +183,10 @@ void Framebuffer::set_depth(int i, int j, float z) {
   check(i, j, "Framebuffer::set_depth");
   check_depth(z, "Framebuffer::set_depth");
   depth_[index(i, j)] = z;
+}
+
+void Framebuffer::write_run(Rgba8* p, std::size_t n, Rgba8 c) {
+  for (std::size_t k = 0; k < n; ++k) p[k] = apply_logic_op(op_, c, p[k]);
 }
 
 }  // namespace clipkit::raster

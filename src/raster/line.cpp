@@ -51,12 +51,6 @@ int sign_of(const EpsPoly& p) {
   return (p.c2 > 0) - (p.c2 < 0);
 }
 
-int128 floor_div(int128 a, int128 b) {  // b > 0
-  int128 q = a / b;
-  if (a % b != 0 && a < 0) q -= 1;
-  return q;
-}
-
 // All lengths in "doubled" units of 2^-(F+1) pixel, so pixel centres
 // ((2i + 1) S, (2j + 1) S) and the diamond's half-diagonal S = 2^F are integers.
 struct DiamondExit {

@@ -126,11 +126,6 @@ ck::ConvexWindow<ck::ExactKernel> gen_overlapping_window(const std::vector<ck::P
 
 // Two exact results cover the same region: the even-odd region of all their
 // rings together (their symmetric difference) is empty.
-inline bool same_region(const EMP& a, const EMP& b) {
-  auto rings = ck::oracle::rings_of(a);
-  for (auto& r : ck::oracle::rings_of(b)) rings.push_back(std::move(r));
-  return ck::oracle::even_odd_area(rings) == 0;
-}
 
 // clip(clip(P, W1), W2) == clip(P, W1 ∩ W2) (exact; W1 ∩ W2 by the oracle).
 void clip_composes() {
@@ -149,7 +144,7 @@ void clip_composes() {
   // wrong orientation) may come back with pinch points represented
   // differently; its region must still be the same.
   if (!ck::oracle::is_valid_polygon_set(p)) {
-    RC_ASSERT(same_region(twice, once));
+    RC_ASSERT(ckt::same_even_odd_region(twice, once));
     return;
   }
   if (!same_pieces(twice, once))
@@ -192,7 +187,7 @@ void clip_is_idempotent() {
     // As in clip_composes: invalid input keeps its region, not necessarily
     // its representation at pinch points.
     if (!ck::oracle::is_valid_polygon_set(p)) {
-      RC_ASSERT(same_region(twice, once));
+      RC_ASSERT(ckt::same_even_odd_region(twice, once));
       return;
     }
     expect_same(p, twice, once, "clip(clip(P, W), W) == clip(P, W)");

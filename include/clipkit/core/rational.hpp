@@ -29,12 +29,34 @@ std::string to_string(const Rational& v);
 // Shortest decimal that round-trips through round_to_double: for --decimal output.
 std::string to_decimal_string(const Rational& v);
 
+// num / den in lowest terms (den != 0). gmpxx's two-argument constructor
+// does not canonicalize, and GMP's comparisons and arithmetic assume
+// canonical operands: build fractions of integers with this.
+inline Rational ratio(long num, long den) {
+  Rational q(num, den);
+  q.canonicalize();
+  return q;
+}
+
 // The exact value of a finite double. Throws InvalidInput for NaN or infinity.
 Rational rational_from_double(double v);
 
 // Correctly rounded conversion (round to nearest, ties to even, gradual
 // underflow). Values beyond the double range round to +-infinity.
 double round_to_double(const Rational& v);
+
+// Floor and ceiling of n / d for d > 0 (integers of one type: int, int64,
+// int128); C++ division truncates toward zero.
+template <class T>
+constexpr T floor_div(T n, T d) {
+  const T q = n / d;
+  return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+template <class T>
+constexpr T ceil_div(T n, T d) {
+  const T q = n / d;
+  return (n % d != 0 && n > 0) ? q + 1 : q;
+}
 
 // Nearest integer to num/den (den != 0), ties to even. Exact for all inputs.
 inline int128 round_div_nearest_even(int128 num, int128 den) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -96,6 +97,46 @@ class Framebuffer {
     }
   }
 
+  // Fragment writes of pixels x0 .. x1 - 1 of row y, the part inside the
+  // framebuffer only (the rest is clipped, as write() does). COPY stores c
+  // without reading the pixels.
+  void write_span(int y, int x0, int x1, Rgba8 c) {
+    if (y < 0 || y >= height_) return;
+    x0 = x0 < 0 ? 0 : x0;
+    x1 = x1 > width_ ? width_ : x1;
+    if (x0 >= x1) return;
+    Rgba8* p = color_.data() + index(x0, y);
+    const std::size_t n = static_cast<std::size_t>(x1 - x0);
+    if (op_ != LogicOp::copy) {
+      write_run(p, n, c);
+      return;
+    }
+    // COPY: fixed-size copies of a block of c (compilers emit wide stores
+    // for them, where a loop over 4-byte structs stores a pixel at a time);
+    // the last copy may overlap the previous one, harmless as every pixel
+    // gets the same value.
+    if (!(block_[0] == c)) {
+      for (auto& q : block_) q = c;
+    }
+    if (n >= 16) {
+      std::size_t k = 0;
+      for (; k + 16 <= n; k += 16) std::memcpy(p + k, block_, sizeof block_);
+      if (k < n) std::memcpy(p + n - 16, block_, sizeof block_);
+    } else if (n >= 4) {
+      std::size_t k = 0;
+      for (; k + 4 <= n; k += 4) std::memcpy(p + k, block_, 4 * sizeof(Rgba8));
+      if (k < n) std::memcpy(p + n - 4, block_, 4 * sizeof(Rgba8));
+    } else {
+      for (std::size_t k = 0; k < n; ++k) p[k] = c;
+    }
+  }
+
+  // Unchecked row access for rasterizer inner loops: row j (0 <= j <
+  // height()) starts at the returned pointer, width() entries. Writes through
+  // color_row bypass the logic op (callers apply it: apply_logic_op).
+  Rgba8* color_row(int j) { return color_.data() + index(0, j); }
+  float* depth_row(int j) { return depth_.data() + index(0, j); }
+
   LogicOp logic_op() const { return op_; }
   void set_logic_op(LogicOp op) { op_ = op; }
 
@@ -114,11 +155,13 @@ class Framebuffer {
            static_cast<std::size_t>(i);
   }
   void check(int i, int j, const char* what) const;
+  void write_run(Rgba8* p, std::size_t n, Rgba8 c);  // n pixels from p through the op
 
   int width_, height_;
   LogicOp op_ = LogicOp::copy;
   std::vector<Rgba8> color_;
   std::vector<float> depth_;
+  Rgba8 block_[16] = {};  // write_span's copy source: 16 pixels of its last colour
 };
 
 }  // namespace clipkit::raster

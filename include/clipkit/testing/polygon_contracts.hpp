@@ -401,6 +401,16 @@ inline bool pinch_equivalent(const MultiPolygon<Rational>& a, const MultiPolygon
 
 }  // namespace detail
 
+// The even-odd regions of a and b are equal (their symmetric difference has
+// zero area). The contract between two exact results of invalid input, whose
+// pieces keep the region but not necessarily the representation at points
+// where the input touches itself.
+inline bool same_even_odd_region(const MultiPolygon<Rational>& a, const MultiPolygon<Rational>& b) {
+  std::vector<Ring<Rational>> both = oracle::rings_of(a);
+  for (auto& r : oracle::rings_of(b)) both.push_back(std::move(r));
+  return oracle::even_odd_area(both) == 0;
+}
+
 // The oracle answers for one (input, window) pair, computed once and shared
 // by checks of several results (modes, options).
 template <Kernel K>

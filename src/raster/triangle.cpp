@@ -1,0 +1,656 @@
+// Triangle rasterization (include/clipkit/raster/triangle.hpp): the fixed
+// edge-function path (setup in int128, traversal in int32 or int64, tiled or
+// scanline), the float path (per-row boundaries confirmed by the exact
+// orientation predicate) and the exact path (per-row GMP divisions).
+#include "clipkit/raster/triangle.hpp"
+
+#include <bit>
+#include <climits>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "clipkit/core/error.hpp"
+#include "clipkit/core/rational.hpp"
+
+namespace clipkit::raster {
+
+namespace {
+
+using i64 = std::int64_t;
+using i128 = clipkit::int128;
+
+constexpr int kTile = 8;
+
+void check_size(int width, int height) {
+  if (width < 1 || height < 1 || width > 65536 || height > 65536)
+    throw InvalidInput("triangle rasterization: framebuffer size " + std::to_string(width) + "x" +
+                       std::to_string(height) + " outside 1x1 .. 65536x65536");
+}
+
+void check_fixed_coordinate(std::int32_t v, std::size_t vertex, const char* axis) {
+  if (v == std::numeric_limits<std::int32_t>::min())
+    throw InvalidInput("triangle vertex " + std::to_string(vertex) + " " + axis + " = " +
+                       std::to_string(v) + " is outside the fixed kernel range |v| <= 2^31 - 1");
+}
+
+// ---- fixed path: traversal --------------------------------------------------
+
+// One tile row at a time: the covered run of each of its (up to) 8 pixel rows
+// is the union of the runs found in its tiles (a row of a convex region is
+// one run), emitted when the tile row is done.
+template <class T>
+void traverse_tiled(const detail::FixedSetup& s, detail::SpanFn fn, void* ctx) {
+  T a[3], b[3], lo_off[3], hi_off[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = static_cast<T>(s.edge[k].a);
+    b[k] = static_cast<T>(s.edge[k].b);
+    // Extremes of a u + b v over one tile, u, v in [0, 7]: within S (header).
+    const T au = static_cast<T>(a[k] * (kTile - 1)), bv = static_cast<T>(b[k] * (kTile - 1));
+    lo_off[k] = static_cast<T>(std::min<T>(au, 0) + std::min<T>(bv, 0));
+    hi_off[k] = static_cast<T>(std::max<T>(au, 0) + std::max<T>(bv, 0));
+  }
+  const int ncols = s.ix1 - s.ix0 + 1, nrows = s.jy1 - s.jy0 + 1;
+  for (int ty = 0; ty < s.nty; ++ty) {
+    const int v = ty * kTile;
+    const int rows = std::min(kTile, nrows - v);
+    int lo[kTile], hi[kTile];
+    for (int r = 0; r < kTile; ++r) {
+      lo[r] = INT_MAX;
+      hi[r] = INT_MIN;
+    }
+    bool seen = false;
+    for (int tx = 0; tx < s.ntx; ++tx) {
+      const int u = tx * kTile;
+      const int cols = std::min(kTile, ncols - u);
+      T t[3];
+      for (int k = 0; k < 3; ++k)  // int64: exact, and inside the box, so within T
+        t[k] = static_cast<T>(s.edge[k].f0 + s.edge[k].a * u + s.edge[k].b * v);
+      if (static_cast<T>(t[0] + hi_off[0]) < 0 || static_cast<T>(t[1] + hi_off[1]) < 0 ||
+          static_cast<T>(t[2] + hi_off[2]) < 0) {
+        if (seen) break;  // past the run of tiles that meet the triangle
+        continue;
+      }
+      seen = true;
+      if ((static_cast<T>(t[0] + lo_off[0]) | static_cast<T>(t[1] + lo_off[1]) |
+           static_cast<T>(t[2] + lo_off[2])) >= 0) {  // trivially accepted
+        for (int r = 0; r < rows; ++r) {
+          lo[r] = std::min(lo[r], u);
+          hi[r] = std::max(hi[r], u + cols);
+        }
+        continue;
+      }
+      const unsigned colmask = (1u << cols) - 1u;
+      for (int r = 0; r < rows; ++r) {
+        const T r0 = static_cast<T>(t[0] + b[0] * r), r1 = static_cast<T>(t[1] + b[1] * r),
+                r2 = static_cast<T>(t[2] + b[2] * r);
+        unsigned mask = 0;
+        for (int c = 0; c < kTile; ++c) {
+          const T e = static_cast<T>(static_cast<T>(r0 + a[0] * c) | static_cast<T>(r1 + a[1] * c) |
+                                     static_cast<T>(r2 + a[2] * c));
+          mask |= static_cast<unsigned>(e >= 0) << c;
+        }
+        mask &= colmask;
+        if (mask == 0) continue;
+        lo[r] = std::min(lo[r], u + std::countr_zero(mask));
+        hi[r] = std::max(hi[r], u + 32 - std::countl_zero(mask));
+      }
+    }
+    for (int r = 0; r < rows; ++r)
+      if (lo[r] < hi[r]) fn(ctx, s.jy0 + v + r, s.ix0 + lo[r], s.ix0 + hi[r]);
+  }
+}
+
+// Every row of the box, left to right: skip to the run, walk to its end.
+template <class T>
+void traverse_scanline(const detail::FixedSetup& s, detail::SpanFn fn, void* ctx) {
+  T a[3];
+  for (int k = 0; k < 3; ++k) a[k] = static_cast<T>(s.edge[k].a);
+  const int ncols = s.ix1 - s.ix0 + 1, nrows = s.jy1 - s.jy0 + 1;
+  for (int v = 0; v < nrows; ++v) {
+    T r[3];
+    for (int k = 0; k < 3; ++k) r[k] = static_cast<T>(s.edge[k].f0 + s.edge[k].b * v);
+    auto inside = [&](int c) {
+      return static_cast<T>(static_cast<T>(r[0] + a[0] * c) | static_cast<T>(r[1] + a[1] * c) |
+                            static_cast<T>(r[2] + a[2] * c)) >= 0;
+    };
+    int c = 0;
+    while (c < ncols && !inside(c)) ++c;
+    const int start = c;
+    while (c < ncols && inside(c)) ++c;
+    if (c > start) fn(ctx, s.jy0 + v, s.ix0 + start, s.ix0 + c);
+  }
+}
+
+// ---- float path -------------------------------------------------------------
+
+struct FloatEdge {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int sdy = 0;  // sign of y1 - y0 (exact)
+  bool incl = false;
+};
+
+FloatEdge float_edge(const Point2<double>& p, const Point2<double>& q, TieRule tie) {
+  FloatEdge e{p.x, p.y, q.x, q.y, FloatKernel::compare(q.y, p.y), false};
+  const int sdx = FloatKernel::compare(q.x, p.x);
+  e.incl = e.sdy < 0 || (e.sdy == 0 && (tie == TieRule::bottom_left ? sdx > 0 : sdx < 0));
+  return e;
+}
+
+// The edge test at sample (sx, sy), exact (Shewchuk's filter + expansions).
+bool passes(const FloatEdge& e, double sx, double sy) {
+  const int s = FloatKernel::diff_det_sign(e.x1, e.x0, sy, e.y0, e.y1, e.y0, sx, e.x0);
+  return s > 0 || (s == 0 && e.incl);
+}
+
+// First i in [lo, hi] with p(i) for p monotone (false... true...), or hi + 1;
+// starts at the guess g and gallops, so a good guess costs two tests.
+template <class P>
+int first_true(int lo, int hi, int g, P&& p) {
+  g = std::clamp(g, lo, hi + 1);
+  int f, t;  // p(f) false or f = lo - 1; p(t) true or t = hi + 1
+  if (g == hi + 1 || p(g)) {
+    t = g;
+    for (int step = 1;; step *= 2) {
+      const int m = t - step;
+      if (m < lo) {
+        f = lo - 1;
+        break;
+      }
+      if (!p(m)) {
+        f = m;
+        break;
+      }
+      t = m;
+    }
+  } else {
+    f = g;
+    for (int step = 1;; step *= 2) {
+      const int m = f + step;
+      if (m > hi) {
+        t = hi + 1;
+        break;
+      }
+      if (p(m)) {
+        t = m;
+        break;
+      }
+      f = m;
+    }
+  }
+  while (t - f > 1) {
+    const int m = f + (t - f) / 2;
+    if (p(m))
+      t = m;
+    else
+      f = m;
+  }
+  return t;
+}
+
+int clamp_to_int(double v, int lo, int hi) {
+  if (!(v >= lo)) return lo;  // also NaN
+  if (v > hi) return hi;
+  return static_cast<int>(v);
+}
+
+std::vector<Span> float_spans(Point2<double> a, Point2<double> b, Point2<double> c, int width,
+                              int height, TieRule tie) {
+  std::vector<Span> out;
+  const int o = orient<FloatKernel>(a, b, c);
+  if (o == 0) return out;
+  if (o < 0) std::swap(b, c);
+  const FloatEdge e[3] = {float_edge(a, b, tie), float_edge(b, c, tie), float_edge(c, a, tie)};
+  // Samples that can be covered lie in [xmin, xmax) x [ymin, ymax]; one pixel of slack.
+  const double xmin = std::min({a.x, b.x, c.x}), xmax = std::max({a.x, b.x, c.x});
+  const double ymin = std::min({a.y, b.y, c.y}), ymax = std::max({a.y, b.y, c.y});
+  const int clo = clamp_to_int(std::floor(xmin) - 1, 0, width - 1);
+  const int chi = clamp_to_int(std::ceil(xmax), 0, width - 1);
+  const int jlo = clamp_to_int(std::floor(ymin) - 1, 0, height - 1);
+  const int jhi = clamp_to_int(std::ceil(ymax), 0, height - 1);
+  if (xmax < 0 || ymax < 0 || xmin > width || ymin > height) return out;
+  for (int j = jlo; j <= jhi; ++j) {
+    const double sy = j + 0.5;
+    int lo = clo, hi = chi;
+    for (const FloatEdge& ed : e) {
+      if (lo > hi) break;
+      if (ed.sdy == 0) {  // the test does not depend on x
+        if (!passes(ed, lo + 0.5, sy)) hi = lo - 1;
+        continue;
+      }
+      // Where the edge's line crosses the row; the first sample right of it.
+      const double xc = ed.x0 + (ed.x1 - ed.x0) * ((sy - ed.y0) / (ed.y1 - ed.y0));
+      const int g = clamp_to_int(std::ceil(xc - 0.5), lo, hi + 1);
+      auto pass = [&](int i) { return passes(ed, i + 0.5, sy); };
+      if (ed.sdy < 0) {  // E grows with x: passing samples are a suffix
+        lo = first_true(lo, hi, g, pass);
+      } else {  // a prefix
+        hi = first_true(lo, hi, g, [&](int i) { return !pass(i); }) - 1;
+      }
+    }
+    if (lo <= hi) out.push_back(Span{j, lo, hi + 1});
+  }
+  return out;
+}
+
+// ---- exact path -------------------------------------------------------------
+
+// E(i, j) * L = a i + b j + c with integers (L > 0 the common denominator);
+// the edge passes at (i, j) iff a i + b j + c >= t, t = 0 if included else 1.
+struct ExactEdge {
+  mpz_class a, b, c;  // c already has t subtracted
+};
+
+ExactEdge exact_edge(const Point2<Rational>& p, const Point2<Rational>& q, TieRule tie) {
+  const Rational dx = q.x - p.x, dy = q.y - p.y;
+  const int sdx = sgn(dx), sdy = sgn(dy);
+  const bool incl = sdy < 0 || (sdy == 0 && (tie == TieRule::bottom_left ? sdx > 0 : sdx < 0));
+  const Rational half(1, 2);
+  const Rational cc = dx * (half - p.y) - dy * (half - p.x);
+  mpz_class l;
+  mpz_lcm(l.get_mpz_t(), dx.get_den_mpz_t(), dy.get_den_mpz_t());
+  mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), cc.get_den_mpz_t());
+  const Rational lq(l);
+  ExactEdge e;
+  e.a = Rational(-dy * lq).get_num();
+  e.b = Rational(dx * lq).get_num();
+  e.c = Rational(cc * lq).get_num();
+  if (!incl) e.c -= 1;
+  return e;
+}
+
+int floor_clamped(const Rational& v, int lo, int hi, bool ceil) {
+  mpz_class q;
+  if (ceil)
+    mpz_cdiv_q(q.get_mpz_t(), v.get_num_mpz_t(), v.get_den_mpz_t());
+  else
+    mpz_fdiv_q(q.get_mpz_t(), v.get_num_mpz_t(), v.get_den_mpz_t());
+  if (cmp(q, lo) < 0) return lo;
+  if (cmp(q, hi) > 0) return hi;
+  return static_cast<int>(q.get_si());
+}
+
+std::vector<Span> exact_spans(Point2<Rational> a, Point2<Rational> b, Point2<Rational> c, int width,
+                              int height, TieRule tie) {
+  std::vector<Span> out;
+  const int o = orient<ExactKernel>(a, b, c);
+  if (o == 0) return out;
+  if (o < 0) std::swap(b, c);
+  const ExactEdge e[3] = {exact_edge(a, b, tie), exact_edge(b, c, tie), exact_edge(c, a, tie)};
+  auto mn = [](const Rational& p, const Rational& q) -> const Rational& { return p < q ? p : q; };
+  auto mx = [](const Rational& p, const Rational& q) -> const Rational& { return p < q ? q : p; };
+  const Rational& ymin = mn(a.y, mn(b.y, c.y));
+  const Rational& ymax = mx(a.y, mx(b.y, c.y));
+  // Rows whose sample can be covered: j + 1/2 in [ymin, ymax], with slack.
+  const int jlo = std::max(floor_clamped(ymin, -1, height, false) - 1, 0);
+  const int jhi = std::min(floor_clamped(ymax, -1, height, true), height - 1);
+  mpz_class r, q;
+  for (int j = jlo; j <= jhi; ++j) {
+    long lo = 0, hi = width - 1;
+    for (const ExactEdge& ed : e) {
+      // r = b j + c; the edge passes at i iff a i + r >= 0.
+      mpz_mul_si(r.get_mpz_t(), ed.b.get_mpz_t(), j);
+      r += ed.c;
+      const int sa = sgn(ed.a);
+      if (sa == 0) {
+        if (sgn(r) < 0) hi = lo - 1;
+      } else if (sa > 0) {  // i >= ceil(-r / a)
+        mpz_neg(r.get_mpz_t(), r.get_mpz_t());
+        mpz_cdiv_q(q.get_mpz_t(), r.get_mpz_t(), ed.a.get_mpz_t());
+        if (cmp(q, hi) > 0)
+          lo = hi + 1;
+        else if (cmp(q, lo) > 0)
+          lo = q.get_si();
+      } else {  // i <= floor(r / -a)
+        mpz_neg(q.get_mpz_t(), ed.a.get_mpz_t());
+        mpz_fdiv_q(q.get_mpz_t(), r.get_mpz_t(), q.get_mpz_t());
+        if (cmp(q, lo) < 0)
+          hi = lo - 1;
+        else if (cmp(q, hi) < 0)
+          hi = q.get_si();
+      }
+      if (lo > hi) break;
+    }
+    if (lo <= hi)
+      out.push_back(Span{j, static_cast<std::int32_t>(lo), static_cast<std::int32_t>(hi + 1)});
+  }
+  return out;
+}
+
+// ---- fixed path: spans ------------------------------------------------------
+
+std::vector<Span> fixed_spans(Point2<std::int32_t> a, Point2<std::int32_t> b,
+                              Point2<std::int32_t> c, int width, int height,
+                              const TriangleOptions& o) {
+  std::vector<Span> out;
+  detail::FixedSetup s;
+  if (!detail::setup_fixed(a, b, c, width, height, o.tie, o.subpixel_bits, o.arithmetic, s))
+    return out;
+  out.reserve(static_cast<std::size_t>(s.jy1 - s.jy0 + 1));
+  detail::traverse_fixed(
+      s, o.traversal,
+      [](void* ctx, int j, int x0, int x1) {
+        static_cast<std::vector<Span>*>(ctx)->push_back(Span{j, x0, x1});
+      },
+      &out);
+  return out;
+}
+
+void check_fixed_args(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int32_t> c,
+                      int width, int height, int subpixel_bits) {
+  check_size(width, height);
+  FixedKernel::check_frac_bits(subpixel_bits);
+  const Point2<std::int32_t> p[3] = {a, b, c};
+  for (std::size_t k = 0; k < 3; ++k) {
+    check_fixed_coordinate(p[k].x, k, "x");
+    check_fixed_coordinate(p[k].y, k, "y");
+  }
+}
+
+void check_unit(float v, std::size_t vertex, const char* what) {
+  if (!(v >= 0.0f && v <= 1.0f))
+    throw InvalidInput("vertex " + std::to_string(vertex) + " " + what + " = " + format_double(v) +
+                       " is not in [0, 1]");
+}
+
+}  // namespace
+
+// ---- fixed path: setup ------------------------------------------------------
+
+namespace detail {
+
+bool setup_fixed(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int32_t> c, int width,
+                 int height, TieRule tie, int subpixel_bits, EdgeArithmetic arithmetic,
+                 FixedSetup& s) {
+  const i128 area2 =
+      i128(i64(b.x) - a.x) * (i64(c.y) - a.y) - i128(i64(b.y) - a.y) * (i64(c.x) - a.x);
+  s.area2 = area2;
+  if (area2 == 0) return false;
+  if (area2 < 0) std::swap(b, c);
+  const int B = subpixel_bits;
+  const i64 one = i64(1) << B, two = i64(2) << B;  // 2^B, 2^(B+1)
+  // Pixels whose sample (doubled: (2i + 1) 2^B) lies in [2 min, 2 max].
+  auto first = [&](i64 mn) { return ceil_div(2 * mn - one, two); };
+  auto last = [&](i64 mx) { return floor_div(2 * mx - one, two); };
+  const i64 i0 = std::max<i64>(first(std::min({a.x, b.x, c.x})), 0);
+  const i64 i1 = std::min<i64>(last(std::max({a.x, b.x, c.x})), width - 1);
+  const i64 j0 = std::max<i64>(first(std::min({a.y, b.y, c.y})), 0);
+  const i64 j1 = std::min<i64>(last(std::max({a.y, b.y, c.y})), height - 1);
+  if (i0 > i1 || j0 > j1) return false;
+  s.ix0 = static_cast<int>(i0);
+  s.ix1 = static_cast<int>(i1);
+  s.jy0 = static_cast<int>(j0);
+  s.jy1 = static_cast<int>(j1);
+  s.ntx = static_cast<int>((i1 - i0 + kTile) / kTile);
+  s.nty = static_cast<int>((j1 - j0 + kTile) / kTile);
+  const i64 wp1 = i64(s.ntx) * kTile - 1, hp1 = i64(s.nty) * kTile - 1;  // Wp - 1, Hp - 1
+  const i64 ox2 = (2 * i0 + 1) << B, oy2 = (2 * j0 + 1) << B;            // first sample, doubled
+  const Point2<std::int32_t> v[3] = {a, b, c};
+  bool fits32 = true;
+  for (int k = 0; k < 3; ++k) {
+    const Point2<std::int32_t>& p = v[k];
+    const Point2<std::int32_t>& q = v[k == 2 ? 0 : k + 1];
+    const i64 dx = i64(q.x) - p.x, dy = i64(q.y) - p.y;
+    const bool incl = dy < 0 || (dy == 0 && (tie == TieRule::bottom_left ? dx > 0 : dx < 0));
+    const i128 g = i128(dx) * (oy2 - 2 * i64(p.y)) - i128(dy) * (ox2 - 2 * i64(p.x));
+    const i128 qq = g >> (B + 1);  // floor
+    const i128 rem = g - (qq << (B + 1));
+    const i128 f0 = qq - ((rem == 0 && !incl) ? 1 : 0);
+    const i64 ea = -dy, eb = dx;
+    const i128 au = i128(ea) * wp1, bv = i128(eb) * hp1;
+    const i128 lo = f0 + std::min<i128>(au, 0) + std::min<i128>(bv, 0);
+    const i128 hi = f0 + std::max<i128>(au, 0) + std::max<i128>(bv, 0);
+    if (hi < 0) return false;  // the edge fails on the whole box
+    if (lo >= 0) {             // passes on the whole box: drop it
+      s.edge[k] = FixedEdge{0, 0, 0};
+      continue;
+    }
+    // lo < 0 <= hi: |F| <= hi - lo = S < 2^50 on the box.
+    s.edge[k] = FixedEdge{static_cast<i64>(f0), ea, eb};
+    if (hi - lo > INT32_MAX) fits32 = false;
+  }
+  s.int32 = fits32 && arithmetic == EdgeArithmetic::automatic;
+  return true;
+}
+
+void traverse_fixed(const FixedSetup& s, Traversal traversal, SpanFn fn, void* ctx) {
+  if (traversal == Traversal::tiled) {
+    if (s.int32)
+      traverse_tiled<std::int32_t>(s, fn, ctx);
+    else
+      traverse_tiled<std::int64_t>(s, fn, ctx);
+  } else {
+    if (s.int32)
+      traverse_scanline<std::int32_t>(s, fn, ctx);
+    else
+      traverse_scanline<std::int64_t>(s, fn, ctx);
+  }
+}
+
+void setup_varyings(const Vertex& v0, const Vertex& v1, const Vertex& v2, const FixedSetup& s,
+                    int subpixel_bits, Interpolation interpolation, VaryingSetup& out) {
+  const int B = subpixel_bits;
+  const i64 ox2 = (2 * i64(s.ix0) + 1) << B, oy2 = (2 * i64(s.jy0) + 1) << B;
+  // Positions in pixels relative to the first sample: exact doubles (< 2^42 * 2^-(B+1)).
+  const Vertex* v[3] = {&v0, &v1, &v2};
+  const double half_unit = 1.0 / static_cast<double>(i64(2) << B);  // 2^-(B+1), exact
+  double X[3], Y[3];
+  for (int k = 0; k < 3; ++k) {
+    X[k] = static_cast<double>(2 * i64(v[k]->x) - ox2) * half_unit;
+    Y[k] = static_cast<double>(2 * i64(v[k]->y) - oy2) * half_unit;
+  }
+  const double dx1 = X[1] - X[0], dy1 = Y[1] - Y[0], dx2 = X[2] - X[0], dy2 = Y[2] - Y[0];
+  // 2^-2B as (2 * 2^-(B+1))^2, exact; one rounding in the int128 -> double conversion.
+  const double d = static_cast<double>(s.area2) * (4.0 * half_unit * half_unit);
+  auto plane = [&](double f0, double f1, double f2) {
+    const double df1 = f1 - f0, df2 = f2 - f0;
+    Plane p;
+    p.du = (df1 * dy2 - df2 * dy1) / d;
+    p.dv = (df2 * dx1 - df1 * dx2) / d;
+    p.o = f0 - p.du * X[0] - p.dv * Y[0];
+    return p;
+  };
+  out.z = plane(v0.z, v1.z, v2.z);
+  out.perspective = interpolation == Interpolation::perspective && !(v0.w == v1.w && v1.w == v2.w);
+  if (out.perspective) {
+    const double q0 = 1.0 / v0.w, q1 = 1.0 / v1.w, q2 = 1.0 / v2.w;
+    out.q = plane(q0, q1, q2);
+    for (std::size_t k = 0; k < kMaxVaryings; ++k)
+      out.f[k] = plane(v0.attr[k] * q0, v1.attr[k] * q1, v2.attr[k] * q2);
+  } else {
+    out.q = Plane{};
+    for (std::size_t k = 0; k < kMaxVaryings; ++k)
+      out.f[k] = plane(v0.attr[k], v1.attr[k], v2.attr[k]);
+  }
+}
+
+void check_raster_args(int width, int height, int subpixel_bits) {
+  check_size(width, height);
+  FixedKernel::check_frac_bits(subpixel_bits);
+}
+
+void check_vertex(const Vertex& v, std::size_t index) {
+  check_fixed_coordinate(v.x, index, "x");
+  check_fixed_coordinate(v.y, index, "y");
+  check_unit(v.z, index, "z");
+  if (!(std::isfinite(v.w) && v.w > 0.0f))
+    throw InvalidInput("vertex " + std::to_string(index) + " w = " + format_double(v.w) +
+                       " is not finite and > 0");
+  for (std::size_t k = 0; k < kMaxVaryings; ++k)
+    if (!std::isfinite(v.attr[k]))
+      throw InvalidInput("vertex " + std::to_string(index) + " attribute " + std::to_string(k) +
+                         " = " + format_double(v.attr[k]) + " is not finite");
+}
+
+}  // namespace detail
+
+FixedPath fixed_triangle_path(Point2<std::int32_t> a, Point2<std::int32_t> b,
+                              Point2<std::int32_t> c, int width, int height,
+                              const TriangleOptions& o) {
+  check_fixed_args(a, b, c, width, height, o.subpixel_bits);
+  detail::FixedSetup s;
+  if (!detail::setup_fixed(a, b, c, width, height, o.tie, o.subpixel_bits, o.arithmetic, s))
+    return FixedPath::empty;
+  return s.int32 ? FixedPath::int32 : FixedPath::int64;
+}
+
+template <Kernel K>
+std::vector<Span> triangle_spans(const Point2<typename K::FT>& a, const Point2<typename K::FT>& b,
+                                 const Point2<typename K::FT>& c, int width, int height,
+                                 const TriangleOptions& options) {
+  if constexpr (std::is_same_v<K, FixedKernel>) {
+    check_fixed_args(a, b, c, width, height, options.subpixel_bits);
+    return fixed_spans(a, b, c, width, height, options);
+  } else if constexpr (std::is_same_v<K, FloatKernel>) {
+    check_size(width, height);
+    const Point2<double> p[3] = {a, b, c};
+    for (std::size_t k = 0; k < 3; ++k) {
+      FloatKernel::check(p[k].x, "triangle vertex " + std::to_string(k) + " x");
+      FloatKernel::check(p[k].y, "triangle vertex " + std::to_string(k) + " y");
+    }
+    return float_spans(a, b, c, width, height, options.tie);
+  } else {
+    static_assert(std::is_same_v<K, ExactKernel>, "triangle_spans: fixed, float or exact kernel");
+    check_size(width, height);
+    return exact_spans(a, b, c, width, height, options.tie);
+  }
+}
+
+template <Kernel K>
+CoverageMask triangle_coverage(const Point2<typename K::FT>& a, const Point2<typename K::FT>& b,
+                               const Point2<typename K::FT>& c, int width, int height,
+                               const TriangleOptions& options) {
+  const std::vector<Span> spans = triangle_spans<K>(a, b, c, width, height, options);
+  CoverageMask mask(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  for (const Span& sp : spans) {
+    const std::size_t row = static_cast<std::size_t>(sp.y) * static_cast<std::size_t>(width);
+    std::fill(mask.begin() + static_cast<std::ptrdiff_t>(row + sp.x0),
+              mask.begin() + static_cast<std::ptrdiff_t>(row + sp.x1), std::uint8_t{1});
+  }
+  return mask;
+}
+
+template std::vector<Span> triangle_spans<FloatKernel>(const Point2<double>&, const Point2<double>&,
+                                                       const Point2<double>&, int, int,
+                                                       const TriangleOptions&);
+template std::vector<Span> triangle_spans<FixedKernel>(const Point2<std::int32_t>&,
+                                                       const Point2<std::int32_t>&,
+                                                       const Point2<std::int32_t>&, int, int,
+                                                       const TriangleOptions&);
+template std::vector<Span> triangle_spans<ExactKernel>(const Point2<Rational>&,
+                                                       const Point2<Rational>&,
+                                                       const Point2<Rational>&, int, int,
+                                                       const TriangleOptions&);
+template CoverageMask triangle_coverage<FloatKernel>(const Point2<double>&, const Point2<double>&,
+                                                     const Point2<double>&, int, int,
+                                                     const TriangleOptions&);
+template CoverageMask triangle_coverage<FixedKernel>(const Point2<std::int32_t>&,
+                                                     const Point2<std::int32_t>&,
+                                                     const Point2<std::int32_t>&, int, int,
+                                                     const TriangleOptions&);
+template CoverageMask triangle_coverage<ExactKernel>(const Point2<Rational>&,
+                                                     const Point2<Rational>&,
+                                                     const Point2<Rational>&, int, int,
+                                                     const TriangleOptions&);
+
+// ---- the renderer -----------------------------------------------------------
+
+namespace {
+
+// unorm8 of a float clamped to [0, 1]: c * 255 is exact in double (24 x 8
+// bits); nearest, ties to even (the only tie, 127.5, goes to 128).
+std::uint8_t to_unorm8(float c) {
+  if (!(c > 0.0f)) return 0;  // also NaN
+  if (c >= 1.0f) return 255;
+  const double p = static_cast<double>(c) * 255.0;
+  int r = static_cast<int>(p + 0.5);  // floor(p + 1/2), p + 1/2 exact
+  if (static_cast<double>(r) - p == 0.5 && (r & 1) != 0) --r;
+  return static_cast<std::uint8_t>(r);
+}
+
+}  // namespace
+
+Rgba8 fragment_color(const std::array<float, kMaxVaryings>& attr) {
+  return Rgba8{to_unorm8(attr[0]), to_unorm8(attr[1]), to_unorm8(attr[2]), to_unorm8(attr[3])};
+}
+
+void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
+                    std::span<const std::uint32_t> indices, const DrawOptions& o) {
+  detail::check_raster_args(fb.width(), fb.height(), o.subpixel_bits);
+  if (indices.size() % 3 != 0)
+    throw InvalidInput("draw_triangles: " + std::to_string(indices.size()) +
+                       " indices is not a multiple of 3");
+  for (std::size_t k = 0; k < indices.size(); ++k)
+    if (indices[k] >= vertices.size())
+      throw InvalidInput("draw_triangles: index " + std::to_string(k) + " = " +
+                         std::to_string(indices[k]) + " is not below the vertex count " +
+                         std::to_string(vertices.size()));
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    detail::check_vertex(vertices[k], k);
+    static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
+    for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
+  }
+  const int width = fb.width(), height = fb.height();
+  struct Ctx {
+    Framebuffer* fb;
+    const DrawOptions* o;
+    const detail::FixedSetup* s;
+    const detail::VaryingSetup* vs;
+    int width;
+  };
+  // One span: z first (screen space), the depth test, then the colour of the
+  // passing fragments only. Values as rasterize_triangle's Fragment.
+  auto span = [](void* p, int j, int x0, int x1) {
+    const Ctx& c = *static_cast<const Ctx*>(p);
+    const detail::VaryingSetup& vs = *c.vs;
+    const int v = j - c.s->jy0;
+    const double zr = vs.z.row(v), qr = vs.q.row(v);
+    std::array<double, kMaxVaryings> fr;
+    for (std::size_t k = 0; k < kMaxVaryings; ++k) fr[k] = vs.f[k].row(v);
+    float* drow = c.fb->depth_row(j);
+    Rgba8* crow = c.fb->color_row(j);
+    const LogicOp op = c.fb->logic_op();
+    if (j < c.s->jy1) {  // the next row's span is usually about here: fetch both ends now
+      __builtin_prefetch(drow + c.width + x0);
+      __builtin_prefetch(drow + c.width + x1 - 1);
+      __builtin_prefetch(crow + c.width + x0, 1);
+      __builtin_prefetch(crow + c.width + x1 - 1, 1);
+    }
+    for (int i = x0; i < x1; ++i) {
+      const double u = i - c.s->ix0;
+      const float z = static_cast<float>(std::clamp(zr + vs.z.du * u, 0.0, 1.0));
+      if (c.o->depth_test) {
+        if (!(z < drow[i])) continue;
+        if (c.o->depth_write) drow[i] = z;
+      }
+      std::array<float, kMaxVaryings> a;
+      if (vs.perspective) {
+        const double inv = 1.0 / (qr + vs.q.du * u);
+        for (std::size_t k = 0; k < kMaxVaryings; ++k)
+          a[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
+      } else {
+        for (std::size_t k = 0; k < kMaxVaryings; ++k)
+          a[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
+      }
+      const Rgba8 col = fragment_color(a);
+      crow[i] = op == LogicOp::copy ? col : apply_logic_op(op, col, crow[i]);
+    }
+  };
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const Vertex& v0 = vertices[indices[t]];
+    const Vertex& v1 = vertices[indices[t + 1]];
+    const Vertex& v2 = vertices[indices[t + 2]];
+    detail::FixedSetup s;
+    if (!detail::setup_fixed({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, width, height, o.tie,
+                             o.subpixel_bits, EdgeArithmetic::automatic, s))
+      continue;
+    detail::VaryingSetup vs;
+    detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
+    Ctx ctx{&fb, &o, &s, &vs, width};
+    detail::traverse_fixed(s, Traversal::tiled, span, &ctx);
+  }
+}
+
+}  // namespace clipkit::raster
