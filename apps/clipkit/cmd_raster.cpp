@@ -47,6 +47,11 @@ options:
   --color R,G,B[,A]   the drawing colour, components in [0, 1] (default 0,0,0,1)
   --background R,G,B[,A]  the clear colour (default 1,1,1,1)
   --logic-op OP       COPY (default), XOR, ... (the 16 GL logic op names)
+  --color-end R,G,B[,A]  LINESTRING: the colour of its last fragment, interpolated
+                      per fragment from --color (default: --color)
+  --stipple PATTERN   LINESTRING: glLineStipple pattern, 16 bits, bit 0 first
+                      (0x00FF: dashes of 8); the count runs on across vertices
+  --stipple-factor N  glLineStipple factor, 1..256 (default 1)
   -h, --help          this text
 
 Numbers are read as exact decimals or p/q rationals and converted per kernel:
@@ -72,6 +77,7 @@ struct RasterSettings {
   raster::Rgba8 color{0, 0, 0, 255};
   raster::Rgba8 background{255, 255, 255, 255};
   raster::LogicOp op = raster::LogicOp::copy;
+  raster::LineStyle line_style;  // colours and stipple of LINESTRINGs
 };
 
 void parse_size(const std::string& text, RasterSettings& s) {
@@ -133,15 +139,11 @@ std::string point_where(std::size_t i) {
   return "point " + std::to_string(i + 1);
 }
 
-// Draws one LINESTRING; returns the number of fragments.
+// Draws one LINESTRING (one strip: the colour runs from --color at its first
+// fragment to --color-end at its last, the stipple pattern runs on across
+// its vertices); returns the number of fragments written.
 std::size_t draw_linestring(raster::Framebuffer& fb, const std::vector<Point2<Rational>>& pts,
                             const RasterSettings& s) {
-  std::size_t n = 0;
-  auto frag = [&](raster::Pixel p) {
-    if (!fb.contains(p.x, p.y)) return;  // clipped
-    fb.write(p.x, p.y, s.color);
-    ++n;
-  };
   if (pts.size() < 2) throw InvalidInput("a LINESTRING needs at least 2 points");
   // Lines are stepped pixel by pixel (not clipped first), so a segment may be
   // at most 2^24 pixels long along its major axis.
@@ -151,6 +153,7 @@ std::size_t draw_linestring(raster::Framebuffer& fb, const std::vector<Point2<Ra
       throw InvalidInput("segment " + std::to_string(i + 1) + " is " + std::to_string(m) +
                          " pixels long; lines are limited to 2^24 pixels per segment");
   };
+  std::vector<raster::Pixel> frags;
   if (s.line == LineAlgorithm::diamond) {
     const int b = s.fill.subpixel_bits;
     std::vector<Point2<std::int32_t>> g;
@@ -161,26 +164,27 @@ std::size_t draw_linestring(raster::Framebuffer& fb, const std::vector<Point2<Ra
       check_length(std::int64_t(g[i + 1].x) - g[i].x, std::int64_t(g[i + 1].y) - g[i].y, b, i);
     for (std::size_t i = 0; i + 1 < g.size(); ++i)
       for (const auto& p : raster::diamond_exit_line(g[i].x, g[i].y, g[i + 1].x, g[i + 1].y, b))
-        frag(p);
-    return n;
-  }
-  std::vector<raster::Pixel> px;
-  for (std::size_t i = 0; i < pts.size(); ++i) px.push_back(pixel_of(pts[i], point_where(i)));
-  for (std::size_t i = 0; i + 1 < px.size(); ++i)
-    check_length(std::int64_t(px[i + 1].x) - px[i].x, std::int64_t(px[i + 1].y) - px[i].y, 0, i);
-  for (std::size_t i = 0; i + 1 < px.size(); ++i) {
-    bool first = true;
-    auto emit = [&](raster::Pixel p) {
-      if (!(first && i > 0)) frag(p);  // the shared vertex is the previous segment's last pixel
-      first = false;
-    };
-    if (s.line == LineAlgorithm::bresenham) {
-      raster::for_each_bresenham_pixel(px[i], px[i + 1], emit);
-    } else {
-      raster::for_each_dda_pixel(px[i].x, px[i].y, px[i + 1].x, px[i + 1].y, emit);
+        frags.push_back(p);
+  } else {
+    std::vector<raster::Pixel> px;
+    for (std::size_t i = 0; i < pts.size(); ++i) px.push_back(pixel_of(pts[i], point_where(i)));
+    for (std::size_t i = 0; i + 1 < px.size(); ++i)
+      check_length(std::int64_t(px[i + 1].x) - px[i].x, std::int64_t(px[i + 1].y) - px[i].y, 0, i);
+    for (std::size_t i = 0; i + 1 < px.size(); ++i) {
+      bool first = true;
+      auto emit = [&](raster::Pixel p) {
+        if (!(first && i > 0)) frags.push_back(p);  // the shared vertex: the previous segment's
+        first = false;                              // last pixel
+      };
+      if (s.line == LineAlgorithm::bresenham) {
+        raster::for_each_bresenham_pixel(px[i], px[i + 1], emit);
+      } else {
+        raster::for_each_dda_pixel(px[i].x, px[i].y, px[i + 1].x, px[i + 1].y, emit);
+      }
     }
   }
-  return n;
+  std::uint32_t counter = 0;
+  return raster::draw_fragments(fb, frags, s.line_style, counter);
 }
 
 template <Kernel K>
@@ -224,7 +228,10 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
                                    {"frac-bits", true},
                                    {"color", true},
                                    {"background", true},
-                                   {"logic-op", true}});
+                                   {"logic-op", true},
+                                   {"color-end", true},
+                                   {"stipple", true},
+                                   {"stipple-factor", true}});
   if (a.help) {
     out = kRasterHelp;
     return 0;
@@ -276,6 +283,27 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
   if (a.has("color")) s.color = parse_color("--color", a.get("color", ""));
   if (a.has("background")) s.background = parse_color("--background", a.get("background", ""));
   if (a.has("logic-op")) s.op = parse_logic_op(a.get("logic-op", ""));
+  s.line_style.c0 = s.color;
+  s.line_style.c1 =
+      a.has("color-end") ? parse_color("--color-end", a.get("color-end", "")) : s.color;
+  if (a.has("stipple")) {
+    const std::string t = a.get("stipple", "");
+    const bool hex = t.size() > 2 && t[0] == '0' && (t[1] == 'x' || t[1] == 'X');
+    const std::string digits = hex ? t.substr(2) : t;
+    std::size_t used = 0;
+    unsigned long v = 0;
+    try {
+      v = std::stoul(digits, &used, hex ? 16 : 10);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (digits.empty() || used != digits.size() || v > 0xFFFF)
+      throw CliError{"--stipple", "expected a 16-bit pattern (0x00FF or 255), got '" + t + "'"};
+    s.line_style.stipple.pattern = static_cast<std::uint16_t>(v);
+  }
+  if (a.has("stipple-factor"))
+    s.line_style.stipple.factor =
+        static_cast<int>(parse_count("--stipple-factor", a.get("stipple-factor", ""), 1, 256));
 
   const std::string text = read_input(input_path("raster", a));
   const auto lines = split_lines(text);

@@ -146,4 +146,37 @@ std::vector<Pixel> diamond_exit_line(std::int32_t xa, std::int32_t ya, std::int3
   return out;
 }
 
+std::size_t draw_fragments(Framebuffer& fb, const std::vector<Pixel>& fragments,
+                           const LineStyle& style, std::uint32_t& stipple_counter) {
+  const LineStipple& st = style.stipple;
+  if (st.factor < 1 || st.factor > 256)
+    throw InvalidInput("line stipple factor " + std::to_string(st.factor) + " outside [1, 256]");
+  const std::int64_t n = static_cast<std::int64_t>(fragments.size());
+  auto channel = [&](std::uint8_t a, std::uint8_t b, std::int64_t k) -> std::uint8_t {
+    if (n <= 1) return a;
+    const std::int64_t d = n - 1;
+    const std::int64_t num = std::int64_t(a) * (d - k) + std::int64_t(b) * k;  // >= 0
+    std::int64_t q = num / d;
+    const std::int64_t r2 = 2 * (num % d);
+    if (r2 > d || (r2 == d && (q & 1) != 0)) ++q;  // nearest, ties to even
+    return static_cast<std::uint8_t>(q);
+  };
+  const bool solid_colour = style.c0 == style.c1;
+  std::size_t written = 0;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t c = stipple_counter++;
+    if (((st.pattern >> ((c / static_cast<std::uint32_t>(st.factor)) % 16)) & 1) == 0) continue;
+    const Pixel p = fragments[static_cast<std::size_t>(k)];
+    if (!fb.contains(p.x, p.y)) continue;
+    const Rgba8 col =
+        solid_colour
+            ? style.c0
+            : Rgba8{channel(style.c0.r, style.c1.r, k), channel(style.c0.g, style.c1.g, k),
+                    channel(style.c0.b, style.c1.b, k), channel(style.c0.a, style.c1.a, k)};
+    fb.write(p.x, p.y, col);
+    ++written;
+  }
+  return written;
+}
+
 }  // namespace clipkit::raster

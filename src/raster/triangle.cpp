@@ -559,22 +559,97 @@ template CoverageMask triangle_coverage<ExactKernel>(const Point2<Rational>&,
 
 namespace {
 
-// unorm8 of a float clamped to [0, 1]: c * 255 is exact in double (24 x 8
-// bits); nearest, ties to even (the only tie, 127.5, goes to 128).
-std::uint8_t to_unorm8(float c) {
-  if (!(c > 0.0f)) return 0;  // also NaN
-  if (c >= 1.0f) return 255;
-  const double p = static_cast<double>(c) * 255.0;
-  int r = static_cast<int>(p + 0.5);  // floor(p + 1/2), p + 1/2 exact
-  if (static_cast<double>(r) - p == 0.5 && (r & 1) != 0) --r;
-  return static_cast<std::uint8_t>(r);
+// unorm8 of a float clamped to [0, 1] (NaN to 0): c * 255 is exact in double
+// (24 x 8 bits), and adding and subtracting 2^52 rounds it to the nearest
+// integer, ties to even (the only tie, 127.5, goes to 128), in the default
+// rounding mode: branch-free, for the per-fragment loop.
+inline std::uint8_t to_unorm8(float c) {
+  const double v = c > 0.0f ? (c < 1.0f ? static_cast<double>(c) : 1.0) : 0.0;
+  const double r = (v * 255.0 + 0x1p52) - 0x1p52;
+  return static_cast<std::uint8_t>(static_cast<int>(r));
+}
+
+inline Rgba8 pack_color(const std::array<float, kMaxVaryings>& attr) {
+  return Rgba8{to_unorm8(attr[0]), to_unorm8(attr[1]), to_unorm8(attr[2]), to_unorm8(attr[3])};
 }
 
 }  // namespace
 
 Rgba8 fragment_color(const std::array<float, kMaxVaryings>& attr) {
-  return Rgba8{to_unorm8(attr[0]), to_unorm8(attr[1]), to_unorm8(attr[2]), to_unorm8(attr[3])};
+  return pack_color(attr);
 }
+
+namespace {
+
+struct SpanCtx {
+  Framebuffer* fb;
+  const detail::FixedSetup* s;
+  const detail::VaryingSetup* vs;
+  int width;
+};
+
+template <bool DepthTest, bool DepthWrite, bool Copy, bool Perspective>
+void shade_span(void* p, int j, int x0, int x1) {
+  const SpanCtx& c = *static_cast<const SpanCtx*>(p);
+  const detail::VaryingSetup& vs = *c.vs;
+  const int v = j - c.s->jy0;
+  const double zr = vs.z.row(v), qr = vs.q.row(v);
+  std::array<double, kMaxVaryings> fr;
+  for (std::size_t k = 0; k < kMaxVaryings; ++k) fr[k] = vs.f[k].row(v);
+  float* drow = c.fb->depth_row(j);
+  Rgba8* crow = c.fb->color_row(j);
+  const LogicOp op = c.fb->logic_op();
+  if (j < c.s->jy1) {  // the next row's span is usually about here: fetch both ends now
+    __builtin_prefetch(drow + c.width + x0);
+    __builtin_prefetch(drow + c.width + x1 - 1);
+    __builtin_prefetch(crow + c.width + x0, 1);
+    __builtin_prefetch(crow + c.width + x1 - 1, 1);
+  }
+  for (int i = x0; i < x1; ++i) {
+    const double u = i - c.s->ix0;
+    const float z = static_cast<float>(std::clamp(zr + vs.z.du * u, 0.0, 1.0));
+    if constexpr (DepthTest) {
+      if (!(z < drow[i])) continue;
+      if constexpr (DepthWrite) drow[i] = z;
+    }
+    std::array<float, kMaxVaryings> a;
+    if constexpr (Perspective) {
+      const double inv = 1.0 / (qr + vs.q.du * u);
+      for (std::size_t k = 0; k < kMaxVaryings; ++k)
+        a[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
+    } else {
+      (void)qr;
+      for (std::size_t k = 0; k < kMaxVaryings; ++k)
+        a[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
+    }
+    const Rgba8 col = pack_color(a);
+    if constexpr (Copy) {
+      crow[i] = col;
+    } else {
+      crow[i] = apply_logic_op(op, col, crow[i]);
+    }
+  }
+}
+
+template <int Variant, bool Perspective>
+constexpr detail::SpanFn span_instance() {
+  return &shade_span<(Variant & 1) != 0, (Variant & 2) != 0, (Variant & 4) != 0, Perspective>;
+}
+
+// The shade_span instance for the options (bit 0 depth test, 1 depth write,
+// 2 COPY) and the interpolation.
+detail::SpanFn span_fn(int variant, bool perspective) {
+  static constexpr detail::SpanFn kTable[2][8] = {
+      {span_instance<0, false>(), span_instance<1, false>(), span_instance<2, false>(),
+       span_instance<3, false>(), span_instance<4, false>(), span_instance<5, false>(),
+       span_instance<6, false>(), span_instance<7, false>()},
+      {span_instance<0, true>(), span_instance<1, true>(), span_instance<2, true>(),
+       span_instance<3, true>(), span_instance<4, true>(), span_instance<5, true>(),
+       span_instance<6, true>(), span_instance<7, true>()}};
+  return kTable[perspective ? 1 : 0][variant];
+}
+
+}  // namespace
 
 void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
                     std::span<const std::uint32_t> indices, const DrawOptions& o) {
@@ -593,51 +668,13 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
     for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
   }
   const int width = fb.width(), height = fb.height();
-  struct Ctx {
-    Framebuffer* fb;
-    const DrawOptions* o;
-    const detail::FixedSetup* s;
-    const detail::VaryingSetup* vs;
-    int width;
-  };
   // One span: z first (screen space), the depth test, then the colour of the
-  // passing fragments only. Values as rasterize_triangle's Fragment.
-  auto span = [](void* p, int j, int x0, int x1) {
-    const Ctx& c = *static_cast<const Ctx*>(p);
-    const detail::VaryingSetup& vs = *c.vs;
-    const int v = j - c.s->jy0;
-    const double zr = vs.z.row(v), qr = vs.q.row(v);
-    std::array<double, kMaxVaryings> fr;
-    for (std::size_t k = 0; k < kMaxVaryings; ++k) fr[k] = vs.f[k].row(v);
-    float* drow = c.fb->depth_row(j);
-    Rgba8* crow = c.fb->color_row(j);
-    const LogicOp op = c.fb->logic_op();
-    if (j < c.s->jy1) {  // the next row's span is usually about here: fetch both ends now
-      __builtin_prefetch(drow + c.width + x0);
-      __builtin_prefetch(drow + c.width + x1 - 1);
-      __builtin_prefetch(crow + c.width + x0, 1);
-      __builtin_prefetch(crow + c.width + x1 - 1, 1);
-    }
-    for (int i = x0; i < x1; ++i) {
-      const double u = i - c.s->ix0;
-      const float z = static_cast<float>(std::clamp(zr + vs.z.du * u, 0.0, 1.0));
-      if (c.o->depth_test) {
-        if (!(z < drow[i])) continue;
-        if (c.o->depth_write) drow[i] = z;
-      }
-      std::array<float, kMaxVaryings> a;
-      if (vs.perspective) {
-        const double inv = 1.0 / (qr + vs.q.du * u);
-        for (std::size_t k = 0; k < kMaxVaryings; ++k)
-          a[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
-      } else {
-        for (std::size_t k = 0; k < kMaxVaryings; ++k)
-          a[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
-      }
-      const Rgba8 col = fragment_color(a);
-      crow[i] = op == LogicOp::copy ? col : apply_logic_op(op, col, crow[i]);
-    }
-  };
+  // passing fragments only. Values as rasterize_triangle's Fragment. The
+  // options are template arguments so the per-fragment loop has no tests of
+  // them (one instance per combination, chosen once per draw).
+  const bool copy = fb.logic_op() == LogicOp::copy;
+  const int variant = (o.depth_test ? 1 : 0) | (o.depth_write ? 2 : 0) | (copy ? 4 : 0);
+  SpanCtx ctx{&fb, nullptr, nullptr, width};
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const Vertex& v0 = vertices[indices[t]];
     const Vertex& v1 = vertices[indices[t + 1]];
@@ -648,8 +685,9 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
       continue;
     detail::VaryingSetup vs;
     detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
-    Ctx ctx{&fb, &o, &s, &vs, width};
-    detail::traverse_fixed(s, Traversal::tiled, span, &ctx);
+    ctx.s = &s;
+    ctx.vs = &vs;
+    detail::traverse_fixed(s, Traversal::tiled, span_fn(variant, vs.perspective), &ctx);
   }
 }
 

@@ -52,6 +52,20 @@ expect_image "diamond exit: last pixel not drawn" 'LINESTRING(0.5 0.5, 7.5 0.5)'
   --line diamond
 expect_image "point" 'POINT(6.99 0)' 02 --size 8x1
 
+# Stipple (glLineStipple): the pattern runs on across a polyline's vertices.
+expect_image "stipple 0x00FF: dashes of 8" 'LINESTRING(0 0, 15 0)' ff00 --size 16x1 --stipple 0x00FF
+expect_image "stipple across a vertex" 'LINESTRING(0 0, 5 0, 15 0)' ff00 --size 16x1 --stipple 255
+expect_image "stipple factor 2" 'LINESTRING(0 0, 15 0)' ff00 --size 16x1 --stipple 0x000F \
+  --stipple-factor 2
+expect_error "bad stipple" 'LINESTRING(0 0, 15 0)' "clipkit: error: --stipple" raster --size 16x1 \
+  --stipple 0x10000 -o "$WORK/x.pbm"
+# Colour interpolation: black to white over 16 fragments is 17 k at fragment k.
+checks=$((checks + 1))
+run 'LINESTRING(0 0, 15 0)' raster --size 16x1 --color 0,0,0 --color-end 1,1,1 -o "$WORK/g.ppm"
+want=$(for k in $(seq 0 15); do printf '%02x%02x%02x' $((17 * k)) $((17 * k)) $((17 * k)); done)
+got=$(tail -c 48 "$WORK/g.ppm" | od -An -tx1 | tr -d ' \n')
+[[ $rc -eq 0 && $got == "$want" ]] || fail "gradient: $got, expected $want"
+
 # Logic op: XOR twice restores the background.
 expect_image "XOR overlap" 'POLYGON((0 0, 6 0, 6 1, 0 1, 0 0))
 POLYGON((2 0, 8 0, 8 1, 2 1, 2 0))' c3 --size 8x1 --logic-op xor --color 1,1,1,0

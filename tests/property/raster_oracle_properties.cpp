@@ -13,6 +13,7 @@
 
 #include <vector>
 
+#include "clipkit/raster/triangle.hpp"
 #include "clipkit/testing/raster_cases.hpp"
 #include "raster_property_util.hpp"
 
@@ -47,4 +48,49 @@ RC_GTEST_PROP(RasterFillFixed, coverage_equals_oracle_grid, ()) {
 }
 RC_GTEST_PROP(RasterFillFixed, coverage_equals_oracle_snapped, ()) {
   coverage_equals_oracle<ck::FixedKernel>(true);
+}
+
+// Triangles (edge functions) equal the oracle's non-zero coverage of the
+// ring {a, b, c}, every kernel, on grid and off-grid input; the fixed
+// kernel's traversals and arithmetic paths all give it.
+template <ck::Kernel K>
+void triangle_equals_oracle(bool off_grid) {
+  const auto bytes = ckt::gen_case_bytes();
+  ckt::ByteReader b(bytes.data(), bytes.size());
+  const auto c = ckt::decode_raster_case(b, off_grid);
+  for (const auto& r : c.rings) {
+    if (r.size() < 3) continue;
+    const ckt::RRing tri(r.begin(), r.begin() + 3);
+    const auto in = ckt::to_kernel<K>({tri}, 8);
+    const auto want = ck::oracle::exact_coverage(in.exact, c.width, c.height,
+                                                 ck::raster::FillRule::nonzero, c.tie);
+    ck::raster::TriangleOptions o;
+    o.tie = c.tie;
+    if constexpr (std::is_same_v<K, ck::FixedKernel>) {
+      o.traversal =
+          *rc::gen::element(ck::raster::Traversal::tiled, ck::raster::Traversal::scanline);
+      o.arithmetic = *rc::gen::element(ck::raster::EdgeArithmetic::automatic,
+                                       ck::raster::EdgeArithmetic::int64);
+    }
+    const auto& q = in.rings.front();
+    const auto got = ck::raster::triangle_coverage<K>(q[0], q[1], q[2], c.width, c.height, o);
+    if (got != want)
+      RC_FAIL(std::string(K::name) + " triangle " + ckt::text_of(tri) + " " +
+              std::string(ck::raster::to_string(c.tie)) + "\n  got\n" +
+              ckt::picture(got, c.width, c.height) + "  oracle\n" +
+              ckt::picture(want, c.width, c.height));
+  }
+}
+
+RC_GTEST_PROP(RasterTriangleExact, coverage_equals_oracle, ()) {
+  triangle_equals_oracle<ck::ExactKernel>(true);
+}
+RC_GTEST_PROP(RasterTriangleFloat, coverage_equals_oracle, ()) {
+  triangle_equals_oracle<ck::FloatKernel>(true);
+}
+RC_GTEST_PROP(RasterTriangleFixed, coverage_equals_oracle_grid, ()) {
+  triangle_equals_oracle<ck::FixedKernel>(false);
+}
+RC_GTEST_PROP(RasterTriangleFixed, coverage_equals_oracle_snapped, ()) {
+  triangle_equals_oracle<ck::FixedKernel>(true);
 }

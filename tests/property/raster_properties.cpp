@@ -1,7 +1,10 @@
 // Rasterization properties without the oracle (full case count): the three
 // kernels agree on grid input; even-odd is additive mod 2; meshes are
-// watertight (fans and jittered quad grids, filled piece by piece, cover
-// each pixel of their outline exactly once and nothing outside). The oracle
+// watertight (fans and jittered quad grids, filled piece by piece or drawn
+// as triangles, cover each pixel of their outline exactly once and nothing
+// outside); lines step once per major-axis pixel, are 8-connected, the same
+// in both directions and in DDA and Bresenham; diamond-exit segments split
+// at a point give the whole; XOR twice restores. The oracle
 // comparisons are in raster_oracle_properties.cpp.
 //
 // Cases are decoded from random byte strings by the same decoder as
@@ -11,8 +14,12 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <vector>
 
+#include "clipkit/raster/line.hpp"
+#include "clipkit/raster/triangle.hpp"
 #include "clipkit/testing/raster_cases.hpp"
 #include "raster_property_util.hpp"
 
@@ -84,4 +91,118 @@ RC_GTEST_PROP(RasterFillFloat, watertight, ()) {
 }
 RC_GTEST_PROP(RasterFillFixed, watertight, ()) {
   fill_is_watertight<ck::FixedKernel>();
+}
+
+// ---- triangles ----
+
+// Meshes drawn triangle by triangle (the edge-function rasterizer) cover
+// each pixel of their outline exactly once, in every kernel.
+template <ck::Kernel K>
+void triangles_are_watertight() {
+  const auto bytes = ckt::gen_case_bytes();
+  ckt::ByteReader b(bytes.data(), bytes.size());
+  const auto m = ckt::decode_raster_mesh(b);
+  ck::raster::FillOptions fo;
+  fo.tie = m.tie;
+  ck::raster::TriangleOptions to;
+  to.tie = m.tie;
+  if constexpr (std::is_same_v<K, ck::FixedKernel>)
+    to.traversal = *rc::gen::element(ck::raster::Traversal::tiled, ck::raster::Traversal::scanline);
+  auto cover = [&](const ckt::RRing& r) {
+    const auto in = ckt::to_kernel<K>({r}, 8);
+    const auto& q = in.rings.front();
+    if (q.size() != 3) return ck::raster::coverage<K>(in.rings, m.width, m.height, fo);
+    return ck::raster::triangle_coverage<K>(q[0], q[1], q[2], m.width, m.height, to);
+  };
+  expect_ok(ckt::check_watertight(m, cover, std::string(K::name) + " triangles"), "mesh");
+}
+
+RC_GTEST_PROP(RasterTriangleExact, watertight, ()) {
+  triangles_are_watertight<ck::ExactKernel>();
+}
+RC_GTEST_PROP(RasterTriangleFloat, watertight, ()) {
+  triangles_are_watertight<ck::FloatKernel>();
+}
+RC_GTEST_PROP(RasterTriangleFixed, watertight, ()) {
+  triangles_are_watertight<ck::FixedKernel>();
+}
+
+// ---- lines ----
+
+namespace {
+
+ck::raster::Pixel gen_endpoint() {
+  const int r = *rc::gen::element(4, 40, 5000, 1 << 20);
+  return {*rc::gen::inRange(-r, r + 1), *rc::gen::inRange(-r, r + 1)};
+}
+
+}  // namespace
+
+// Bresenham: max(|dx|, |dy|) + 1 pixels, one per major-axis step, 8-connected,
+// the same set in either direction; the DDA gives the same pixels in order.
+RC_GTEST_PROP(RasterLines, bresenham_steps_connectivity_symmetry_and_dda, ()) {
+  const auto a = gen_endpoint();
+  auto b = gen_endpoint();
+  if (*rc::gen::inRange(0, 4) == 0) b = {a.x + *rc::gen::inRange(-3, 4), a.y};  // near-axis
+  const std::int64_t dx = std::int64_t(b.x) - a.x, dy = std::int64_t(b.y) - a.y;
+  RC_PRE(std::max(std::abs(dx), std::abs(dy)) <= (1 << 16));
+  const auto fwd = ck::raster::bresenham_line(a, b);
+  const std::size_t n = static_cast<std::size_t>(std::max(std::abs(dx), std::abs(dy))) + 1;
+  RC_ASSERT(fwd.size() == n);
+  RC_ASSERT(fwd.front() == a);
+  RC_ASSERT(fwd.back() == b);
+  const bool x_major = std::abs(dx) >= std::abs(dy);
+  for (std::size_t k = 1; k < fwd.size(); ++k) {
+    const std::int64_t sx = std::int64_t(fwd[k].x) - fwd[k - 1].x,
+                       sy = std::int64_t(fwd[k].y) - fwd[k - 1].y;
+    RC_ASSERT(std::abs(sx) <= 1);
+    RC_ASSERT(std::abs(sy) <= 1);
+    RC_ASSERT((x_major ? std::abs(sx) : std::abs(sy)) == 1);  // one pixel per major step
+  }
+  auto rev = ck::raster::bresenham_line(b, a);
+  std::reverse(rev.begin(), rev.end());
+  RC_ASSERT(rev == fwd);
+  RC_ASSERT(ck::raster::dda_line(a.x, a.y, b.x, b.y) == fwd);
+}
+
+// Diamond exit: splitting a segment at a point on it gives the same pixels
+// as the whole, each once (what lets polylines draw shared vertices once).
+RC_GTEST_PROP(RasterLines, diamond_exit_split_is_the_whole, ()) {
+  const int bits = *rc::gen::element(0, 2, 8);
+  const int r = (*rc::gen::inRange(2, 40)) << bits;
+  const std::int32_t xa = *rc::gen::inRange(-r, r), ya = *rc::gen::inRange(-r, r);
+  const std::int32_t dx = *rc::gen::inRange(-r, r), dy = *rc::gen::inRange(-r, r);
+  const int k = *rc::gen::inRange(1, 4), n = 4;  // split at k/n of the way (on the grid)
+  const std::int32_t xm = xa + (dx / n) * k, ym = ya + (dy / n) * k;
+  const std::int32_t xb = xa + (dx / n) * n, yb = ya + (dy / n) * n;
+  const auto whole = ck::raster::diamond_exit_line(xa, ya, xb, yb, bits);
+  auto parts = ck::raster::diamond_exit_line(xa, ya, xm, ym, bits);
+  const auto second = ck::raster::diamond_exit_line(xm, ym, xb, yb, bits);
+  parts.insert(parts.end(), second.begin(), second.end());
+  RC_ASSERT(parts == whole);
+}
+
+// XOR twice restores any framebuffer, through a styled line.
+RC_GTEST_PROP(RasterLines, xor_twice_restores, ()) {
+  ck::raster::Framebuffer fb(12, 9);
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 12; ++i)
+      fb.set_pixel(i, j,
+                   {*rc::gen::arbitrary<std::uint8_t>(), *rc::gen::arbitrary<std::uint8_t>(),
+                    *rc::gen::arbitrary<std::uint8_t>(), *rc::gen::arbitrary<std::uint8_t>()});
+  const auto before = fb;
+  fb.set_logic_op(ck::raster::LogicOp::xor_);
+  ck::raster::LineStyle st;
+  st.c0 = {*rc::gen::arbitrary<std::uint8_t>(), 1, 2, 3};
+  st.c1 = {9, *rc::gen::arbitrary<std::uint8_t>(), 7, 200};
+  st.stipple.pattern = *rc::gen::arbitrary<std::uint16_t>();
+  st.stipple.factor = *rc::gen::inRange(1, 5);
+  const auto line =
+      ck::raster::bresenham_line({*rc::gen::inRange(-5, 17), *rc::gen::inRange(-5, 14)},
+                                 {*rc::gen::inRange(-5, 17), *rc::gen::inRange(-5, 14)});
+  for (int pass = 0; pass < 2; ++pass) {
+    std::uint32_t counter = 0;
+    ck::raster::draw_fragments(fb, line, st, counter);
+  }
+  RC_ASSERT(fb == before);
 }

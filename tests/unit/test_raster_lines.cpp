@@ -12,6 +12,7 @@
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/rational.hpp"
 #include "clipkit/raster/line.hpp"
+#include "raster_test_util.hpp"
 
 namespace ck = clipkit;
 namespace rs = clipkit::raster;
@@ -398,4 +399,75 @@ TEST(DiamondExit, DegenerateAndBadInput) {
     std::sort(got.begin(), got.end());
     EXPECT_EQ(got, brute_force_diamond(a.x, a.y, b.x, b.y, F));
   }
+}
+
+// ---- styled lines: colour interpolation and stipple ----
+
+TEST(RasterLineStyle, ColourInterpolationIsExactNearestTiesToEven) {
+  clipkit::raster::Framebuffer fb(4, 1);
+  clipkit::raster::LineStyle st;
+  st.c0 = {0, 0, 10, 255};
+  st.c1 = {1, 3, 20, 255};
+  std::uint32_t counter = 0;
+  const std::vector<clipkit::raster::Pixel> three = {{0, 0}, {1, 0}, {2, 0}};
+  EXPECT_EQ(clipkit::raster::draw_fragments(fb, three, st, counter), 3u);
+  // Middle fragment: r = 1/2 -> 0 (even), g = 3/2 -> 2 (even), b = 15.
+  EXPECT_EQ(fb.pixel(0, 0), (clipkit::raster::Rgba8{0, 0, 10, 255}));
+  EXPECT_EQ(fb.pixel(1, 0), (clipkit::raster::Rgba8{0, 2, 15, 255}));
+  EXPECT_EQ(fb.pixel(2, 0), (clipkit::raster::Rgba8{1, 3, 20, 255}));
+  EXPECT_EQ(counter, 3u);
+  // A single fragment gets c0.
+  const std::vector<clipkit::raster::Pixel> one = {{3, 0}};
+  clipkit::raster::draw_fragments(fb, one, st, counter);
+  EXPECT_EQ(fb.pixel(3, 0), st.c0);
+}
+
+TEST(RasterLineStyle, StippleFollowsGlLineStipple) {
+  const auto line = clipkit::raster::bresenham_line({0, 0}, {39, 0});  // 40 fragments
+  clipkit::raster::LineStyle st;
+  st.c0 = st.c1 = {255, 255, 255, 255};
+  st.stipple.pattern = 0x0F0F;  // 4 on, 4 off
+  st.stipple.factor = 3;        // 12 on, 12 off
+  clipkit::raster::Framebuffer fb(40, 1);
+  std::uint32_t counter = 0;
+  const std::size_t n = clipkit::raster::draw_fragments(fb, line, st, counter);
+  std::size_t on = 0;
+  for (int i = 0; i < 40; ++i) {
+    const bool want = ((i / 3) % 8) < 4;
+    EXPECT_EQ(fb.pixel(i, 0).r == 255, want) << i;
+    on += want;
+  }
+  EXPECT_EQ(n, on);
+  // The counter carries over to the next segment of a strip: fragment 40 is
+  // bit (40 / 3) % 16 = 13 of 0x0F0F, clear, so it is not drawn; a new strip
+  // (counter 0, bit 0, set) draws it.
+  clipkit::raster::Framebuffer fb2(1, 1);
+  EXPECT_EQ(clipkit::raster::draw_fragments(fb2, {{0, 0}}, st, counter), 0u);
+  EXPECT_EQ(counter, 41u);
+  std::uint32_t fresh = 0;
+  EXPECT_EQ(clipkit::raster::draw_fragments(fb2, {{0, 0}}, st, fresh), 1u);
+  // Clipped fragments count for the pattern but are not written.
+  std::uint32_t c2 = 0;
+  clipkit::raster::Framebuffer fb3(2, 1);
+  EXPECT_EQ(clipkit::raster::draw_fragments(fb3, line, st, c2), 2u);  // pixels 0 and 1 only
+  EXPECT_EQ(c2, 40u);
+  st.stipple.factor = 0;
+  EXPECT_THROW(clipkit::raster::draw_fragments(fb3, line, st, c2), clipkit::InvalidInput);
+}
+
+TEST(RasterLineStyle, XorTwiceRestores) {
+  std::mt19937 rng(7);
+  auto fb = clipkit::raster::test::random_framebuffer(16, 16, rng);
+  const auto before = fb;
+  fb.set_logic_op(clipkit::raster::LogicOp::xor_);
+  clipkit::raster::LineStyle st;
+  st.c0 = {255, 0, 17, 3};
+  st.c1 = {0, 255, 200, 90};
+  st.stipple.pattern = 0x3C5A;
+  const auto line = clipkit::raster::bresenham_line({-3, 2}, {19, 13});
+  for (int pass = 0; pass < 2; ++pass) {
+    std::uint32_t counter = 5;
+    clipkit::raster::draw_fragments(fb, line, st, counter);
+  }
+  EXPECT_EQ(fb, before);
 }

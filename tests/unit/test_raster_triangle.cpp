@@ -804,6 +804,29 @@ Tri random_small_triangle(std::mt19937& rng, int bits) {
   return t;
 }
 
+// Every fixed path (both traversals x both arithmetic paths) and the float
+// and exact kernels give `ref` for triangle t (case n, for the message).
+void expect_every_path(const Tri& t, int w, int h, const TriangleOptions& o, int bits,
+                       const CoverageMask& ref, int n) {
+  for (auto trav : {Traversal::tiled, Traversal::scanline})
+    for (auto ar : {EdgeArithmetic::automatic, EdgeArithmetic::int64}) {
+      TriangleOptions p = o;
+      p.traversal = trav;
+      p.arithmetic = ar;
+      ASSERT_EQ(raster::triangle_coverage<FixedKernel>(t.v[0], t.v[1], t.v[2], w, h, p), ref)
+          << "case " << n << " fixed path " << int(trav) << "/" << int(ar);
+    }
+  ASSERT_EQ(raster::triangle_coverage<FloatKernel>(to_pixels(t.v[0], bits), to_pixels(t.v[1], bits),
+                                                   to_pixels(t.v[2], bits), w, h, o),
+            ref)
+      << "case " << n << " float";
+  ASSERT_EQ(
+      raster::triangle_coverage<ExactKernel>(to_rational(t.v[0], bits), to_rational(t.v[1], bits),
+                                             to_rational(t.v[2], bits), w, h, o),
+      ref)
+      << "case " << n << " exact";
+}
+
 TEST(RasterTriangleProperty, KernelsTraversalsArithmeticAndScanConverterAgree) {
   std::mt19937 rng(20261216);
   const int bits_choice[] = {0, 1, 2, 4, 8, 8, 8, 24};
@@ -822,24 +845,8 @@ TEST(RasterTriangleProperty, KernelsTraversalsArithmeticAndScanConverterAgree) {
                           << t.v[2].y << ")\n"
                           << picture(fixed, w, h) << "vs\n"
                           << picture(ref, w, h);
-    TriangleOptions s = o;
-    s.traversal = Traversal::scanline;
-    ASSERT_EQ(raster::triangle_coverage<FixedKernel>(t.v[0], t.v[1], t.v[2], w, h, s), ref) << n;
-    TriangleOptions wide = o;
-    wide.arithmetic = EdgeArithmetic::int64;
-    ASSERT_EQ(raster::triangle_coverage<FixedKernel>(t.v[0], t.v[1], t.v[2], w, h, wide), ref) << n;
-    s.arithmetic = EdgeArithmetic::int64;
-    ASSERT_EQ(raster::triangle_coverage<FixedKernel>(t.v[0], t.v[1], t.v[2], w, h, s), ref) << n;
-    ASSERT_EQ(
-        raster::triangle_coverage<FloatKernel>(to_pixels(t.v[0], bits), to_pixels(t.v[1], bits),
-                                               to_pixels(t.v[2], bits), w, h, o),
-        ref)
-        << n;
-    ASSERT_EQ(
-        raster::triangle_coverage<ExactKernel>(to_rational(t.v[0], bits), to_rational(t.v[1], bits),
-                                               to_rational(t.v[2], bits), w, h, o),
-        ref)
-        << n;
+    expect_every_path(t, w, h, o, bits, ref, n);
+    if (HasFatalFailure()) return;
     ASSERT_EQ(polygon_coverage_fixed({t.v[0], t.v[1], t.v[2]}, w, h, tie, bits), ref)
         << "scan converter, case " << n;
     int32_cases += raster::fixed_triangle_path(t.v[0], t.v[1], t.v[2], w, h, o) == FixedPath::int32;
@@ -880,37 +887,20 @@ TEST(RasterTriangleProperty, LargeCoordinatesAllPathsAgree) {
     Tri t;
     for (auto& p : t.v) {
       const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
-      std::int32_t r =
-          kind == 0   ? std::uniform_int_distribution<std::int32_t>(-2147483647, 2147483647)(rng)
-          : kind == 1 ? std::uniform_int_distribution<std::int32_t>(-(1 << 27), 1 << 27)(rng)
-                      : grid_coord(rng, std::min(bits, 6), -3, 70) << (bits - std::min(bits, 6));
-      std::int32_t r2 =
-          kind == 0   ? std::uniform_int_distribution<std::int32_t>(-2147483647, 2147483647)(rng)
-          : kind == 1 ? std::uniform_int_distribution<std::int32_t>(-(1 << 27), 1 << 27)(rng)
-                      : grid_coord(rng, std::min(bits, 6), -3, 70) << (bits - std::min(bits, 6));
-      p = {r, r2};
+      auto coord = [&]() -> std::int32_t {
+        if (kind == 0)
+          return std::uniform_int_distribution<std::int32_t>(-2147483647, 2147483647)(rng);
+        if (kind == 1) return std::uniform_int_distribution<std::int32_t>(-(1 << 27), 1 << 27)(rng);
+        return grid_coord(rng, std::min(bits, 6), -3, 70) << (bits - std::min(bits, 6));
+      };
+      const std::int32_t r = coord();
+      p = {r, coord()};
     }
     const int w = 64, h = 48;
     const TriangleOptions o = opts(tie, bits);
     const CoverageMask ref = reference_coverage(t.v[0], t.v[1], t.v[2], w, h, tie, bits);
-    for (auto trav : {Traversal::tiled, Traversal::scanline})
-      for (auto ar : {EdgeArithmetic::automatic, EdgeArithmetic::int64}) {
-        TriangleOptions p = o;
-        p.traversal = trav;
-        p.arithmetic = ar;
-        ASSERT_EQ(raster::triangle_coverage<FixedKernel>(t.v[0], t.v[1], t.v[2], w, h, p), ref)
-            << n;
-      }
-    ASSERT_EQ(
-        raster::triangle_coverage<FloatKernel>(to_pixels(t.v[0], bits), to_pixels(t.v[1], bits),
-                                               to_pixels(t.v[2], bits), w, h, o),
-        ref)
-        << n;
-    ASSERT_EQ(
-        raster::triangle_coverage<ExactKernel>(to_rational(t.v[0], bits), to_rational(t.v[1], bits),
-                                               to_rational(t.v[2], bits), w, h, o),
-        ref)
-        << n;
+    expect_every_path(t, w, h, o, bits, ref, n);
+    if (HasFatalFailure()) return;
     wide_cases += raster::fixed_triangle_path(t.v[0], t.v[1], t.v[2], w, h, o) == FixedPath::int64;
   }
   EXPECT_GT(wide_cases, 40);

@@ -25,6 +25,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "clipkit/raster/framebuffer.hpp"
+
 namespace clipkit::raster {
 
 struct Pixel {
@@ -124,6 +126,34 @@ std::vector<Pixel> dda_line(double x0, double y0, double x1, double y1);
 // order from pa to pb; O(max(|dx|, |dy|)) predicate evaluations.
 std::vector<Pixel> diamond_exit_line(std::int32_t xa, std::int32_t ya, std::int32_t xb,
                                      std::int32_t yb, int frac_bits);
+
+// ---- styled lines: colour interpolation and dash patterns -----------------
+//
+// The fragments of one line (or a polyline: a strip) in drawing order, as
+// produced by any of the algorithms above, written through the framebuffer's
+// logic op with
+//   colour   interpolated from c0 at the first fragment to c1 at the last:
+//            fragment k of n gets, per channel, the nearest integer to
+//            (c0 (n - 1 - k) + c1 k) / (n - 1), ties to even (exact integer
+//            arithmetic; n = 1 gets c0), the parameter running one step per
+//            major-axis step as the seed's DDA does;
+//   stipple  glLineStipple(factor, pattern): fragment number c of the strip
+//            (counting every fragment produced, drawn or not) is drawn iff
+//            bit (c / factor) mod 16 of pattern is set, bit 0 first; the
+//            counter is the caller's, so a polyline keeps the pattern going
+//            across its vertices (pass 0 to start a new strip).
+// Pixels outside the framebuffer are clipped (and still counted).
+struct LineStipple {
+  std::uint16_t pattern = 0xFFFF;  // solid
+  int factor = 1;                  // 1 .. 256 (InvalidInput otherwise)
+};
+struct LineStyle {
+  Rgba8 c0{0, 0, 0, 255}, c1{0, 0, 0, 255};
+  LineStipple stipple;
+};
+// Returns the number of fragments written (drawn and inside the framebuffer).
+std::size_t draw_fragments(Framebuffer& fb, const std::vector<Pixel>& fragments,
+                           const LineStyle& style, std::uint32_t& stipple_counter);
 
 namespace detail {
 // Validates one DDA endpoint coordinate; returns it as an integer.
