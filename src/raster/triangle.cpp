@@ -586,7 +586,18 @@ struct SpanCtx {
   const detail::FixedSetup* s;
   const detail::VaryingSetup* vs;
   int width;
+  float* segmax = nullptr;  // coarse depth: max depth per 8-pixel row segment, < 0 unknown
+  int segs = 0;             // segments per row
 };
+
+constexpr int kSeg = 8;
+
+float segment_max(const float* drow, int seg, int width) {
+  const int a = seg * kSeg, b = std::min(width, a + kSeg);
+  float m = drow[a];
+  for (int i = a + 1; i < b; ++i) m = std::max(m, drow[i]);
+  return m;
+}
 
 template <bool DepthTest, bool DepthWrite, bool Copy, bool Perspective>
 void shade_span(void* p, int j, int x0, int x1) {
@@ -605,30 +616,61 @@ void shade_span(void* p, int j, int x0, int x1) {
     __builtin_prefetch(crow + c.width + x0, 1);
     __builtin_prefetch(crow + c.width + x1 - 1, 1);
   }
-  for (int i = x0; i < x1; ++i) {
-    const double u = i - c.s->ix0;
-    const float z = static_cast<float>(std::clamp(zr + vs.z.du * u, 0.0, 1.0));
-    if constexpr (DepthTest) {
-      if (!(z < drow[i])) continue;
-      if constexpr (DepthWrite) drow[i] = z;
+  // The fragment z of pixel i (screen space), as rasterize_triangle's.
+  const auto z_at = [&](int i) {
+    return static_cast<float>(std::clamp(zr + vs.z.du * double(i - c.s->ix0), 0.0, 1.0));
+  };
+  // Pixels a .. b - 1; true if a depth was written.
+  const auto shade = [&](int a, int b) {
+    bool wrote = false;
+    for (int i = a; i < b; ++i) {
+      const double u = i - c.s->ix0;
+      const float z = z_at(i);
+      if constexpr (DepthTest) {
+        if (!(z < drow[i])) continue;
+        if constexpr (DepthWrite) {
+          drow[i] = z;
+          wrote = true;
+        }
+      }
+      std::array<float, kMaxVaryings> a4;
+      if constexpr (Perspective) {
+        const double inv = 1.0 / (qr + vs.q.du * u);
+        for (std::size_t k = 0; k < kMaxVaryings; ++k)
+          a4[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
+      } else {
+        (void)qr;
+        for (std::size_t k = 0; k < kMaxVaryings; ++k)
+          a4[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
+      }
+      const Rgba8 col = pack_color(a4);
+      if constexpr (Copy) {
+        crow[i] = col;
+      } else {
+        crow[i] = apply_logic_op(op, col, crow[i]);
+      }
     }
-    std::array<float, kMaxVaryings> a;
-    if constexpr (Perspective) {
-      const double inv = 1.0 / (qr + vs.q.du * u);
-      for (std::size_t k = 0; k < kMaxVaryings; ++k)
-        a[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
-    } else {
-      (void)qr;
-      for (std::size_t k = 0; k < kMaxVaryings; ++k)
-        a[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
-    }
-    const Rgba8 col = pack_color(a);
-    if constexpr (Copy) {
-      crow[i] = col;
-    } else {
-      crow[i] = apply_logic_op(op, col, crow[i]);
+    return wrote;
+  };
+  if constexpr (DepthTest) {
+    if (c.segmax != nullptr && x1 - x0 >= 2 * kSeg) {
+      // z is monotone along the row (a rounded affine function, clamped and
+      // rounded to float), so the smallest z of a part is at one of its ends.
+      // Short spans skip this and do not update the maxima: writes only
+      // lower depths, so a stored maximum stays an upper bound.
+      float* smax = c.segmax + static_cast<std::size_t>(j) * static_cast<std::size_t>(c.segs);
+      for (int a = x0; a < x1;) {
+        const int seg = a / kSeg, b = std::min(x1, (seg + 1) * kSeg);
+        float& m = smax[seg];
+        if (m < 0) m = segment_max(drow, seg, c.width);
+        if (!(std::min(z_at(a), z_at(b - 1)) >= m) && shade(a, b))
+          m = segment_max(drow, seg, c.width);  // only lower values were written
+        a = b;
+      }
+      return;
     }
   }
+  shade(x0, x1);
 }
 
 template <int Variant, bool Perspective>
@@ -675,6 +717,12 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
   const bool copy = fb.logic_op() == LogicOp::copy;
   const int variant = (o.depth_test ? 1 : 0) | (o.depth_write ? 2 : 0) | (copy ? 4 : 0);
   SpanCtx ctx{&fb, nullptr, nullptr, width};
+  std::vector<float> segmax;
+  if (o.depth_test && o.coarse_depth && indices.size() / 3 >= 32) {
+    ctx.segs = (width + kSeg - 1) / kSeg;
+    segmax.assign(static_cast<std::size_t>(ctx.segs) * static_cast<std::size_t>(height), -1.0f);
+    ctx.segmax = segmax.data();
+  }
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const Vertex& v0 = vertices[indices[t]];
     const Vertex& v1 = vertices[indices[t + 1]];

@@ -1074,3 +1074,59 @@ TEST(RasterTriangleProperty, FansAreWatertight) {
 }
 
 }  // namespace
+
+// Coarse depth rejection is exact: with and without it, draws of many
+// overlapping large and small triangles (>= 32 per draw, so it is used)
+// give identical colour and depth, and both equal rasterize_triangle's
+// fragments pushed through GL_LESS by hand.
+TEST(RasterTriangleDepth, CoarseDepthRejectionChangesNothing) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const int W = 96, H = 64;
+  for (int n = 0; n < 12; ++n) {
+    std::vector<raster::Vertex> vs;
+    for (int t = 0; t < 60; ++t) {
+      // Large triangles (spans of many segments) and small ones; constant or
+      // sloped depth, some exactly equal to earlier ones.
+      const bool large = t % 3 != 0;
+      const int span = large ? 80 * 256 : 6 * 256;
+      std::uniform_int_distribution<int> cx(-8 * 256, W * 256), off(-span, span);
+      const int x0 = cx(rng), y0 = cx(rng) * H / W;
+      const float zc = t % 7 == 0 ? 0.5f : unit(rng);
+      for (int k = 0; k < 3; ++k) {
+        raster::Vertex v;
+        v.x = x0 + off(rng);
+        v.y = y0 + off(rng);
+        v.z = n % 2 == 0 ? zc : unit(rng);
+        v.w = 1.0f + unit(rng);
+        v.attr = {unit(rng), unit(rng), unit(rng), 1.0f};
+        vs.push_back(v);
+      }
+    }
+    std::vector<std::uint32_t> idx(vs.size());
+    for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    raster::DrawOptions on;
+    on.depth_write = n % 4 != 3;
+    on.interpolation =
+        n % 3 == 0 ? raster::Interpolation::screen : raster::Interpolation::perspective;
+    raster::DrawOptions off = on;
+    off.coarse_depth = false;
+    raster::Framebuffer a(W, H), b(W, H), want(W, H);
+    if (n % 2 == 1) {
+      for (auto* f : {&a, &b, &want}) f->set_logic_op(raster::LogicOp::xor_);
+    }
+    raster::draw_triangles(a, vs, idx, on);
+    raster::draw_triangles(b, vs, idx, off);
+    EXPECT_EQ(a, b) << "case " << n;
+    raster::RasterOptions ro;
+    ro.interpolation = on.interpolation;
+    for (std::size_t t = 0; t < vs.size(); t += 3)
+      raster::rasterize_triangle(vs[t], vs[t + 1], vs[t + 2], W, H, ro,
+                                 [&](int i, int j, const raster::Fragment& f) {
+                                   if (!(f.z < want.depth(i, j))) return;
+                                   if (on.depth_write) want.set_depth(i, j, f.z);
+                                   want.write(i, j, raster::fragment_color(f.attr));
+                                 });
+    EXPECT_EQ(a, want) << "case " << n;
+  }
+}

@@ -272,6 +272,14 @@ struct DrawOptions {
   Interpolation interpolation = Interpolation::perspective;
   bool depth_test = true;   // GL_LESS: a fragment passes iff z < stored depth
   bool depth_write = true;  // glDepthMask: store z of passing fragments
+  // Coarse depth rejection (with depth_test, draws of at least 32
+  // triangles, spans of at least 16 pixels): an upper bound of the stored
+  // depth of every 8-pixel row segment is kept (the maximum, computed on
+  // first use and after writes); a span part whose smallest fragment z is >=
+  // it is skipped without per-pixel work. Exact: the same fragments pass
+  // either way (per-pixel z is monotone along a row, so its minimum over a
+  // part is at one end). Costs width * height / 8 floats per draw.
+  bool coarse_depth = true;
 };
 
 // Draws the triangles (indices[3t], indices[3t + 1], indices[3t + 2]) in order.
