@@ -1,0 +1,287 @@
+// The 3D pipeline (include/clipkit/raster/pipeline.hpp).
+#include "clipkit/raster/pipeline.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "clipkit/clip/polygon_homogeneous.hpp"
+#include "clipkit/core/error.hpp"
+#include "clipkit/core/rational.hpp"
+
+namespace clipkit::raster {
+
+Mat4 Mat4::identity() {
+  Mat4 r;
+  for (int i = 0; i < 4; ++i) r.at(i, i) = 1.0;
+  return r;
+}
+
+Mat4 operator*(const Mat4& a, const Mat4& b) {
+  Mat4 r;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      double s = 0.0;
+      for (int k = 0; k < 4; ++k) s += a.at(i, k) * b.at(k, j);
+      r.at(i, j) = s;
+    }
+  return r;
+}
+
+std::array<double, 4> Mat4::apply(const std::array<double, 4>& v) const {
+  std::array<double, 4> r{};
+  for (int i = 0; i < 4; ++i)
+    r[static_cast<std::size_t>(i)] =
+        at(i, 0) * v[0] + at(i, 1) * v[1] + at(i, 2) * v[2] + at(i, 3) * v[3];
+  return r;
+}
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw InvalidInput(what);
+}
+
+std::string num(double v) {
+  return format_double(v);
+}
+
+void check_planes(const char* fn, double l, double r, double b, double t, double n, double f) {
+  for (double v : {l, r, b, t, n, f})
+    require(std::isfinite(v), std::string(fn) + ": argument " + num(v) + " is not finite");
+  require(l != r, std::string(fn) + ": left == right (" + num(l) + ")");
+  require(b != t, std::string(fn) + ": bottom == top (" + num(b) + ")");
+  require(n != f, std::string(fn) + ": near == far (" + num(n) + ")");
+}
+
+std::array<double, 3> normalized(const std::array<double, 3>& v, const char* what) {
+  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  require(len > 0 && std::isfinite(len), std::string(what) + " has zero or non-finite length");
+  return {v[0] / len, v[1] / len, v[2] / len};
+}
+
+std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+}  // namespace
+
+Mat4 frustum(double l, double r, double b, double t, double n, double f) {
+  check_planes("frustum", l, r, b, t, n, f);
+  require(n > 0 && f > n,
+          "frustum: needs 0 < near < far (near " + num(n) + ", far " + num(f) + ")");
+  Mat4 m;
+  m.at(0, 0) = 2 * n / (r - l);
+  m.at(0, 2) = (r + l) / (r - l);
+  m.at(1, 1) = 2 * n / (t - b);
+  m.at(1, 2) = (t + b) / (t - b);
+  m.at(2, 2) = -(f + n) / (f - n);
+  m.at(2, 3) = -2 * f * n / (f - n);
+  m.at(3, 2) = -1;
+  return m;
+}
+
+Mat4 ortho(double l, double r, double b, double t, double n, double f) {
+  check_planes("ortho", l, r, b, t, n, f);
+  Mat4 m;
+  m.at(0, 0) = 2 / (r - l);
+  m.at(0, 3) = -(r + l) / (r - l);
+  m.at(1, 1) = 2 / (t - b);
+  m.at(1, 3) = -(t + b) / (t - b);
+  m.at(2, 2) = -2 / (f - n);
+  m.at(2, 3) = -(f + n) / (f - n);
+  m.at(3, 3) = 1;
+  return m;
+}
+
+Mat4 perspective(double fovy, double aspect, double n, double f) {
+  require(std::isfinite(fovy) && fovy > 0 && fovy < 180,
+          "perspective: fovy " + num(fovy) + " is not in (0, 180) degrees");
+  require(std::isfinite(aspect) && aspect > 0,
+          "perspective: aspect " + num(aspect) + " is not > 0");
+  require(std::isfinite(n) && std::isfinite(f) && n > 0 && f > n,
+          "perspective: needs 0 < near < far (near " + num(n) + ", far " + num(f) + ")");
+  const double c = 1.0 / std::tan(fovy * std::numbers::pi / 360.0);
+  Mat4 m;
+  m.at(0, 0) = c / aspect;
+  m.at(1, 1) = c;
+  m.at(2, 2) = (f + n) / (n - f);
+  m.at(2, 3) = 2 * f * n / (n - f);
+  m.at(3, 2) = -1;
+  return m;
+}
+
+Mat4 translate(double x, double y, double z) {
+  Mat4 m = Mat4::identity();
+  m.at(0, 3) = x;
+  m.at(1, 3) = y;
+  m.at(2, 3) = z;
+  return m;
+}
+
+Mat4 scale(double x, double y, double z) {
+  Mat4 m = Mat4::identity();
+  m.at(0, 0) = x;
+  m.at(1, 1) = y;
+  m.at(2, 2) = z;
+  return m;
+}
+
+Mat4 rotate(double angle, double x, double y, double z) {
+  const auto a = normalized({x, y, z}, "rotate: the axis");
+  const double th = angle * std::numbers::pi / 180.0, c = std::cos(th), s = std::sin(th), k = 1 - c;
+  Mat4 m = Mat4::identity();
+  m.at(0, 0) = a[0] * a[0] * k + c;
+  m.at(0, 1) = a[0] * a[1] * k - a[2] * s;
+  m.at(0, 2) = a[0] * a[2] * k + a[1] * s;
+  m.at(1, 0) = a[1] * a[0] * k + a[2] * s;
+  m.at(1, 1) = a[1] * a[1] * k + c;
+  m.at(1, 2) = a[1] * a[2] * k - a[0] * s;
+  m.at(2, 0) = a[0] * a[2] * k - a[1] * s;
+  m.at(2, 1) = a[1] * a[2] * k + a[0] * s;
+  m.at(2, 2) = a[2] * a[2] * k + c;
+  return m;
+}
+
+Mat4 look_at(const std::array<double, 3>& eye, const std::array<double, 3>& centre,
+             const std::array<double, 3>& up) {
+  const auto f = normalized({centre[0] - eye[0], centre[1] - eye[1], centre[2] - eye[2]},
+                            "look_at: centre - eye");
+  const auto s = normalized(cross(f, up), "look_at: (centre - eye) x up");
+  const auto u = cross(s, f);
+  Mat4 m = Mat4::identity();
+  for (int j = 0; j < 3; ++j) {
+    m.at(0, j) = s[static_cast<std::size_t>(j)];
+    m.at(1, j) = u[static_cast<std::size_t>(j)];
+    m.at(2, j) = -f[static_cast<std::size_t>(j)];
+  }
+  return m * translate(-eye[0], -eye[1], -eye[2]);
+}
+
+int window_orientation(std::span<const Point2<std::int32_t>> pts) {
+  int128 sum = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[i];
+    const auto& q = pts[i + 1 == pts.size() ? 0 : i + 1];
+    sum += int128(std::int64_t(p.x) * q.y) - int128(std::int64_t(q.x) * p.y);
+  }
+  return (sum > 0) - (sum < 0);
+}
+
+namespace {
+
+// The float kernel's domain is 0 or 2^-200 <= |v| <= 2^200: smaller
+// magnitudes (a matrix product that should be 0 but left a rounding
+// residue) are taken as 0; larger ones are an error.
+double into_domain(double v, const std::string& where) {
+  if (std::fabs(v) < FloatKernel::kMinMagnitude) return 0.0;
+  return FloatKernel::check(v, where);
+}
+
+}  // namespace
+
+PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 3>> positions,
+                            std::span<const std::array<float, 4>> colors,
+                            std::span<const std::vector<std::uint32_t>> polygons,
+                            const PipelineOptions& o) {
+  const Viewport& vp = o.viewport;
+  require(vp.width >= 1 && vp.height >= 1 && vp.width <= 65536 && vp.height <= 65536,
+          "draw_polygons: viewport size " + std::to_string(vp.width) + "x" +
+              std::to_string(vp.height) + " outside 1x1 .. 65536x65536");
+  require(std::abs(vp.x) <= (1 << 24) && std::abs(vp.y) <= (1 << 24),
+          "draw_polygons: viewport origin outside [-2^24, 2^24]");
+  require(vp.near >= 0 && vp.near <= 1 && vp.far >= 0 && vp.far <= 1,
+          "draw_polygons: depth range " + num(vp.near) + ", " + num(vp.far) + " not in [0, 1]");
+  require(colors.size() == positions.size(), "draw_polygons: " + std::to_string(colors.size()) +
+                                                 " colours for " +
+                                                 std::to_string(positions.size()) + " positions");
+  for (std::size_t k = 0; k < positions.size(); ++k)
+    for (std::size_t c = 0; c < 3; ++c)
+      require(std::isfinite(positions[k][c]),
+              "draw_polygons: position " + std::to_string(k) + " is not finite");
+  for (std::size_t k = 0; k < colors.size(); ++k)
+    for (std::size_t c = 0; c < 4; ++c)
+      require(colors[k][c] >= 0.0f && colors[k][c] <= 1.0f,
+              "draw_polygons: colour " + std::to_string(k) + " component " + std::to_string(c) +
+                  " is not in [0, 1]");
+  const int bits = o.draw.subpixel_bits;
+  FixedKernel::check_frac_bits(bits);
+  const double unit = std::ldexp(1.0, bits);
+
+  PipelineStats st;
+  std::vector<Vertex> verts;
+  std::vector<std::uint32_t> idx;
+  std::vector<Point2<std::int32_t>> win;
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    const auto& poly = polygons[k];
+    const std::string where = "draw_polygons: polygon " + std::to_string(k);
+    require(poly.size() >= 3, where + " has " + std::to_string(poly.size()) + " indices (< 3)");
+    ++st.polygons;
+    HPolygon<double> hp;
+    hp.attribute_count = 4;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      require(poly[i] < positions.size(), where + " index " + std::to_string(i) + " = " +
+                                              std::to_string(poly[i]) + " is out of range");
+      const auto& p = positions[poly[i]];
+      const auto c = o.mvp.apply({p[0], p[1], p[2], 1.0});
+      const std::string at = where + " vertex " + std::to_string(i) + " in clip space";
+      hp.vertices.push_back({into_domain(c[0], at), into_domain(c[1], at), into_domain(c[2], at),
+                             into_domain(c[3], at)});
+      for (std::size_t a = 0; a < 4; ++a) hp.attributes.push_back(colors[poly[i]][a]);
+    }
+    const HPolygonClip<double> r = clip_polygon_homogeneous<FloatKernel>(hp);
+    if (r.empty()) {
+      ++st.clipped_away;
+      continue;
+    }
+    // Divide, map to the viewport, snap to the subpixel grid.
+    const auto& cv = r.polygon.vertices;
+    win.clear();
+    std::vector<Vertex> out(cv.size());
+    for (std::size_t i = 0; i < cv.size(); ++i) {
+      const double w = cv[i].w;  // > 0 after clipping
+      const double xw = vp.x + (cv[i].x / w + 1.0) * 0.5 * vp.width;
+      const double yw = vp.y + (cv[i].y / w + 1.0) * 0.5 * vp.height;
+      const double zw = vp.near + (cv[i].z / w + 1.0) * 0.5 * (vp.far - vp.near);
+      const double gx = std::nearbyint(xw * unit), gy = std::nearbyint(yw * unit);
+      require(std::fabs(gx) <= 2147483647.0 && std::fabs(gy) <= 2147483647.0,
+              where + ": window position outside the int32 subpixel range");
+      out[i].x = static_cast<std::int32_t>(gx);
+      out[i].y = static_cast<std::int32_t>(gy);
+      // Rounded clip values may leave [near, far] by an ulp; w stays a
+      // positive normal float (perspective division of the varyings).
+      out[i].z =
+          static_cast<float>(std::clamp(zw, std::min(vp.near, vp.far), std::max(vp.near, vp.far)));
+      out[i].w = std::max(static_cast<float>(w), FLT_MIN);
+      const double* a = r.polygon.attributes_of(i);
+      for (std::size_t c = 0; c < 4; ++c)
+        out[i].attr[c] = std::clamp(static_cast<float>(a[c]), 0.0f, 1.0f);
+      win.push_back({out[i].x, out[i].y});
+    }
+    const int orient = window_orientation(win);
+    if (orient == 0) {
+      ++st.degenerate;
+      continue;
+    }
+    const bool front = (orient > 0) == (o.front == FrontFace::ccw);
+    if (o.cull == CullMode::both || (o.cull == CullMode::back && !front) ||
+        (o.cull == CullMode::front && front)) {
+      ++st.culled;
+      continue;
+    }
+    const auto base = static_cast<std::uint32_t>(verts.size());
+    verts.insert(verts.end(), out.begin(), out.end());
+    for (std::uint32_t i = 1; i + 1 < out.size(); ++i) {
+      idx.push_back(base);
+      idx.push_back(base + i);
+      idx.push_back(base + i + 1);
+      ++st.triangles;
+    }
+  }
+  draw_triangles(fb, verts, idx, o.draw);
+  return st;
+}
+
+}  // namespace clipkit::raster
