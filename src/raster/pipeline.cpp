@@ -170,6 +170,19 @@ int window_orientation(std::span<const Point2<std::int32_t>> pts) {
   return (sum > 0) - (sum < 0);
 }
 
+int eye_space_orientation(const std::array<double, 3>& e0, const std::array<double, 3>& e1,
+                          const std::array<double, 3>& e2) {
+  std::array<Rational, 3> a, b, p;
+  for (std::size_t k = 0; k < 3; ++k) {
+    p[k] = rational_from_double(e0[k]);
+    a[k] = rational_from_double(e1[k]) - p[k];
+    b[k] = rational_from_double(e2[k]) - p[k];
+  }
+  const Rational nx = a[1] * b[2] - a[2] * b[1], ny = a[2] * b[0] - a[0] * b[2],
+                 nz = a[0] * b[1] - a[1] * b[0];
+  return -sgn(nx * p[0] + ny * p[1] + nz * p[2]);  // n . (0 - e0)
+}
+
 namespace {
 
 // The float kernel's domain is 0 or 2^-200 <= |v| <= 2^200: smaller

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "clipkit/core/error.hpp"
@@ -217,4 +218,54 @@ TEST(RasterPipeline, BadInputIsRejected) {
   EXPECT_THROW(raster::draw_polygons(fb, pos, bad_col, tri, o), ck::InvalidInput);
   o.viewport = {0, 0, 0, 4};
   EXPECT_THROW(raster::draw_polygons(fb, pos, col, tri, o), ck::InvalidInput);
+}
+
+// The eye-space culling test agrees with the window-space one (on the
+// snapped vertices) for random triangles in front of the eye, except where
+// snapping may flip a nearly edge-on triangle.
+TEST(RasterPipeline, EyeSpaceAndWindowSpaceCullingAgree) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> xy(-3, 3), z(-12, -2);
+  const Mat4 proj = raster::perspective(60, 1, 1, 20);
+  int compared = 0, front = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Mat4 mv = raster::rotate(xy(rng) * 30, xy(rng), xy(rng), 1.0);
+    std::array<P3, 3> obj, eye;
+    for (int k = 0; k < 3; ++k) {
+      obj[k] = {xy(rng), xy(rng), z(rng)};
+      const auto e = mv.apply({obj[k][0], obj[k][1], obj[k][2], 1.0});
+      eye[k] = {e[0], e[1], e[2]};
+    }
+    if (eye[0][2] > -1.5 || eye[1][2] > -1.5 || eye[2][2] > -1.5) continue;  // keep all in front
+    // Window-space orientation of the snapped, projected triangle (a 1024
+    // pixel viewport, 8 subpixel bits), from the pipeline's own steps.
+    std::vector<ck::Point2<std::int32_t>> win;
+    for (const auto& e : eye) {
+      const auto c = proj.apply({e[0], e[1], e[2], 1.0});
+      win.push_back({static_cast<std::int32_t>(std::nearbyint((c[0] / c[3] + 1) * 512 * 256)),
+                     static_cast<std::int32_t>(std::nearbyint((c[1] / c[3] + 1) * 512 * 256))});
+    }
+    const int ws = raster::window_orientation(win),
+              es = raster::eye_space_orientation(eye[0], eye[1], eye[2]);
+    // How edge-on: |n . e0| / (|n| |e0|).
+    const P3 a = {eye[1][0] - eye[0][0], eye[1][1] - eye[0][1], eye[1][2] - eye[0][2]},
+             b = {eye[2][0] - eye[0][0], eye[2][1] - eye[0][1], eye[2][2] - eye[0][2]};
+    const P3 nrm = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                    a[0] * b[1] - a[1] * b[0]};
+    const double dot = nrm[0] * eye[0][0] + nrm[1] * eye[0][1] + nrm[2] * eye[0][2];
+    const double len =
+        std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]) *
+        std::sqrt(eye[0][0] * eye[0][0] + eye[0][1] * eye[0][1] + eye[0][2] * eye[0][2]);
+    if (std::fabs(dot) <= 1e-3 * len) continue;  // nearly edge-on: snapping may decide
+    ++compared;
+    front += es > 0;
+    EXPECT_EQ(ws, es) << "case " << n;
+  }
+  EXPECT_GT(compared, 500);
+  EXPECT_GT(front, compared / 4);
+  EXPECT_LT(front, 3 * compared / 4);
+  // Exactly edge-on: 0.
+  EXPECT_EQ(raster::eye_space_orientation({0, 0, -5}, {1, 0, -5}, {2, 0, -5}), 0);
+  EXPECT_EQ(raster::eye_space_orientation({0, 0, -5}, {1, 0, -5}, {0, 1, -5}), 1);
+  EXPECT_EQ(raster::eye_space_orientation({0, 0, -5}, {0, 1, -5}, {1, 0, -5}), -1);
 }

@@ -66,6 +66,18 @@ enum class CullMode : std::uint8_t { none, back, front, both };
 // +1 counter-clockwise, -1 clockwise, 0 zero area. Exact (int128 sums).
 int window_orientation(std::span<const Point2<std::int32_t>> pts);
 
+// The object-space (eye-space) equivalent of the window-space test, for
+// comparison: for a triangle in eye coordinates (after the model-view
+// matrix, before a perspective projection whose centre is the eye-space
+// origin), the sign of n . (eye - e0) with n = (e1 - e0) x (e2 - e0) and
+// eye = 0: +1 when the eye sees the counter-clockwise side, -1 the other
+// side, 0 edge-on. Exact (the doubles' rational values). For triangles in
+// front of the eye it equals the sign of the exact (unsnapped) window-space
+// signed area; snapping can change the answer only for nearly edge-on
+// triangles.
+int eye_space_orientation(const std::array<double, 3>& e0, const std::array<double, 3>& e1,
+                          const std::array<double, 3>& e2);
+
 struct PipelineOptions {
   Mat4 mvp = Mat4::identity();  // projection * model-view
   Viewport viewport;
