@@ -187,10 +187,13 @@ namespace {
 
 // The float kernel's domain is 0 or 2^-200 <= |v| <= 2^200: smaller
 // magnitudes (a matrix product that should be 0 but left a rounding
-// residue) are taken as 0; larger ones are an error.
-double into_domain(double v, const std::string& where) {
+// residue) are taken as 0; larger ones are an error (the message is built
+// only then).
+double into_domain(double v, std::size_t polygon, std::size_t vertex) {
   if (std::fabs(v) < FloatKernel::kMinMagnitude) return 0.0;
-  return FloatKernel::check(v, where);
+  if (FloatKernel::in_domain(v)) return v;
+  return FloatKernel::check(v, "draw_polygons: polygon " + std::to_string(polygon) + " vertex " +
+                                   std::to_string(vertex) + " in clip space");
 }
 
 }  // namespace
@@ -229,19 +232,20 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
   std::vector<Point2<std::int32_t>> win;
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const auto& poly = polygons[k];
-    const std::string where = "draw_polygons: polygon " + std::to_string(k);
-    require(poly.size() >= 3, where + " has " + std::to_string(poly.size()) + " indices (< 3)");
+    auto where = [&] { return "draw_polygons: polygon " + std::to_string(k); };
+    if (poly.size() < 3)
+      throw InvalidInput(where() + " has " + std::to_string(poly.size()) + " indices (< 3)");
     ++st.polygons;
     HPolygon<double> hp;
     hp.attribute_count = 4;
     for (std::size_t i = 0; i < poly.size(); ++i) {
-      require(poly[i] < positions.size(), where + " index " + std::to_string(i) + " = " +
-                                              std::to_string(poly[i]) + " is out of range");
+      if (poly[i] >= positions.size())
+        throw InvalidInput(where() + " index " + std::to_string(i) + " = " +
+                           std::to_string(poly[i]) + " is out of range");
       const auto& p = positions[poly[i]];
       const auto c = o.mvp.apply({p[0], p[1], p[2], 1.0});
-      const std::string at = where + " vertex " + std::to_string(i) + " in clip space";
-      hp.vertices.push_back({into_domain(c[0], at), into_domain(c[1], at), into_domain(c[2], at),
-                             into_domain(c[3], at)});
+      hp.vertices.push_back({into_domain(c[0], k, i), into_domain(c[1], k, i),
+                             into_domain(c[2], k, i), into_domain(c[3], k, i)});
       for (std::size_t a = 0; a < 4; ++a) hp.attributes.push_back(colors[poly[i]][a]);
     }
     const HPolygonClip<double> r = clip_polygon_homogeneous<FloatKernel>(hp);
@@ -259,8 +263,8 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
       const double yw = vp.y + (cv[i].y / w + 1.0) * 0.5 * vp.height;
       const double zw = vp.near + (cv[i].z / w + 1.0) * 0.5 * (vp.far - vp.near);
       const double gx = std::nearbyint(xw * unit), gy = std::nearbyint(yw * unit);
-      require(std::fabs(gx) <= 2147483647.0 && std::fabs(gy) <= 2147483647.0,
-              where + ": window position outside the int32 subpixel range");
+      if (!(std::fabs(gx) <= 2147483647.0 && std::fabs(gy) <= 2147483647.0))
+        throw InvalidInput(where() + ": window position outside the int32 subpixel range");
       out[i].x = static_cast<std::int32_t>(gx);
       out[i].y = static_cast<std::int32_t>(gy);
       // Rounded clip values may leave [near, far] by an ulp; w stays a

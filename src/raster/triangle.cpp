@@ -507,6 +507,7 @@ std::vector<Span> triangle_spans(const Point2<typename K::FT>& a, const Point2<t
     check_size(width, height);
     const Point2<double> p[3] = {a, b, c};
     for (std::size_t k = 0; k < 3; ++k) {
+      if (FloatKernel::in_domain(p[k].x) && FloatKernel::in_domain(p[k].y)) continue;
       FloatKernel::check(p[k].x, "triangle vertex " + std::to_string(k) + " x");
       FloatKernel::check(p[k].y, "triangle vertex " + std::to_string(k) + " y");
     }

@@ -114,13 +114,4 @@ template <Kernel K>
 void fill_rings(Framebuffer& fb, std::span<const Ring<typename K::FT>> rings, Rgba8 c,
                 const FillOptions& options = {});
 
-// Every ring of every member (outer and holes as given).
-template <class T>
-std::vector<Ring<T>> rings_of(const MultiPolygon<T>& mp) {
-  std::vector<Ring<T>> out;
-  for (const auto& p : mp)
-    for (std::size_t i = 0; i < p.num_rings(); ++i) out.push_back(p.ring(i));
-  return out;
-}
-
 }  // namespace clipkit::raster
