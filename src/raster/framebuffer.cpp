@@ -131,14 +131,36 @@ Rgba8 apply_logic_op(LogicOp op, Rgba8 s, Rgba8 d) {
           apply_logic_op(op, s.a, d.a)};
 }
 
-Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
+std::string_view to_string(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::float32:
+      return "float";
+    case DepthFormat::fixed24:
+      return "fixed24";
+    case DepthFormat::fixed32:
+      return "fixed32";
+  }
+  return "?";
+}
+
+std::string_view to_string(DepthFunc f) {
+  static constexpr std::string_view names[8] = {"NEVER",   "LESS",     "EQUAL",  "LEQUAL",
+                                                "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS"};
+  return names[static_cast<unsigned>(f) & 7u];
+}
+
+Framebuffer::Framebuffer(int width, int height, DepthFormat format)
+    : width_(width), height_(height), format_(format) {
   if (width < 1 || height < 1 || width > 65536 || height > 65536 ||
       static_cast<long long>(width) * height > (1LL << 28))
     throw InvalidInput("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                        " is invalid: need 1 <= width, height <= 65536 and at most 2^28 pixels");
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   color_.assign(n, Rgba8{});
-  depth_.assign(n, 1.0f);
+  if (format == DepthFormat::float32)
+    depth_.assign(n, 1.0f);
+  else
+    depth_fixed_.assign(n, depth_fixed_max(depth_bits(format)));
 }
 
 void Framebuffer::check(int i, int j, const char* what) const {
@@ -149,7 +171,7 @@ void Framebuffer::check(int i, int j, const char* what) const {
 }
 
 namespace {
-void check_depth(float z, const char* what) {
+void check_depth(double z, const char* what) {
   if (!(z >= 0.0f && z <= 1.0f))
     throw InvalidInput(std::string(what) + ": depth " + fmt(z) + " is not in [0, 1]");
 }
@@ -159,9 +181,12 @@ void Framebuffer::clear(Rgba8 c) {
   color_.assign(color_.size(), c);
 }
 
-void Framebuffer::clear_depth(float z) {
+void Framebuffer::clear_depth(double z) {
   check_depth(z, "Framebuffer::clear_depth");
-  depth_.assign(depth_.size(), z);
+  if (format_ == DepthFormat::float32)
+    depth_.assign(depth_.size(), static_cast<float>(z));
+  else
+    depth_fixed_.assign(depth_fixed_.size(), depth_to_fixed(z, depth_bits(format_)));
 }
 
 Rgba8 Framebuffer::pixel(int i, int j) const {
@@ -176,13 +201,30 @@ void Framebuffer::set_pixel(int i, int j, Rgba8 c) {
 
 float Framebuffer::depth(int i, int j) const {
   check(i, j, "Framebuffer::depth");
-  return depth_[index(i, j)];
+  if (format_ == DepthFormat::float32) return depth_[index(i, j)];
+  return static_cast<float>(depth_value(i, j));
 }
 
-void Framebuffer::set_depth(int i, int j, float z) {
+double Framebuffer::depth_value(int i, int j) const {
+  check(i, j, "Framebuffer::depth_value");
+  if (format_ == DepthFormat::float32) return depth_[index(i, j)];
+  return depth_from_fixed(depth_fixed_[index(i, j)], depth_bits(format_));
+}
+
+std::uint32_t Framebuffer::depth_fixed(int i, int j) const {
+  check(i, j, "Framebuffer::depth_fixed");
+  if (format_ == DepthFormat::float32)
+    throw InvalidInput("Framebuffer::depth_fixed: the depth buffer is float, not fixed-point");
+  return depth_fixed_[index(i, j)];
+}
+
+void Framebuffer::set_depth(int i, int j, double z) {
   check(i, j, "Framebuffer::set_depth");
   check_depth(z, "Framebuffer::set_depth");
-  depth_[index(i, j)] = z;
+  if (format_ == DepthFormat::float32)
+    depth_[index(i, j)] = static_cast<float>(z);
+  else
+    depth_fixed_[index(i, j)] = depth_to_fixed(z, depth_bits(format_));
 }
 
 void Framebuffer::write_run(Rgba8* p, std::size_t n, Rgba8 c) {

@@ -192,47 +192,49 @@ namespace {
 double into_domain(double v, std::size_t polygon, std::size_t vertex) {
   if (std::fabs(v) < FloatKernel::kMinMagnitude) return 0.0;
   if (FloatKernel::in_domain(v)) return v;
-  return FloatKernel::check(v, "draw_polygons: polygon " + std::to_string(polygon) + " vertex " +
-                                   std::to_string(vertex) + " in clip space");
+  return FloatKernel::check(v, "assemble_triangles: polygon " + std::to_string(polygon) +
+                                   " vertex " + std::to_string(vertex) + " in clip space");
 }
 
 }  // namespace
 
-PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 3>> positions,
-                            std::span<const std::array<float, 4>> colors,
-                            std::span<const std::vector<std::uint32_t>> polygons,
-                            const PipelineOptions& o) {
+AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> positions,
+                                      std::span<const std::array<float, 4>> colors,
+                                      std::span<const std::vector<std::uint32_t>> polygons,
+                                      const PipelineOptions& o) {
   const Viewport& vp = o.viewport;
   require(vp.width >= 1 && vp.height >= 1 && vp.width <= 65536 && vp.height <= 65536,
-          "draw_polygons: viewport size " + std::to_string(vp.width) + "x" +
+          "assemble_triangles: viewport size " + std::to_string(vp.width) + "x" +
               std::to_string(vp.height) + " outside 1x1 .. 65536x65536");
   require(std::abs(vp.x) <= (1 << 24) && std::abs(vp.y) <= (1 << 24),
-          "draw_polygons: viewport origin outside [-2^24, 2^24]");
-  require(vp.near >= 0 && vp.near <= 1 && vp.far >= 0 && vp.far <= 1,
-          "draw_polygons: depth range " + num(vp.near) + ", " + num(vp.far) + " not in [0, 1]");
-  require(colors.size() == positions.size(), "draw_polygons: " + std::to_string(colors.size()) +
-                                                 " colours for " +
-                                                 std::to_string(positions.size()) + " positions");
+          "assemble_triangles: viewport origin outside [-2^24, 2^24]");
+  require(
+      vp.near >= 0 && vp.near <= 1 && vp.far >= 0 && vp.far <= 1,
+      "assemble_triangles: depth range " + num(vp.near) + ", " + num(vp.far) + " not in [0, 1]");
+  require(colors.size() == positions.size(),
+          "assemble_triangles: " + std::to_string(colors.size()) + " colours for " +
+              std::to_string(positions.size()) + " positions");
   for (std::size_t k = 0; k < positions.size(); ++k)
     for (std::size_t c = 0; c < 3; ++c)
       require(std::isfinite(positions[k][c]),
-              "draw_polygons: position " + std::to_string(k) + " is not finite");
+              "assemble_triangles: position " + std::to_string(k) + " is not finite");
   for (std::size_t k = 0; k < colors.size(); ++k)
     for (std::size_t c = 0; c < 4; ++c)
       require(colors[k][c] >= 0.0f && colors[k][c] <= 1.0f,
-              "draw_polygons: colour " + std::to_string(k) + " component " + std::to_string(c) +
-                  " is not in [0, 1]");
+              "assemble_triangles: colour " + std::to_string(k) + " component " +
+                  std::to_string(c) + " is not in [0, 1]");
   const int bits = o.draw.subpixel_bits;
   FixedKernel::check_frac_bits(bits);
   const double unit = std::ldexp(1.0, bits);
 
-  PipelineStats st;
-  std::vector<Vertex> verts;
-  std::vector<std::uint32_t> idx;
+  AssembledTriangles res;
+  PipelineStats& st = res.stats;
+  std::vector<Vertex>& verts = res.vertices;
+  std::vector<std::uint32_t>& idx = res.indices;
   std::vector<Point2<std::int32_t>> win;
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const auto& poly = polygons[k];
-    auto where = [&] { return "draw_polygons: polygon " + std::to_string(k); };
+    auto where = [&] { return "assemble_triangles: polygon " + std::to_string(k); };
     if (poly.size() < 3)
       throw InvalidInput(where() + " has " + std::to_string(poly.size()) + " indices (< 3)");
     ++st.polygons;
@@ -261,7 +263,12 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
       const double w = cv[i].w;  // > 0 after clipping
       const double xw = vp.x + (cv[i].x / w + 1.0) * 0.5 * vp.width;
       const double yw = vp.y + (cv[i].y / w + 1.0) * 0.5 * vp.height;
-      const double zw = vp.near + (cv[i].z / w + 1.0) * 0.5 * (vp.far - vp.near);
+      // Standard: ndc z in [-1, 1] -> near .. far. Reverse-Z: the near plane
+      // (ndc -1) -> far, the far plane -> near, computed as (w - z) / 2w
+      // from the clip coordinates (not as 1 - (z/w + 1)/2, which would round
+      // near 1 first and lose what reverse-Z is for).
+      const double t = o.reverse_z ? (w - cv[i].z) / (2.0 * w) : (cv[i].z / w + 1.0) * 0.5;
+      const double zw = vp.near + t * (vp.far - vp.near);
       const double gx = std::nearbyint(xw * unit), gy = std::nearbyint(yw * unit);
       if (!(std::fabs(gx) <= 2147483647.0 && std::fabs(gy) <= 2147483647.0))
         throw InvalidInput(where() + ": window position outside the int32 subpixel range");
@@ -269,8 +276,7 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
       out[i].y = static_cast<std::int32_t>(gy);
       // Rounded clip values may leave [near, far] by an ulp; w stays a
       // positive normal float (perspective division of the varyings).
-      out[i].z =
-          static_cast<float>(std::clamp(zw, std::min(vp.near, vp.far), std::max(vp.near, vp.far)));
+      out[i].z = std::clamp(zw, std::min(vp.near, vp.far), std::max(vp.near, vp.far));
       out[i].w = std::max(static_cast<float>(w), FLT_MIN);
       const double* a = r.polygon.attributes_of(i);
       for (std::size_t c = 0; c < 4; ++c)
@@ -294,11 +300,20 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
       idx.push_back(base);
       idx.push_back(base + i);
       idx.push_back(base + i + 1);
+      res.source.push_back(static_cast<std::uint32_t>(k));
       ++st.triangles;
     }
   }
-  draw_triangles(fb, verts, idx, o.draw);
-  return st;
+  return res;
+}
+
+PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 3>> positions,
+                            std::span<const std::array<float, 4>> colors,
+                            std::span<const std::vector<std::uint32_t>> polygons,
+                            const PipelineOptions& o) {
+  const AssembledTriangles a = assemble_triangles(positions, colors, polygons, o);
+  draw_triangles(fb, a.vertices, a.indices, o.draw);
+  return a.stats;
 }
 
 }  // namespace clipkit::raster

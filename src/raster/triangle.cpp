@@ -589,6 +589,9 @@ struct SpanCtx {
   int width;
   float* segmax = nullptr;  // coarse depth: max depth per 8-pixel row segment, < 0 unknown
   int segs = 0;             // segments per row
+  DepthFunc func = DepthFunc::less;
+  int bits = 0;  // fixed depth formats: N
+  bool incremental = false;
 };
 
 constexpr int kSeg = 8;
@@ -600,7 +603,17 @@ float segment_max(const float* drow, int seg, int width) {
   return m;
 }
 
-template <bool DepthTest, bool DepthWrite, bool Copy, bool Perspective>
+// Depth storage of a format: float (float32) or std::uint32_t (fixed).
+template <class D>
+D* depth_row_of(Framebuffer& fb, int j) {
+  if constexpr (std::is_same_v<D, float>)
+    return fb.depth_row(j);
+  else
+    return fb.depth_row_fixed(j);
+}
+
+// Func: 1 (LESS, compiled in) or -1 (any function, from SpanCtx::func).
+template <class D, int Func, bool DepthTest, bool DepthWrite, bool Copy, bool Perspective>
 void shade_span(void* p, int j, int x0, int x1) {
   const SpanCtx& c = *static_cast<const SpanCtx*>(p);
   const detail::VaryingSetup& vs = *c.vs;
@@ -608,7 +621,7 @@ void shade_span(void* p, int j, int x0, int x1) {
   const double zr = vs.z.row(v), qr = vs.q.row(v);
   std::array<double, kMaxVaryings> fr;
   for (std::size_t k = 0; k < kMaxVaryings; ++k) fr[k] = vs.f[k].row(v);
-  float* drow = c.fb->depth_row(j);
+  D* drow = depth_row_of<D>(*c.fb, j);
   Rgba8* crow = c.fb->color_row(j);
   const LogicOp op = c.fb->logic_op();
   if (j < c.s->jy1) {  // the next row's span is usually about here: fetch both ends now
@@ -617,18 +630,34 @@ void shade_span(void* p, int j, int x0, int x1) {
     __builtin_prefetch(crow + c.width + x0, 1);
     __builtin_prefetch(crow + c.width + x1 - 1, 1);
   }
-  // The fragment z of pixel i (screen space), as rasterize_triangle's.
-  const auto z_at = [&](int i) {
-    return static_cast<float>(std::clamp(zr + vs.z.du * double(i - c.s->ix0), 0.0, 1.0));
+  // The fragment depth of pixel i (screen space, per pixel), as rasterize_triangle's.
+  const auto zd_at = [&](int i) {
+    return std::clamp(zr + vs.z.du * double(i - c.s->ix0), 0.0, 1.0);
+  };
+  const auto z_at = [&](int i) { return static_cast<float>(zd_at(i)); };
+  const auto convert = [&](double zd) {
+    if constexpr (std::is_same_v<D, float>)
+      return static_cast<float>(zd);
+    else
+      return depth_to_fixed(zd, c.bits);
   };
   // Pixels a .. b - 1; true if a depth was written.
   const auto shade = [&](int a, int b) {
     bool wrote = false;
+    // Incremental depth (the seed's dz = -(a/c) dx): z at the first pixel
+    // as per-pixel, then one addition per pixel.
+    double zacc = zr + vs.z.du * double(a - c.s->ix0);
     for (int i = a; i < b; ++i) {
       const double u = i - c.s->ix0;
-      const float z = z_at(i);
       if constexpr (DepthTest) {
-        if (!(z < drow[i])) continue;
+        const double zu = c.incremental ? zacc : zr + vs.z.du * u;
+        zacc += vs.z.du;
+        const D z = convert(std::clamp(zu, 0.0, 1.0));
+        if constexpr (Func == 1) {
+          if (!(z < drow[i])) continue;
+        } else {
+          if (!depth_passes(c.func, z, drow[i])) continue;
+        }
         if constexpr (DepthWrite) {
           drow[i] = z;
           wrote = true;
@@ -653,18 +682,22 @@ void shade_span(void* p, int j, int x0, int x1) {
     }
     return wrote;
   };
-  if constexpr (DepthTest) {
+  if constexpr (DepthTest && std::is_same_v<D, float>) {
     if (c.segmax != nullptr && x1 - x0 >= 2 * kSeg) {
-      // z is monotone along the row (a rounded affine function, clamped and
-      // rounded to float), so the smallest z of a part is at one of its ends.
-      // Short spans skip this and do not update the maxima: writes only
-      // lower depths, so a stored maximum stays an upper bound.
+      // LESS or LEQUAL, per-pixel depth (draw_triangles sets segmax only
+      // then). z is monotone along the row (a rounded affine function,
+      // clamped and rounded to float), so the smallest z of a part is at one
+      // of its ends. Short spans skip this and do not update the maxima:
+      // writes only lower depths, so a stored maximum stays an upper bound.
+      const bool lequal = Func != 1 && c.func == DepthFunc::lequal;
       float* smax = c.segmax + static_cast<std::size_t>(j) * static_cast<std::size_t>(c.segs);
       for (int a = x0; a < x1;) {
         const int seg = a / kSeg, b = std::min(x1, (seg + 1) * kSeg);
         float& m = smax[seg];
         if (m < 0) m = segment_max(drow, seg, c.width);
-        if (!(std::min(z_at(a), z_at(b - 1)) >= m) && shade(a, b))
+        const float zmin = std::min(z_at(a), z_at(b - 1));
+        const bool rejected = lequal ? zmin > m : zmin >= m;
+        if (!rejected && shade(a, b))
           m = segment_max(drow, seg, c.width);  // only lower values were written
         a = b;
       }
@@ -674,22 +707,33 @@ void shade_span(void* p, int j, int x0, int x1) {
   shade(x0, x1);
 }
 
-template <int Variant, bool Perspective>
+template <class D, int Func, int Variant, bool Perspective>
 constexpr detail::SpanFn span_instance() {
-  return &shade_span<(Variant & 1) != 0, (Variant & 2) != 0, (Variant & 4) != 0, Perspective>;
+  return &shade_span<D, Func, (Variant & 1) != 0, (Variant & 2) != 0, (Variant & 4) != 0,
+                     Perspective>;
 }
 
+template <class D, int Func>
+struct SpanTable {
+  static constexpr detail::SpanFn table[2][8] = {
+      {span_instance<D, Func, 0, false>(), span_instance<D, Func, 1, false>(),
+       span_instance<D, Func, 2, false>(), span_instance<D, Func, 3, false>(),
+       span_instance<D, Func, 4, false>(), span_instance<D, Func, 5, false>(),
+       span_instance<D, Func, 6, false>(), span_instance<D, Func, 7, false>()},
+      {span_instance<D, Func, 0, true>(), span_instance<D, Func, 1, true>(),
+       span_instance<D, Func, 2, true>(), span_instance<D, Func, 3, true>(),
+       span_instance<D, Func, 4, true>(), span_instance<D, Func, 5, true>(),
+       span_instance<D, Func, 6, true>(), span_instance<D, Func, 7, true>()}};
+};
+
 // The shade_span instance for the options (bit 0 depth test, 1 depth write,
-// 2 COPY) and the interpolation.
-detail::SpanFn span_fn(int variant, bool perspective) {
-  static constexpr detail::SpanFn kTable[2][8] = {
-      {span_instance<0, false>(), span_instance<1, false>(), span_instance<2, false>(),
-       span_instance<3, false>(), span_instance<4, false>(), span_instance<5, false>(),
-       span_instance<6, false>(), span_instance<7, false>()},
-      {span_instance<0, true>(), span_instance<1, true>(), span_instance<2, true>(),
-       span_instance<3, true>(), span_instance<4, true>(), span_instance<5, true>(),
-       span_instance<6, true>(), span_instance<7, true>()}};
-  return kTable[perspective ? 1 : 0][variant];
+// 2 COPY), the interpolation, the depth format and function.
+detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool less) {
+  const int p = perspective ? 1 : 0;
+  if (fixed_depth)
+    return less ? SpanTable<std::uint32_t, 1>::table[p][variant]
+                : SpanTable<std::uint32_t, -1>::table[p][variant];
+  return less ? SpanTable<float, 1>::table[p][variant] : SpanTable<float, -1>::table[p][variant];
 }
 
 }  // namespace
@@ -717,9 +761,17 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
   // them (one instance per combination, chosen once per draw).
   const bool copy = fb.logic_op() == LogicOp::copy;
   const int variant = (o.depth_test ? 1 : 0) | (o.depth_write ? 2 : 0) | (copy ? 4 : 0);
+  const bool fixed_depth = fb.depth_format() != DepthFormat::float32;
+  const bool incremental = o.depth_step == DepthStep::incremental;
+  const bool less = o.depth_func == DepthFunc::less;
   SpanCtx ctx{&fb, nullptr, nullptr, width};
+  ctx.func = o.depth_func;
+  ctx.bits = depth_bits(fb.depth_format());
+  ctx.incremental = incremental;
   std::vector<float> segmax;
-  if (o.depth_test && o.coarse_depth && indices.size() / 3 >= 32) {
+  if (o.depth_test && o.coarse_depth && !fixed_depth && !incremental &&
+      (o.depth_func == DepthFunc::less || o.depth_func == DepthFunc::lequal) &&
+      indices.size() / 3 >= 32) {
     ctx.segs = (width + kSeg - 1) / kSeg;
     segmax.assign(static_cast<std::size_t>(ctx.segs) * static_cast<std::size_t>(height), -1.0f);
     ctx.segmax = segmax.data();
@@ -736,7 +788,8 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
     detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
     ctx.s = &s;
     ctx.vs = &vs;
-    detail::traverse_fixed(s, Traversal::tiled, span_fn(variant, vs.perspective), &ctx);
+    detail::traverse_fixed(s, Traversal::tiled, span_fn(variant, vs.perspective, fixed_depth, less),
+                           &ctx);
   }
 }
 

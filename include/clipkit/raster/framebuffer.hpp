@@ -11,11 +11,14 @@
 // logic ops disabled (and no blending) does.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "clipkit/core/geometry.hpp"
 
 namespace clipkit::raster {
 
@@ -67,26 +70,109 @@ std::string_view to_string(LogicOp op);
 std::uint8_t apply_logic_op(LogicOp op, std::uint8_t s, std::uint8_t d);
 Rgba8 apply_logic_op(LogicOp op, Rgba8 s, Rgba8 d);
 
+// The depth buffer's number format. float32: IEEE single, the fragment's
+// depth rounded to nearest float. fixed24 / fixed32: an unsigned N-bit
+// integer D standing for D / (2^N - 1) (the GL convention for fixed-point
+// depth buffers), the fragment's depth converted by depth_to_fixed.
+enum class DepthFormat : std::uint8_t { float32, fixed24, fixed32 };
+// "float", "fixed24", "fixed32".
+std::string_view to_string(DepthFormat f);
+// Bits of a fixed format (24, 32); 0 for float32.
+inline int depth_bits(DepthFormat f) {
+  return f == DepthFormat::fixed24 ? 24 : f == DepthFormat::fixed32 ? 32 : 0;
+}
+// The largest stored value of an N-bit fixed format, 2^N - 1.
+inline std::uint32_t depth_fixed_max(int bits) {
+  return bits >= 32 ? 0xFFFFFFFFu : (std::uint32_t{1} << bits) - 1u;
+}
+
+// z in [0, 1] to N-bit fixed point: z (2^N - 1) rounded to the nearest
+// integer, ties to even, computed exactly (the double's 53-bit significand
+// times the 32-bit scale in 128-bit integers). z is clamped to [0, 1] first
+// (NaN -> 0). 1 <= bits <= 32.
+inline std::uint32_t depth_to_fixed(double z, int bits) {
+  const std::uint32_t top = depth_fixed_max(bits);
+  if (!(z > 0.0)) return 0;
+  if (z >= 1.0) return top;
+  const std::uint64_t b = std::bit_cast<std::uint64_t>(z);
+  const int biased = static_cast<int>((b >> 52) & 0x7FF);
+  std::uint64_t mant = b & ((std::uint64_t{1} << 52) - 1);
+  int e;  // z = mant * 2^e exactly
+  if (biased == 0) {
+    e = -1074;
+  } else {
+    mant |= std::uint64_t{1} << 52;
+    e = biased - 1075;
+  }
+  const int sh = -e;       // z < 1 and mant < 2^53: sh > 0
+  if (sh > 100) return 0;  // z top < 2^-60 * 2^32 < 1/2
+  const clipkit::uint128 p = static_cast<clipkit::uint128>(mant) * top;
+  const clipkit::uint128 q = p >> sh;
+  const clipkit::uint128 rem = p - (q << sh);
+  const clipkit::uint128 half = static_cast<clipkit::uint128>(1) << (sh - 1);
+  const bool up = rem > half || (rem == half && (q & 1) != 0);
+  return static_cast<std::uint32_t>(q) + (up ? 1u : 0u);
+}
+
+// The number a fixed depth value stands for, D / (2^N - 1) (correctly rounded).
+inline double depth_from_fixed(std::uint32_t d, int bits) {
+  return static_cast<double>(d) / static_cast<double>(depth_fixed_max(bits));
+}
+
+// glDepthFunc. The enumerator's value is the low bits of the GL enum
+// (GL_NEVER = 0x0200 ... GL_ALWAYS = 0x0207) and a truth table: a fragment
+// with depth z passes against the stored d iff bit 0 is set and z < d, or
+// bit 1 and z == d, or bit 2 and z > d (compared in the buffer's format).
+enum class DepthFunc : std::uint8_t {
+  never = 0,
+  less = 1,
+  equal = 2,
+  lequal = 3,
+  greater = 4,
+  notequal = 5,
+  gequal = 6,
+  always = 7,
+};
+// "NEVER", "LESS", ... (GL names without the GL_ prefix).
+std::string_view to_string(DepthFunc f);
+template <class T>
+inline bool depth_passes(DepthFunc f, T z, T d) {
+  const unsigned bit = z < d ? 1u : (z == d ? 2u : 4u);
+  return (static_cast<unsigned>(f) & bit) != 0;
+}
+
 class Framebuffer {
  public:
   // Limits: 1 <= width, height <= 65536 and width * height <= 2^28 pixels.
-  // Throws InvalidInput otherwise. Colour starts as (0, 0, 0, 0), depth as 1.
-  Framebuffer(int width, int height);
+  // Throws InvalidInput otherwise. Colour starts as (0, 0, 0, 0), depth as 1
+  // (the far plane: 2^N - 1 in a fixed format).
+  Framebuffer(int width, int height, DepthFormat format = DepthFormat::float32);
 
   int width() const { return width_; }
   int height() const { return height_; }
   bool contains(int i, int j) const { return i >= 0 && j >= 0 && i < width_ && j < height_; }
 
+  DepthFormat depth_format() const { return format_; }
+
   // glClear(GL_COLOR_BUFFER_BIT) / (GL_DEPTH_BUFFER_BIT): not affected by the
-  // logic op (as in GL). Depth must be in [0, 1] (InvalidInput otherwise).
+  // logic op (as in GL). Depth must be in [0, 1] (InvalidInput otherwise);
+  // a fixed format stores depth_to_fixed(z). clear_depth_far() clears to the
+  // far value 1 (standard), clear_depth_near() to 0 (reverse-Z's far).
   void clear(Rgba8 c);
-  void clear_depth(float z);
+  void clear_depth(double z);
+  void clear_depth_far() { clear_depth(1.0); }
+  void clear_depth_near() { clear_depth(0.0); }
 
   // Checked access: InvalidInput naming (i, j) and the size when outside.
   Rgba8 pixel(int i, int j) const;
   void set_pixel(int i, int j, Rgba8 c);  // raw store, ignores the logic op
+  // The stored depth as a number in [0, 1]: the float, or D / (2^N - 1)
+  // (depth_value exactly rounded to double; depth rounded to float).
   float depth(int i, int j) const;
-  void set_depth(int i, int j, float z);  // z in [0, 1]
+  double depth_value(int i, int j) const;
+  void set_depth(int i, int j, double z);  // z in [0, 1], converted to the format
+  // Fixed formats only (InvalidInput for float32): the stored integer D.
+  std::uint32_t depth_fixed(int i, int j) const;
 
   // Fragment write through the logic op: pixel = op(c, pixel). Pixels outside
   // the framebuffer are ignored (clipped), as GL discards such fragments.
@@ -134,19 +220,23 @@ class Framebuffer {
   // Unchecked row access for rasterizer inner loops: row j (0 <= j <
   // height()) starts at the returned pointer, width() entries. Writes through
   // color_row bypass the logic op (callers apply it: apply_logic_op).
+  // depth_row: float32 format only; depth_row_fixed: fixed formats only.
   Rgba8* color_row(int j) { return color_.data() + index(0, j); }
   float* depth_row(int j) { return depth_.data() + index(0, j); }
+  std::uint32_t* depth_row_fixed(int j) { return depth_fixed_.data() + index(0, j); }
 
   LogicOp logic_op() const { return op_; }
   void set_logic_op(LogicOp op) { op_ = op; }
 
   // Bottom row first, width() pixels per row.
   const std::vector<Rgba8>& colors() const { return color_; }
+  // The depth plane of the format in use (the other one is empty).
   const std::vector<float>& depths() const { return depth_; }
+  const std::vector<std::uint32_t>& depths_fixed() const { return depth_fixed_; }
 
   friend bool operator==(const Framebuffer& a, const Framebuffer& b) {
-    return a.width_ == b.width_ && a.height_ == b.height_ && a.color_ == b.color_ &&
-           a.depth_ == b.depth_;
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.format_ == b.format_ &&
+           a.color_ == b.color_ && a.depth_ == b.depth_ && a.depth_fixed_ == b.depth_fixed_;
   }
 
  private:
@@ -158,9 +248,11 @@ class Framebuffer {
   void write_run(Rgba8* p, std::size_t n, Rgba8 c);  // n pixels from p through the op
 
   int width_, height_;
+  DepthFormat format_;
   LogicOp op_ = LogicOp::copy;
   std::vector<Rgba8> color_;
-  std::vector<float> depth_;
+  std::vector<float> depth_;                // float32
+  std::vector<std::uint32_t> depth_fixed_;  // fixed24, fixed32
   Rgba8 block_[16] = {};  // write_span's copy source: 16 pixels of its last colour
 };
 

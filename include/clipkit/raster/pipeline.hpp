@@ -83,7 +83,14 @@ struct PipelineOptions {
   Viewport viewport;
   FrontFace front = FrontFace::ccw;
   CullMode cull = CullMode::back;
-  DrawOptions draw;  // tie rule, subpixel bits, interpolation, depth test
+  // Reverse-Z: window depth near + (w - z) / (2w) * (far - near), so the near
+  // plane maps to far (1 with the default range) and the far plane to near
+  // (0); pair it with DepthFunc::greater and a depth buffer cleared to 0
+  // (Framebuffer::clear_depth_near). With a float32 buffer this spends the
+  // float's exponent range where 1/z needs it (far away); the division is
+  // done in double from clip coordinates.
+  bool reverse_z = false;
+  DrawOptions draw;  // tie rule, subpixel bits, interpolation, depth test and function
 };
 
 struct PipelineStats {
@@ -94,6 +101,24 @@ struct PipelineStats {
   std::size_t triangles = 0;     // triangles handed to the rasterizer
   friend bool operator==(const PipelineStats&, const PipelineStats&) = default;
 };
+
+// The window-space triangles of a mesh (see draw_polygons), ready for
+// draw_triangles or a depth sort: vertices in subpixel units, triangles
+// (indices[3t .. 3t + 2]) counter-clockwise or not as the polygons were,
+// source[t] = the input polygon of triangle t.
+struct AssembledTriangles {
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+  std::vector<std::uint32_t> source;
+  PipelineStats stats;
+};
+
+// Everything draw_polygons does before rasterization (same checks, same
+// errors, with the function's name in them).
+AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> positions,
+                                      std::span<const std::array<float, 4>> colors,
+                                      std::span<const std::vector<std::uint32_t>> polygons,
+                                      const PipelineOptions& options);
 
 // A mesh of convex polygons (each a list of at least 3 indices into the
 // vertex arrays, any size; non-convex polygons are not supported: the

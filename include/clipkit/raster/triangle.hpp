@@ -140,13 +140,31 @@ FixedPath fixed_triangle_path(Point2<std::int32_t> a, Point2<std::int32_t> b,
 //                screen planes are used, so the results are identical.
 // Depth z is always interpolated in screen space (window z is affine in
 // window x, y after the perspective divide, as in GL), then clamped to [0, 1].
+//
+// DEPTH ALONG A SCANLINE. Two forms (DepthStep), both from the same plane:
+//   per_pixel    z_i = zr + dz_du * u_i, evaluated at each sample (default);
+//   incremental  the seed's form: with the triangle's plane a x + b y + c z
+//                + d = 0, z changes by dz = -(a / c) dx along a row; dz_du
+//                (= -a/c, one pixel) is computed once per triangle, z is
+//                evaluated at the first pixel of a span as per_pixel does and
+//                then accumulated, z_{k+1} = z_k + dz_du, in double.
+// They differ only by the accumulated rounding: before the conversion to
+// the buffer's format, at the k-th pixel after the span start (k >= 0),
+//   |z_inc - z_pp| <= (k + 2) M u + (|u_0| + |u_k|) |dz_du| u,  u = 2^-53,
+// with M the largest |z| on the span (<= 1 + 2^-40 at covered pixels: the
+// plane's values there are vertex depths' convex combinations up to the set-up
+// rounding), to first order; the tests use (1 + 2^-40) times it. After the
+// conversion they differ by at most that plus one unit of the format (one
+// float ulp below 1, 2^-24; one step of 2^N - 1 for fixed).
 // ---------------------------------------------------------------------------
+
+enum class DepthStep : std::uint8_t { per_pixel, incremental };
 
 inline constexpr std::size_t kMaxVaryings = 4;
 
 struct Vertex {
   std::int32_t x = 0, y = 0;               // window position in subpixel units (|v| <= 2^31 - 1)
-  float z = 0.0f;                          // window depth, [0, 1]
+  double z = 0.0;                          // window depth, [0, 1] (double: fixed32 needs > 24 bits)
   float w = 1.0f;                          // clip-space w, finite and > 0 (perspective division)
   std::array<float, kMaxVaryings> attr{};  // varyings; draw_triangles reads RGBA in [0, 1]
 };
@@ -159,11 +177,13 @@ struct RasterOptions {
   Interpolation interpolation = Interpolation::perspective;
   Traversal traversal = Traversal::tiled;
   EdgeArithmetic arithmetic = EdgeArithmetic::automatic;
+  DepthStep depth_step = DepthStep::per_pixel;
 };
 
 // What the fragment callback receives for each covered pixel.
 struct Fragment {
-  float z = 0.0f;  // screen-space depth, clamped to [0, 1]
+  float z = 0.0f;   // screen-space depth, clamped to [0, 1], rounded to float
+  double zd = 0.0;  // the same before the rounding to float (what fixed formats convert)
   std::array<float, kMaxVaryings> attr{};
 };
 
@@ -219,30 +239,30 @@ void rasterize_unchecked(const Vertex& v0, const Vertex& v1, const Vertex& v2, i
     return;
   VaryingSetup vs;
   setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
+  const bool incremental = o.depth_step == DepthStep::incremental;
   auto emit = [&](int j, int x0, int x1) {
     const int v = j - s.jy0;
     const double zr = vs.z.row(v);
     std::array<double, kMaxVaryings> fr;
     for (std::size_t k = 0; k < kMaxVaryings; ++k) fr[k] = vs.f[k].row(v);
     Fragment frag;
-    if (vs.perspective) {
-      const double qr = vs.q.row(v);
-      for (int i = x0; i < x1; ++i) {
-        const double u = i - s.ix0;
-        frag.z = static_cast<float>(std::clamp(zr + vs.z.du * u, 0.0, 1.0));
+    double zacc = zr + vs.z.du * double(x0 - s.ix0);  // incremental: z at the span start
+    const double qr = vs.q.row(v);
+    for (int i = x0; i < x1; ++i) {
+      const double u = i - s.ix0;
+      const double zu = incremental ? zacc : zr + vs.z.du * u;
+      zacc += vs.z.du;
+      frag.zd = std::clamp(zu, 0.0, 1.0);
+      frag.z = static_cast<float>(frag.zd);
+      if (vs.perspective) {
         const double inv = 1.0 / (qr + vs.q.du * u);
         for (std::size_t k = 0; k < kMaxVaryings; ++k)
           frag.attr[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
-        fragment(i, j, static_cast<const Fragment&>(frag));
-      }
-    } else {
-      for (int i = x0; i < x1; ++i) {
-        const double u = i - s.ix0;
-        frag.z = static_cast<float>(std::clamp(zr + vs.z.du * u, 0.0, 1.0));
+      } else {
         for (std::size_t k = 0; k < kMaxVaryings; ++k)
           frag.attr[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
-        fragment(i, j, static_cast<const Fragment&>(frag));
       }
+      fragment(i, j, static_cast<const Fragment&>(frag));
     }
   };
   using Emit = decltype(emit);
@@ -270,9 +290,12 @@ struct DrawOptions {
   TieRule tie = TieRule::bottom_left;
   int subpixel_bits = 8;
   Interpolation interpolation = Interpolation::perspective;
-  bool depth_test = true;   // GL_LESS: a fragment passes iff z < stored depth
-  bool depth_write = true;  // glDepthMask: store z of passing fragments
-  // Coarse depth rejection (with depth_test, draws of at least 32
+  bool depth_test = true;                  // glEnable(GL_DEPTH_TEST)
+  DepthFunc depth_func = DepthFunc::less;  // glDepthFunc, compared in the buffer's format
+  bool depth_write = true;                 // glDepthMask: store z of passing fragments
+  DepthStep depth_step = DepthStep::per_pixel;
+  // Coarse depth rejection (with depth_test, depth_func LESS or LEQUAL,
+  // per-pixel depth, a float32 buffer, draws of at least 32
   // triangles, spans of at least 16 pixels): an upper bound of the stored
   // depth of every 8-pixel row segment is kept (the maximum, computed on
   // first use and after writes); a span part whose smallest fragment z is >=
@@ -283,9 +306,11 @@ struct DrawOptions {
 };
 
 // Draws the triangles (indices[3t], indices[3t + 1], indices[3t + 2]) in order.
-// Each fragment: with depth_test, dropped unless z < fb.depth(i, j) (when
-// depth_test is off, depth is neither tested nor written, as in GL); then
-// depth z written if depth_write; then the colour attr[0..3] = RGBA, clamped
+// Each fragment's depth is converted to the framebuffer's format (float32:
+// Fragment::z; fixed: depth_to_fixed(Fragment::zd, N)). With depth_test it is
+// dropped unless depth_passes(depth_func, z, stored) (when depth_test is off,
+// depth is neither tested nor written, as in GL); then the
+// depth written if depth_write; then the colour attr[0..3] = RGBA, clamped
 // to [0, 1] and rounded as unorm8 (nearest, ties to even), written through the
 // framebuffer's logic op. Validates everything first (indices.size() a
 // multiple of 3, every index < vertices.size(), every vertex in range, RGBA
