@@ -33,7 +33,8 @@ add_executable(clipkit_bench
   polygon_anchors.cpp
   polygon_anchors_boost.cpp
   raster_fill.cpp
-  raster_triangles.cpp)
+  raster_triangles.cpp
+  pipeline_mesh.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor
 # libraries' headers are exempt from -Wall -Wextra -Wpedantic -Werror.
 target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit_bench_raster_anchors

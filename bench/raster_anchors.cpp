@@ -122,6 +122,10 @@ struct Gl {
   decltype(&::glFinish) Finish;
   decltype(&::glGetError) GetError;
   decltype(&::glGetString) GetString;
+  decltype(&::glLoadTransposeMatrixd) LoadTransposeMatrixd;
+  decltype(&::glCullFace) CullFace;
+  decltype(&::glFrontFace) FrontFace;
+  decltype(&::glDrawElements) DrawElements;
   PFNGLGENBUFFERSPROC GenBuffers;
   PFNGLBINDBUFFERPROC BindBuffer;
   PFNGLBUFFERDATAPROC BufferData;
@@ -157,6 +161,10 @@ const Gl& gl() {
     resolve(t.Finish, "glFinish");
     resolve(t.GetError, "glGetError");
     resolve(t.GetString, "glGetString");
+    resolve(t.LoadTransposeMatrixd, "glLoadTransposeMatrixd");
+    resolve(t.CullFace, "glCullFace");
+    resolve(t.FrontFace, "glFrontFace");
+    resolve(t.DrawElements, "glDrawElements");
     resolve(t.GenBuffers, "glGenBuffers");
     resolve(t.BindBuffer, "glBindBuffer");
     resolve(t.BufferData, "glBufferData");
@@ -263,6 +271,95 @@ std::string LlvmpipeTriangles::renderer() const {
   impl_->make_current();
   const GLubyte* r = gl().GetString(GL_RENDERER);
   return r != nullptr ? reinterpret_cast<const char*>(r) : "?";
+}
+
+struct LlvmpipeMesh::Impl {
+  int width = 0, height = 0;
+  GLsizei count = 0;
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> buffer;  // RGBA8, bottom row first
+  GLuint buffers[2] = {0, 0};        // vertices, indices
+
+  void make_current() {
+    if (OSMesaGetCurrentContext() == ctx) return;
+    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height))
+      throw std::runtime_error("OSMesaMakeCurrent failed");
+  }
+};
+
+LlvmpipeMesh::LlvmpipeMesh(int width, int height, const double (&mvp)[16], bool cull_back,
+                           std::span<const GlMeshVertex> vertices,
+                           std::span<const std::uint32_t> indices)
+    : impl_(std::make_unique<Impl>()) {
+  static_assert(sizeof(GlMeshVertex) == 16, "GlMeshVertex: 3 floats and 4 bytes, interleaved");
+  setenv("LP_NUM_THREADS", "0", 0);
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+  Impl& s = *impl_;
+  s.width = width;
+  s.height = height;
+  s.count = static_cast<GLsizei>(indices.size());
+  s.buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  s.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (s.ctx == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+  try {
+    s.make_current();
+    const Gl& g = gl();
+    g.Viewport(0, 0, width, height);
+    g.MatrixMode(GL_PROJECTION);
+    g.LoadTransposeMatrixd(mvp);
+    g.MatrixMode(GL_MODELVIEW);
+    g.LoadIdentity();
+    g.Enable(GL_DEPTH_TEST);
+    g.DepthFunc(GL_LESS);
+    if (cull_back) {
+      g.Enable(GL_CULL_FACE);
+      g.CullFace(GL_BACK);
+      g.FrontFace(GL_CCW);
+    }
+    g.Disable(GL_DITHER);
+    g.Disable(GL_BLEND);
+    g.ShadeModel(GL_SMOOTH);
+    g.ClearColor(0, 0, 0, 0);
+    g.ClearDepth(1.0);
+    g.GenBuffers(2, s.buffers);
+    g.BindBuffer(GL_ARRAY_BUFFER, s.buffers[0]);
+    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size_bytes()), vertices.data(),
+                 GL_STATIC_DRAW);
+    g.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.buffers[1]);
+    g.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size_bytes()),
+                 indices.data(), GL_STATIC_DRAW);
+    g.EnableClientState(GL_VERTEX_ARRAY);
+    g.EnableClientState(GL_COLOR_ARRAY);
+    g.VertexPointer(3, GL_FLOAT, sizeof(GlMeshVertex), nullptr);
+    g.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(GlMeshVertex),
+                   reinterpret_cast<const void*>(offsetof(GlMeshVertex, r)));
+    check_gl("mesh set-up");
+  } catch (...) {
+    OSMesaDestroyContext(s.ctx);
+    throw;
+  }
+}
+
+LlvmpipeMesh::~LlvmpipeMesh() {
+  Impl& s = *impl_;
+  if (OSMesaMakeCurrent(s.ctx, s.buffer.data(), GL_UNSIGNED_BYTE, s.width, s.height))
+    gl().DeleteBuffers(2, s.buffers);
+  OSMesaDestroyContext(s.ctx);
+}
+
+void LlvmpipeMesh::draw() {
+  Impl& s = *impl_;
+  s.make_current();
+  const Gl& g = gl();
+  g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  g.DrawElements(GL_TRIANGLES, s.count, GL_UNSIGNED_INT, nullptr);
+  g.Finish();
+}
+
+std::vector<std::uint8_t> LlvmpipeMesh::picture() {
+  draw();
+  check_gl("mesh draw");
+  return impl_->buffer;
 }
 
 }  // namespace clipkit_bench

@@ -94,4 +94,36 @@ class LlvmpipeTriangles {
   std::unique_ptr<Impl> impl_;
 };
 
+// The 3D pipeline anchor: object-space vertices through GL's fixed-function
+// transform, clipping, culling and depth test. Same context set-up as
+// LlvmpipeTriangles (single-threaded llvmpipe, 24-bit depth).
+struct GlMeshVertex {
+  float x = 0, y = 0, z = 0;
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+};
+
+class LlvmpipeMesh {
+ public:
+  // mvp: projection * model-view, row-major (clipkit's Mat4 storage), loaded
+  // as the projection matrix (glLoadTransposeMatrixd, model-view identity);
+  // glViewport(0, 0, width, height); glEnable(GL_CULL_FACE) with
+  // glCullFace(GL_BACK) and glFrontFace(GL_CCW) when cull_back; depth test
+  // GL_LESS; smooth shading. Triangles: every three indices, uploaded once
+  // (GL_STATIC_DRAW vertex and element buffers).
+  LlvmpipeMesh(int width, int height, const double (&mvp)[16], bool cull_back,
+               std::span<const GlMeshVertex> vertices, std::span<const std::uint32_t> indices);
+  ~LlvmpipeMesh();
+  LlvmpipeMesh(const LlvmpipeMesh&) = delete;
+  LlvmpipeMesh& operator=(const LlvmpipeMesh&) = delete;
+
+  // The timed call: glClear (colour (0, 0, 0, 0), depth 1), glDrawElements, glFinish.
+  void draw();
+  // Untimed: draw() once, then RGBA bytes per pixel, bottom row first.
+  std::vector<std::uint8_t> picture();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace clipkit_bench

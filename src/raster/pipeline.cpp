@@ -198,10 +198,20 @@ double into_domain(double v, std::size_t polygon, std::size_t vertex) {
 
 }  // namespace
 
-AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> positions,
-                                      std::span<const std::array<float, 4>> colors,
-                                      std::span<const std::vector<std::uint32_t>> polygons,
-                                      const PipelineOptions& o) {
+namespace {
+
+// Per input vertex, reused across calls by draw_polygons.
+struct VertexScratch {
+  std::vector<std::array<double, 4>> clip;
+  std::vector<std::uint8_t> outcode;
+  std::vector<std::uint32_t> slot;
+  std::vector<std::uint32_t> corner;
+};
+
+void assemble_into(std::span<const std::array<double, 3>> positions,
+                   std::span<const std::array<float, 4>> colors,
+                   std::span<const std::vector<std::uint32_t>> polygons, const PipelineOptions& o,
+                   AssembledTriangles& res, VertexScratch& scratch) {
   const Viewport& vp = o.viewport;
   require(vp.width >= 1 && vp.height >= 1 && vp.width <= 65536 && vp.height <= 65536,
           "assemble_triangles: viewport size " + std::to_string(vp.width) + "x" +
@@ -214,96 +224,175 @@ AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> pos
   require(colors.size() == positions.size(),
           "assemble_triangles: " + std::to_string(colors.size()) + " colours for " +
               std::to_string(positions.size()) + " positions");
+  // (Messages are built only on failure: these loops run per vertex.)
   for (std::size_t k = 0; k < positions.size(); ++k)
     for (std::size_t c = 0; c < 3; ++c)
-      require(std::isfinite(positions[k][c]),
-              "assemble_triangles: position " + std::to_string(k) + " is not finite");
+      if (!std::isfinite(positions[k][c]))
+        throw InvalidInput("assemble_triangles: position " + std::to_string(k) + " is not finite");
   for (std::size_t k = 0; k < colors.size(); ++k)
     for (std::size_t c = 0; c < 4; ++c)
-      require(colors[k][c] >= 0.0f && colors[k][c] <= 1.0f,
-              "assemble_triangles: colour " + std::to_string(k) + " component " +
-                  std::to_string(c) + " is not in [0, 1]");
+      if (!(colors[k][c] >= 0.0f && colors[k][c] <= 1.0f))
+        throw InvalidInput("assemble_triangles: colour " + std::to_string(k) + " component " +
+                           std::to_string(c) + " is not in [0, 1]");
   const int bits = o.draw.subpixel_bits;
   FixedKernel::check_frac_bits(bits);
   const double unit = std::ldexp(1.0, bits);
 
-  AssembledTriangles res;
+  res.vertices.clear();
+  res.indices.clear();
+  res.source.clear();
+  res.stats = {};
   PipelineStats& st = res.stats;
   std::vector<Vertex>& verts = res.vertices;
   std::vector<std::uint32_t>& idx = res.indices;
-  std::vector<Point2<std::int32_t>> win;
+
+  // Divide, map to the viewport, snap to the subpixel grid: one clip-space
+  // vertex (x, y, z, w > 0) with its RGBA.
+  const auto to_window = [&](double x, double y, double z, double w, const auto& rgba,
+                             std::size_t k) {
+    Vertex out;
+    const double xw = vp.x + (x / w + 1.0) * 0.5 * vp.width;
+    const double yw = vp.y + (y / w + 1.0) * 0.5 * vp.height;
+    // Standard: ndc z in [-1, 1] -> near .. far. Reverse-Z: the near plane
+    // (ndc -1) -> far, the far plane -> near, computed as (w - z) / 2w
+    // from the clip coordinates (not as 1 - (z/w + 1)/2, which would round
+    // near 1 first and lose what reverse-Z is for).
+    const double t = o.reverse_z ? (w - z) / (2.0 * w) : (z / w + 1.0) * 0.5;
+    const double zw = vp.near + t * (vp.far - vp.near);
+    const double gx = std::nearbyint(xw * unit), gy = std::nearbyint(yw * unit);
+    if (!(std::fabs(gx) <= 2147483647.0 && std::fabs(gy) <= 2147483647.0))
+      throw InvalidInput("assemble_triangles: polygon " + std::to_string(k) +
+                         ": window position outside the int32 subpixel range");
+    out.x = static_cast<std::int32_t>(gx);
+    out.y = static_cast<std::int32_t>(gy);
+    // Rounded clip values may leave [near, far] by an ulp; w stays a
+    // positive normal float (perspective division of the varyings).
+    out.z = std::clamp(zw, std::min(vp.near, vp.far), std::max(vp.near, vp.far));
+    out.w = std::max(static_cast<float>(w), FLT_MIN);
+    if (!(out.w <= FLT_MAX))
+      throw InvalidInput("assemble_triangles: polygon " + std::to_string(k) + ": clip w " + num(w) +
+                         " exceeds the float range of the rasterizer's w");
+    for (std::size_t c = 0; c < 4; ++c)
+      out.attr[c] = std::clamp(static_cast<float>(rgba[c]), 0.0f, 1.0f);
+    return out;
+  };
+  const auto cull_or_emit = [&](std::span<const std::uint32_t> corner, std::size_t k) {
+    Point2<std::int32_t> win[3];
+    int orient;
+    if (corner.size() == 3) {
+      for (int i = 0; i < 3; ++i) win[i] = {verts[corner[i]].x, verts[corner[i]].y};
+      orient = window_orientation(win);
+    } else {
+      std::vector<Point2<std::int32_t>> w;
+      for (auto c : corner) w.push_back({verts[c].x, verts[c].y});
+      orient = window_orientation(w);
+    }
+    if (orient == 0) {
+      ++st.degenerate;
+      return;
+    }
+    const bool front = (orient > 0) == (o.front == FrontFace::ccw);
+    if (o.cull == CullMode::both || (o.cull == CullMode::back && !front) ||
+        (o.cull == CullMode::front && front)) {
+      ++st.culled;
+      return;
+    }
+    for (std::size_t i = 1; i + 1 < corner.size(); ++i) {
+      idx.push_back(corner[0]);
+      idx.push_back(corner[i]);
+      idx.push_back(corner[i + 1]);
+      res.source.push_back(static_cast<std::uint32_t>(k));
+      ++st.triangles;
+    }
+  };
+
+  // Per input vertex, computed on first use: clip coordinates, outcode
+  // (bit p set: strictly outside plane p of -w <= x, y, z <= w; bit 6:
+  // w <= 0) and, for vertices inside all planes, the window vertex (its
+  // index in verts). Comparisons of doubles are exact, so "inside" is exact.
+  constexpr std::uint8_t kUnknown = 0xFF;
+  auto& clip = scratch.clip;
+  auto& outcode = scratch.outcode;
+  auto& slot = scratch.slot;
+  auto& corner = scratch.corner;
+  clip.resize(positions.size());
+  outcode.assign(positions.size(), kUnknown);
+  slot.assign(positions.size(), UINT32_MAX);
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const auto& poly = polygons[k];
     auto where = [&] { return "assemble_triangles: polygon " + std::to_string(k); };
     if (poly.size() < 3)
       throw InvalidInput(where() + " has " + std::to_string(poly.size()) + " indices (< 3)");
     ++st.polygons;
+    std::uint8_t any = 0, all = 0x3F;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const std::uint32_t v = poly[i];
+      if (v >= positions.size())
+        throw InvalidInput(where() + " index " + std::to_string(i) + " = " + std::to_string(v) +
+                           " is out of range");
+      if (outcode[v] == kUnknown) {
+        const auto& p = positions[v];
+        const auto c = o.mvp.apply({p[0], p[1], p[2], 1.0});
+        auto& q = clip[v];
+        for (std::size_t a = 0; a < 4; ++a) q[a] = into_domain(c[a], k, i);
+        const double w = q[3];
+        outcode[v] = static_cast<std::uint8_t>(
+            (q[0] < -w ? 1 : 0) | (q[0] > w ? 2 : 0) | (q[1] < -w ? 4 : 0) | (q[1] > w ? 8 : 0) |
+            (q[2] < -w ? 16 : 0) | (q[2] > w ? 32 : 0) | (w > 0 ? 0 : 64));
+      }
+      any |= outcode[v];
+      all &= outcode[v];
+    }
+    if (all != 0) {  // every vertex strictly outside one plane: nothing is left
+      ++st.clipped_away;
+      continue;
+    }
+    corner.clear();
+    if (any == 0) {
+      // Inside the frustum: the clipper would return the polygon as it is
+      // (so the result is identical), and its window vertices are shared.
+      for (const std::uint32_t v : poly) {
+        if (slot[v] == UINT32_MAX) {
+          const auto& q = clip[v];
+          slot[v] = static_cast<std::uint32_t>(verts.size());
+          verts.push_back(to_window(q[0], q[1], q[2], q[3], colors[v], k));
+        }
+        corner.push_back(slot[v]);
+      }
+      cull_or_emit(corner, k);
+      continue;
+    }
     HPolygon<double> hp;
     hp.attribute_count = 4;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      if (poly[i] >= positions.size())
-        throw InvalidInput(where() + " index " + std::to_string(i) + " = " +
-                           std::to_string(poly[i]) + " is out of range");
-      const auto& p = positions[poly[i]];
-      const auto c = o.mvp.apply({p[0], p[1], p[2], 1.0});
-      hp.vertices.push_back({into_domain(c[0], k, i), into_domain(c[1], k, i),
-                             into_domain(c[2], k, i), into_domain(c[3], k, i)});
-      for (std::size_t a = 0; a < 4; ++a) hp.attributes.push_back(colors[poly[i]][a]);
+    for (const std::uint32_t v : poly) {
+      const auto& q = clip[v];
+      hp.vertices.push_back({q[0], q[1], q[2], q[3]});
+      for (std::size_t a = 0; a < 4; ++a) hp.attributes.push_back(colors[v][a]);
     }
     const HPolygonClip<double> r = clip_polygon_homogeneous<FloatKernel>(hp);
     if (r.empty()) {
       ++st.clipped_away;
       continue;
     }
-    // Divide, map to the viewport, snap to the subpixel grid.
     const auto& cv = r.polygon.vertices;
-    win.clear();
-    std::vector<Vertex> out(cv.size());
     for (std::size_t i = 0; i < cv.size(); ++i) {
-      const double w = cv[i].w;  // > 0 after clipping
-      const double xw = vp.x + (cv[i].x / w + 1.0) * 0.5 * vp.width;
-      const double yw = vp.y + (cv[i].y / w + 1.0) * 0.5 * vp.height;
-      // Standard: ndc z in [-1, 1] -> near .. far. Reverse-Z: the near plane
-      // (ndc -1) -> far, the far plane -> near, computed as (w - z) / 2w
-      // from the clip coordinates (not as 1 - (z/w + 1)/2, which would round
-      // near 1 first and lose what reverse-Z is for).
-      const double t = o.reverse_z ? (w - cv[i].z) / (2.0 * w) : (cv[i].z / w + 1.0) * 0.5;
-      const double zw = vp.near + t * (vp.far - vp.near);
-      const double gx = std::nearbyint(xw * unit), gy = std::nearbyint(yw * unit);
-      if (!(std::fabs(gx) <= 2147483647.0 && std::fabs(gy) <= 2147483647.0))
-        throw InvalidInput(where() + ": window position outside the int32 subpixel range");
-      out[i].x = static_cast<std::int32_t>(gx);
-      out[i].y = static_cast<std::int32_t>(gy);
-      // Rounded clip values may leave [near, far] by an ulp; w stays a
-      // positive normal float (perspective division of the varyings).
-      out[i].z = std::clamp(zw, std::min(vp.near, vp.far), std::max(vp.near, vp.far));
-      out[i].w = std::max(static_cast<float>(w), FLT_MIN);
-      const double* a = r.polygon.attributes_of(i);
-      for (std::size_t c = 0; c < 4; ++c)
-        out[i].attr[c] = std::clamp(static_cast<float>(a[c]), 0.0f, 1.0f);
-      win.push_back({out[i].x, out[i].y});
+      corner.push_back(static_cast<std::uint32_t>(verts.size()));
+      verts.push_back(to_window(cv[i].x, cv[i].y, cv[i].z, cv[i].w,
+                                std::span<const double>(r.polygon.attributes_of(i), 4), k));
     }
-    const int orient = window_orientation(win);
-    if (orient == 0) {
-      ++st.degenerate;
-      continue;
-    }
-    const bool front = (orient > 0) == (o.front == FrontFace::ccw);
-    if (o.cull == CullMode::both || (o.cull == CullMode::back && !front) ||
-        (o.cull == CullMode::front && front)) {
-      ++st.culled;
-      continue;
-    }
-    const auto base = static_cast<std::uint32_t>(verts.size());
-    verts.insert(verts.end(), out.begin(), out.end());
-    for (std::uint32_t i = 1; i + 1 < out.size(); ++i) {
-      idx.push_back(base);
-      idx.push_back(base + i);
-      idx.push_back(base + i + 1);
-      res.source.push_back(static_cast<std::uint32_t>(k));
-      ++st.triangles;
-    }
+    cull_or_emit(corner, k);
   }
+}
+
+}  // namespace
+
+AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> positions,
+                                      std::span<const std::array<float, 4>> colors,
+                                      std::span<const std::vector<std::uint32_t>> polygons,
+                                      const PipelineOptions& o) {
+  AssembledTriangles res;
+  VertexScratch scratch;
+  assemble_into(positions, colors, polygons, o, res, scratch);
   return res;
 }
 
@@ -311,8 +400,15 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
                             std::span<const std::array<float, 4>> colors,
                             std::span<const std::vector<std::uint32_t>> polygons,
                             const PipelineOptions& o) {
-  const AssembledTriangles a = assemble_triangles(positions, colors, polygons, o);
-  draw_triangles(fb, a.vertices, a.indices, o.draw);
+  // Buffers kept per thread between calls (their capacity: the largest mesh
+  // drawn by the thread), so a frame allocates nothing once warm.
+  thread_local AssembledTriangles a;
+  thread_local VertexScratch scratch;
+  assemble_into(positions, colors, polygons, o, a, scratch);
+  // The assembled vertices are valid by construction (positions snapped into
+  // int32, z in the depth range, w > 0, colours clamped to [0, 1]).
+  detail::check_raster_args(fb.width(), fb.height(), o.draw.subpixel_bits);
+  detail::draw_triangles_unchecked(fb, a.vertices, a.indices, o.draw);
   return a.stats;
 }
 

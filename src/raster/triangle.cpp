@@ -754,6 +754,12 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
     static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
     for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
   }
+  detail::draw_triangles_unchecked(fb, vertices, indices, o);
+}
+
+void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> vertices,
+                                      std::span<const std::uint32_t> indices,
+                                      const DrawOptions& o) {
   const int width = fb.width(), height = fb.height();
   // One span: z first (screen space), the depth test, then the colour of the
   // passing fragments only. Values as rasterize_triangle's Fragment. The

@@ -322,6 +322,14 @@ struct DrawOptions {
 void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
                     std::span<const std::uint32_t> indices, const DrawOptions& options = {});
 
+namespace detail {
+// draw_triangles without the checks, for callers whose vertices are valid
+// by construction (the pipeline's): subpixel_bits in range, indices in
+// range, vertices and attributes as draw_triangles requires.
+void draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> vertices,
+                              std::span<const std::uint32_t> indices, const DrawOptions& options);
+}  // namespace detail
+
 // The colour draw_triangles writes for interpolated attributes.
 Rgba8 fragment_color(const std::array<float, kMaxVaryings>& attr);
 
