@@ -34,6 +34,7 @@ add_executable(clipkit_bench
   polygon_anchors_boost.cpp
   raster_fill.cpp
   raster_triangles.cpp
+  pipeline_painter.cpp
   pipeline_mesh.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor
 # libraries' headers are exempt from -Wall -Wextra -Wpedantic -Werror.

@@ -42,7 +42,7 @@ disagreement (the report is still written); 2 bad usage or a file error.
 
 using Chapter = void (*)(Report&, const DemoOptions&);
 constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping, chapter_bitmaps,
-                                 chapter_rasterization};
+                                 chapter_rasterization, chapter_pipeline};
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   // Write a sibling temporary and rename it over the target: never half-written.

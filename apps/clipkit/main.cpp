@@ -30,6 +30,7 @@ verbs:
   clip               clip WKT line segments against a box or convex polygon
   clip-homogeneous   clip segments in homogeneous clip coordinates (x y z w)
   raster             fill polygons and draw lines into an image (PNG, netpbm)
+  render             shade and render an OBJ mesh or the built-in 3D scene
   demo               write an HTML report with figures and an oracle check
 
 Run 'clipkit <verb> --help' for the options of a verb.
@@ -58,6 +59,7 @@ int dispatch(const std::vector<std::string>& argv, std::string& out) {
   if (verb == "clip") return run_clip(rest, out);
   if (verb == "clip-homogeneous") return run_clip_homogeneous(rest, out);
   if (verb == "raster") return run_raster(rest, out);
+  if (verb == "render") return run_render(rest, out);
   if (verb == "demo") {
 #ifdef CLIPKIT_HAVE_ORACLE
     return run_demo(rest, out);

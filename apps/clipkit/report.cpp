@@ -2,6 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "clipkit/io/image.hpp"
 
 namespace clipkit::cli {
 namespace {
@@ -238,6 +243,48 @@ std::string figure(const std::string& svg, std::string_view caption_html, std::s
 std::string kernel_label(KernelId k, int F) {
   return k == KernelId::fixed_kernel ? "fixed (F = " + std::to_string(F) + ")"
                                      : std::string(kernel_name(k));
+}
+
+namespace {
+
+std::string base64(const std::vector<char>& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t b0 = static_cast<unsigned char>(bytes[i]);
+    const std::uint32_t b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
+    const std::uint32_t b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
+    const std::uint32_t v = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string png_svg(const DemoOptions& opt, const std::string& name, const raster::Framebuffer& fb,
+                    int w, int h) {
+  const std::filesystem::path path = std::filesystem::path(opt.out_dir) / name;
+  try {
+    io::write_image(path.string(), fb, io::ImageOptions{.png_alpha = false});
+  } catch (const InvalidInput& e) {
+    throw CliError{path.string(), e.what()};
+  }
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw CliError{path.string(), "cannot read back the image just written"};
+  const std::vector<char> bytes{std::istreambuf_iterator<char>(f),
+                                std::istreambuf_iterator<char>()};
+  return "<svg viewBox=\"0 0 " + std::to_string(fb.width()) + " " + std::to_string(fb.height()) +
+         "\" width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(h) +
+         "\" role=\"img\" aria-label=\"" + html_escape(name) + "\"><image width=\"" +
+         std::to_string(fb.width()) + "\" height=\"" + std::to_string(fb.height()) +
+         "\" href=\"data:image/png;base64," + base64(bytes) +
+         "\" style=\"image-rendering: pixelated\"/></svg>";
 }
 
 }  // namespace clipkit::cli

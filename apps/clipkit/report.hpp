@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "clipkit/raster/framebuffer.hpp"
 
 namespace clipkit::cli {
 
@@ -96,6 +97,12 @@ class Svg {
 std::string figure(const std::string& svg, std::string_view caption_html,
                    std::string_view cls = "");
 
+// Writes fb to DIR/name (PNG, RGB: no alpha) and returns an SVG element that
+// embeds it (base64), shown at w x h CSS pixels without smoothing.
+// CliError naming the path when writing or reading back fails.
+std::string png_svg(const DemoOptions& opt, const std::string& name, const raster::Framebuffer& fb,
+                    int w, int h);
+
 // "float", "fixed (F = 8)", "exact".
 std::string kernel_label(KernelId k, int F);
 
@@ -104,5 +111,6 @@ void chapter_line_clipping(Report& r, const DemoOptions& opt);
 void chapter_polygon_clipping(Report& r, const DemoOptions& opt);
 void chapter_bitmaps(Report& r, const DemoOptions& opt);
 void chapter_rasterization(Report& r, const DemoOptions& opt);
+void chapter_pipeline(Report& r, const DemoOptions& opt);
 
 }  // namespace clipkit::cli

@@ -1,43 +1,10 @@
 // Chapter 3 of the demo report: the seed's bitmap program (glRasterPos2f,
 // glBitmap, GL_XOR), reproduced on clipkit's framebuffer; writes
 // DIR/bitmap-0.png, bitmap-1.png and bitmap-2.png.
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-
-#include "clipkit/io/image.hpp"
 #include "clipkit/raster/bitmap.hpp"
 #include "report.hpp"
 
 namespace clipkit::cli {
-namespace {
-
-std::string base64(const std::vector<char>& bytes) {
-  static constexpr char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t b0 = static_cast<unsigned char>(bytes[i]);
-    const std::uint32_t b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
-    const std::uint32_t b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
-    const std::uint32_t v = (b0 << 16) | (b1 << 8) | b2;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
-  }
-  return out;
-}
-
-std::vector<char> read_bytes(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) throw CliError{p.string(), "cannot read back the image just written"};
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-}  // namespace
-
 void chapter_bitmaps(Report& r, const DemoOptions& opt) {
   r.begin_chapter("bitmaps", "Bitmaps and logic operations: the seed's program");
   std::string& h = r.html();
@@ -76,20 +43,7 @@ void chapter_bitmaps(Report& r, const DemoOptions& opt) {
   h += "<div class=\"grid grid3\">";
   for (std::size_t i = 0; i < states.size(); ++i) {
     const std::string name = "bitmap-" + std::to_string(i) + ".png";
-    const std::filesystem::path path = std::filesystem::path(opt.out_dir) / name;
-    try {
-      io::write_image(path.string(), states[i], io::ImageOptions{.png_alpha = false});
-    } catch (const InvalidInput& e) {
-      throw CliError{path.string(), e.what()};
-    }
-    const std::string data = base64(read_bytes(path));
-    const std::string svg =
-        "<svg viewBox=\"0 0 500 500\" width=\"250\" height=\"250\" "
-        "role=\"img\" aria-label=\"" +
-        name +
-        "\"><image width=\"500\" "
-        "height=\"500\" href=\"data:image/png;base64," +
-        data + "\" style=\"image-rendering: pixelated\"/></svg>";
+    const std::string svg = png_svg(opt, name, states[i], 250, 250);
     h += figure(svg, kCaption[i]);
   }
   h += "</div>\n<p class=\"note\">The images are written next to this page as PNG (RGB) and "

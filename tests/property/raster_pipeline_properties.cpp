@@ -265,3 +265,25 @@ RC_GTEST_PROP(RasterPipeline, clipped_mesh_through_the_near_plane_has_no_cracks,
 }
 
 }  // namespace
+
+#include "clipkit/testing/pipeline_cases.hpp"
+
+namespace {
+
+// Hidden-surface removal on random small scenes (the fuzz_pipeline decoder):
+// the z-buffer and the painter's algorithm show the exact nearest surface
+// (clipkit/testing/pipeline_cases.hpp for the precise contract).
+RC_GTEST_PROP(RasterHsr, zbuffer_and_painter_show_the_exact_nearest_surface, ()) {
+  const auto bytes = *rc::gen::container<std::vector<std::uint8_t>>(
+      *rc::gen::inRange<std::size_t>(24, 200),
+      // Uniform bytes (arbitrary<uint8_t> favours small values at small sizes).
+      rc::gen::map(rc::gen::inRange(0, 256), [](int v) { return static_cast<std::uint8_t>(v); }));
+  const auto scene = clipkit::testing::decode_hsr_scene(bytes);
+  RC_PRE(!scene.indices.empty());
+  RC_TAG(scene.through_pipeline ? "pipeline" : "window",
+         scene.indices.size() / 3 > 3 ? "> 3 triangles" : "<= 3 triangles");
+  const auto failure = clipkit::testing::check_hsr(scene);
+  if (failure) RC_FAIL(*failure + "\n  scene: " + clipkit::testing::text_of(scene));
+}
+
+}  // namespace
