@@ -161,6 +161,18 @@ Mat4 look_at(const std::array<double, 3>& eye, const std::array<double, 3>& cent
 }
 
 int window_orientation(std::span<const Point2<std::int32_t>> pts) {
+  if (pts.size() == 3) {  // (b - a) x (c - a), in int64 when the differences fit 31 bits
+    const std::int64_t ux = std::int64_t(pts[1].x) - pts[0].x,
+                       uy = std::int64_t(pts[1].y) - pts[0].y;
+    const std::int64_t vx = std::int64_t(pts[2].x) - pts[0].x,
+                       vy = std::int64_t(pts[2].y) - pts[0].y;
+    constexpr std::int64_t kLim = std::int64_t(1) << 31;  // |products| < 2^62: the difference fits
+    if (ux > -kLim && ux < kLim && uy > -kLim && uy < kLim && vx > -kLim && vx < kLim &&
+        vy > -kLim && vy < kLim) {
+      const std::int64_t a = ux * vy - uy * vx;
+      return (a > 0) - (a < 0);
+    }
+  }
   int128 sum = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto& p = pts[i];

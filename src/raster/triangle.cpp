@@ -478,11 +478,15 @@ void setup_varyings(const Vertex& v0, const Vertex& v1, const Vertex& v2, const 
   const double dx1 = X[1] - X[0], dy1 = Y[1] - Y[0], dx2 = X[2] - X[0], dy2 = Y[2] - Y[0];
   // 2^-2B as (2 * 2^-(B+1))^2, exact; one rounding in the int128 -> double conversion.
   const double d = static_cast<double>(s.area2) * (4.0 * half_unit * half_unit);
+  // One division per triangle: the gradients are (...) * (1 / d), two
+  // roundings instead of one (a relative error of at most 2u more; the
+  // planes are estimates in double either way, see the header).
+  const double inv_d = 1.0 / d;
   auto plane = [&](double f0, double f1, double f2) {
     const double df1 = f1 - f0, df2 = f2 - f0;
     Plane p;
-    p.du = (df1 * dy2 - df2 * dy1) / d;
-    p.dv = (df2 * dx1 - df1 * dx2) / d;
+    p.du = (df1 * dy2 - df2 * dy1) * inv_d;
+    p.dv = (df2 * dx1 - df1 * dx2) * inv_d;
     p.o = f0 - p.du * X[0] - p.dv * Y[0];
     return p;
   };
