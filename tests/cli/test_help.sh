@@ -22,6 +22,8 @@ check_help "clip -h with other options" clip --window 0,0,1,1 -h
 check_help "clip-homogeneous --help" clip-homogeneous --help
 check_help "raster --help" raster --help
 check_help "raster -h with other options" raster --size 8x8 -h
+check_help "render --help" render --help
+check_help "render -h with other options" render --size 8x8 -h
 check_help "demo --help" demo --help
 expect_ok "--version" '' "clipkit $("$CLIPKIT" --version | cut -d' ' -f2)" --version
 finish
