@@ -57,7 +57,7 @@ void check_planes(const char* fn, double l, double r, double b, double t, double
 }
 
 std::array<double, 3> normalized(const std::array<double, 3>& v, const char* what) {
-  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const double len = std::hypot(v[0], v[1], v[2]);  // no overflow for large components
   require(len > 0 && std::isfinite(len), std::string(what) + " has zero or non-finite length");
   return {v[0] / len, v[1] / len, v[2] / len};
 }

@@ -625,7 +625,7 @@ struct SpanCtx {
   const detail::FixedSetup* s;
   const detail::VaryingSetup* vs;
   int width;
-  float* segmax = nullptr;  // coarse depth: max depth per 8-pixel row segment, < 0 unknown
+  float* segmax = nullptr;  // coarse depth: max (min) depth per 8-pixel row segment, < 0 unknown
   int segs = 0;             // segments per row
   DepthFunc func = DepthFunc::less;
   int bits = 0;  // fixed depth formats: N
@@ -638,6 +638,13 @@ float segment_max(const float* drow, int seg, int width) {
   const int a = seg * kSeg, b = std::min(width, a + kSeg);
   float m = drow[a];
   for (int i = a + 1; i < b; ++i) m = std::max(m, drow[i]);
+  return m;
+}
+
+float segment_min(const float* drow, int seg, int width) {
+  const int a = seg * kSeg, b = std::min(width, a + kSeg);
+  float m = drow[a];
+  for (int i = a + 1; i < b; ++i) m = std::min(m, drow[i]);
   return m;
 }
 
@@ -722,21 +729,41 @@ void shade_span(void* p, int j, int x0, int x1) {
   };
   if constexpr (DepthTest && std::is_same_v<D, float>) {
     if (c.segmax != nullptr && x1 - x0 >= 2 * kSeg) {
-      // LESS or LEQUAL, per-pixel depth (draw_triangles sets segmax only
-      // then). z is monotone along the row (a rounded affine function,
-      // clamped and rounded to float), so the smallest z of a part is at one
-      // of its ends. Short spans skip this and do not update the maxima:
-      // writes only lower depths, so a stored maximum stays an upper bound.
-      const bool lequal = Func != 1 && c.func == DepthFunc::lequal;
+      // LESS / LEQUAL (segment maxima) or GREATER / GEQUAL (segment minima,
+      // reverse-Z), per-pixel depth (draw_triangles sets segmax only then).
+      // z is monotone along the row (a rounded affine function, clamped and
+      // rounded to float), so the smallest and largest z of a part are at
+      // its ends. Short spans skip this and do not update the bounds: under
+      // LESS / LEQUAL writes only lower depths (a stored maximum stays an
+      // upper bound), under GREATER / GEQUAL only raise them (a stored
+      // minimum stays a lower bound).
+      const DepthFunc f = Func == 1 ? DepthFunc::less : c.func;
+      const bool greater = f == DepthFunc::greater || f == DepthFunc::gequal;
       float* smax = c.segmax + static_cast<std::size_t>(j) * static_cast<std::size_t>(c.segs);
+      const auto bound = [&](int seg) {
+        return greater ? segment_min(drow, seg, c.width) : segment_max(drow, seg, c.width);
+      };
       for (int a = x0; a < x1;) {
         const int seg = a / kSeg, b = std::min(x1, (seg + 1) * kSeg);
         float& m = smax[seg];
-        if (m < 0) m = segment_max(drow, seg, c.width);
-        const float zmin = std::min(z_at(a), z_at(b - 1));
-        const bool rejected = lequal ? zmin > m : zmin >= m;
-        if (!rejected && shade(a, b))
-          m = segment_max(drow, seg, c.width);  // only lower values were written
+        if (m < 0) m = bound(seg);
+        const float za = z_at(a), zb = z_at(b - 1);
+        bool rejected;
+        switch (f) {
+          case DepthFunc::lequal:
+            rejected = std::min(za, zb) > m;
+            break;
+          case DepthFunc::greater:
+            rejected = std::max(za, zb) <= m;
+            break;
+          case DepthFunc::gequal:
+            rejected = std::max(za, zb) < m;
+            break;
+          default:  // less
+            rejected = std::min(za, zb) >= m;
+            break;
+        }
+        if (!rejected && shade(a, b)) m = bound(seg);
         a = b;
       }
       return;
@@ -814,7 +841,8 @@ void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> v
   ctx.incremental = incremental;
   std::vector<float> segmax;
   if (o.depth_test && o.coarse_depth && !fixed_depth && !incremental &&
-      (o.depth_func == DepthFunc::less || o.depth_func == DepthFunc::lequal) &&
+      (o.depth_func == DepthFunc::less || o.depth_func == DepthFunc::lequal ||
+       o.depth_func == DepthFunc::greater || o.depth_func == DepthFunc::gequal) &&
       indices.size() / 3 >= 32) {
     ctx.segs = (width + kSeg - 1) / kSeg;
     segmax.assign(static_cast<std::size_t>(ctx.segs) * static_cast<std::size_t>(height), -1.0f);

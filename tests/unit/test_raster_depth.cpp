@@ -341,3 +341,59 @@ TEST(RasterDepth, ReverseZResolvesWhatStandardFloatCannot) {
 }
 
 }  // namespace
+
+namespace {
+
+// Coarse depth rejection in each function it applies to (segment maxima for
+// LESS / LEQUAL, minima for GREATER / GEQUAL = reverse-Z) changes nothing:
+// the same picture and depth plane as per-pixel testing only.
+TEST(RasterDepth, CoarseRejectionChangesNothingInEveryOrderedFunction) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const int W = 96, H = 64;
+  std::size_t nonempty = 0;
+  for (int n = 0; n < 16; ++n) {
+    std::vector<Vertex> vs;
+    for (int t = 0; t < 80; ++t) {
+      const bool large = t % 3 != 0;
+      const int span = large ? 80 * 256 : 6 * 256;
+      std::uniform_int_distribution<int> cx(-8 * 256, W * 256), off(-span, span);
+      const int x0 = cx(rng), y0 = cx(rng) * H / W;
+      const float zc = t % 7 == 0 ? 0.5f : unit(rng);
+      for (int k = 0; k < 3; ++k) {
+        Vertex v;
+        v.x = x0 + off(rng);
+        v.y = y0 + off(rng);
+        v.z = (n / 4) % 2 == 0 ? zc : unit(rng);  // constant or sloped depth, each function
+        v.attr = {unit(rng), unit(rng), unit(rng), 1.0f};
+        vs.push_back(v);
+      }
+    }
+    std::vector<std::uint32_t> idx(vs.size());
+    for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    const DepthFunc funcs[4] = {DepthFunc::less, DepthFunc::lequal, DepthFunc::greater,
+                                DepthFunc::gequal};
+    const DepthFunc f = funcs[n % 4];
+    DrawOptions on;
+    on.depth_func = f;
+    on.depth_write = n % 8 != 7;
+    DrawOptions off = on;
+    off.coarse_depth = false;
+    Framebuffer a(W, H), b(W, H);
+    if (f == DepthFunc::greater || f == DepthFunc::gequal) {
+      a.clear_depth_near();
+      b.clear_depth_near();
+    }
+    raster::draw_triangles(a, vs, idx, on);
+    raster::draw_triangles(b, vs, idx, off);
+    ASSERT_TRUE(a == b) << "case " << n << " " << raster::to_string(f);
+    // Not an empty picture (the comparison would be vacuous).
+    std::size_t covered = 0;
+    for (int j = 0; j < H; ++j)
+      for (int i = 0; i < W; ++i) covered += a.pixel(i, j).a != 0;
+    nonempty += covered > 0;
+  }
+  EXPECT_EQ(nonempty, 16u);
+}
+
+}  // namespace

@@ -294,14 +294,16 @@ struct DrawOptions {
   DepthFunc depth_func = DepthFunc::less;  // glDepthFunc, compared in the buffer's format
   bool depth_write = true;                 // glDepthMask: store z of passing fragments
   DepthStep depth_step = DepthStep::per_pixel;
-  // Coarse depth rejection (with depth_test, depth_func LESS or LEQUAL,
-  // per-pixel depth, a float32 buffer, draws of at least 32
-  // triangles, spans of at least 16 pixels): an upper bound of the stored
-  // depth of every 8-pixel row segment is kept (the maximum, computed on
-  // first use and after writes); a span part whose smallest fragment z is >=
-  // it is skipped without per-pixel work. Exact: the same fragments pass
-  // either way (per-pixel z is monotone along a row, so its minimum over a
-  // part is at one end). Costs width * height / 8 floats per draw.
+  // Coarse depth rejection (with depth_test, depth_func LESS, LEQUAL,
+  // GREATER or GEQUAL, per-pixel depth, a float32 buffer, draws of at least
+  // 32 triangles, spans of at least 16 pixels): a bound of the stored depth
+  // of every 8-pixel row segment is kept (the maximum for LESS / LEQUAL, the
+  // minimum for GREATER / GEQUAL, i.e. reverse-Z; computed on first use and
+  // after writes); a span part none of whose fragments can pass against it
+  // (LESS: smallest z >= the maximum; GREATER: largest z <= the minimum; and
+  // so on) is skipped without per-pixel work. Exact: the same fragments pass
+  // either way (per-pixel z is monotone along a row, so its extremes over a
+  // part are at the ends). Costs width * height / 8 floats per draw.
   bool coarse_depth = true;
 };
 
