@@ -44,7 +44,7 @@ constexpr double kTolerance = 0.005;
 
 struct Scene {
   raster::ShadedMesh mesh;             // positions rounded to float, colours byte / 255
-  std::vector<GlMeshVertex> gl;        // the same for GL
+  std::vector<GlVertex> gl;            // the same for GL
   std::vector<std::uint32_t> indices;  // triangles
   raster::PipelineOptions options;
   double mvp_rows[16];
@@ -57,7 +57,7 @@ const Scene& scene() {
     so.base = {0.9, 0.7, 0.3};
     t.mesh = raster::shade(raster::make_torus(250, 200, 1.0, 0.35), so);
     for (std::size_t k = 0; k < t.mesh.positions.size(); ++k) {
-      GlMeshVertex g;
+      GlVertex g;
       auto& p = t.mesh.positions[k];
       g.x = static_cast<float>(p[0]);
       g.y = static_cast<float>(p[1]);

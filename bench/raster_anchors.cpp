@@ -186,51 +186,57 @@ void check_gl(const char* what) {
 
 }  // namespace
 
-struct LlvmpipeTriangles::Impl {
+// One OSMesa context on an RGBA8 buffer (bottom row first, OSMESA_Y_UP)
+// with the state both GL anchors share, and their interleaved GlVertex
+// array in a vertex buffer.
+struct GlContext {
   int width = 0, height = 0;
-  GLsizei count = 0;
   OSMesaContext ctx = nullptr;
-  std::vector<std::uint8_t> buffer;  // RGBA8, bottom row first (OSMESA_Y_UP)
-  GLuint vbo = 0;
+  std::vector<std::uint8_t> buffer;
 
   void make_current() {
     if (OSMesaGetCurrentContext() == ctx) return;
     if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height))
       throw std::runtime_error("OSMesaMakeCurrent failed");
   }
-};
 
-LlvmpipeTriangles::LlvmpipeTriangles(int width, int height, std::span<const GlVertex> vertices)
-    : impl_(std::make_unique<Impl>()) {
-  static_assert(sizeof(GlVertex) == 16, "GlVertex: 3 floats and 4 bytes, interleaved");
-  // Read by Mesa when its first context is created; 0 = no rasterizer threads.
-  setenv("LP_NUM_THREADS", "0", 0);
-  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
-  Impl& s = *impl_;
-  s.width = width;
-  s.height = height;
-  s.count = static_cast<GLsizei>(vertices.size());
-  s.buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
-  s.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (s.ctx == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
-  try {
-    s.make_current();
+  // Creates the context (the first one in the process sets LP_NUM_THREADS=0
+  // and GALLIUM_DRIVER=llvmpipe unless set) and makes it current: viewport,
+  // depth test GL_LESS, no dithering, no blending, smooth shading, clear to
+  // (0, 0, 0, 0) and depth 1. The caller sets the matrices (and destroys the
+  // context if its own set-up throws).
+  void create(int w, int h) {
+    // Read by Mesa when its first context is created; 0 = no rasterizer threads.
+    setenv("LP_NUM_THREADS", "0", 0);
+    setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+    width = w;
+    height = h;
+    buffer.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (ctx == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+    try {
+      make_current();
+      const Gl& g = gl();
+      g.Viewport(0, 0, w, h);
+      g.Enable(GL_DEPTH_TEST);
+      g.DepthFunc(GL_LESS);
+      g.Disable(GL_DITHER);
+      g.Disable(GL_BLEND);
+      g.ShadeModel(GL_SMOOTH);
+      g.ClearColor(0, 0, 0, 0);
+      g.ClearDepth(1.0);
+    } catch (...) {
+      OSMesaDestroyContext(ctx);
+      throw;
+    }
+  }
+
+  // Uploads the vertices into buffer vbo (GL_STATIC_DRAW) and points the
+  // vertex and colour arrays at it.
+  void upload_vertices(GLuint vbo, std::span<const GlVertex> vertices) {
+    static_assert(sizeof(GlVertex) == 16, "GlVertex: 3 floats and 4 bytes, interleaved");
     const Gl& g = gl();
-    g.Viewport(0, 0, width, height);
-    g.MatrixMode(GL_PROJECTION);
-    g.LoadIdentity();
-    g.Ortho(0, width, 0, height, 0, -1);  // z_window = z
-    g.MatrixMode(GL_MODELVIEW);
-    g.LoadIdentity();
-    g.Enable(GL_DEPTH_TEST);
-    g.DepthFunc(GL_LESS);
-    g.Disable(GL_DITHER);
-    g.Disable(GL_BLEND);
-    g.ShadeModel(GL_SMOOTH);
-    g.ClearColor(0, 0, 0, 0);
-    g.ClearDepth(1.0);
-    g.GenBuffers(1, &s.vbo);
-    g.BindBuffer(GL_ARRAY_BUFFER, s.vbo);
+    g.BindBuffer(GL_ARRAY_BUFFER, vbo);
     g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size_bytes()), vertices.data(),
                  GL_STATIC_DRAW);
     g.EnableClientState(GL_VERTEX_ARRAY);
@@ -238,128 +244,123 @@ LlvmpipeTriangles::LlvmpipeTriangles(int width, int height, std::span<const GlVe
     g.VertexPointer(3, GL_FLOAT, sizeof(GlVertex), nullptr);
     g.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(GlVertex),
                    reinterpret_cast<const void*>(offsetof(GlVertex, r)));
+  }
+
+  // Deletes the buffers (when the context can be made current) and the context.
+  void destroy(GLsizei n, const GLuint* buffers) {
+    if (OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height))
+      gl().DeleteBuffers(n, buffers);
+    OSMesaDestroyContext(ctx);
+  }
+
+  // glClear of colour and depth (context made current first).
+  void clear() {
+    make_current();
+    gl().Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+};
+
+struct LlvmpipeTriangles::Impl {
+  GlContext c;
+  GLsizei count = 0;
+  GLuint vbo = 0;
+};
+
+LlvmpipeTriangles::LlvmpipeTriangles(int width, int height, std::span<const GlVertex> vertices)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.count = static_cast<GLsizei>(vertices.size());
+  s.c.create(width, height);
+  try {
+    const Gl& g = gl();
+    g.MatrixMode(GL_PROJECTION);
+    g.LoadIdentity();
+    g.Ortho(0, width, 0, height, 0, -1);  // z_window = z
+    g.MatrixMode(GL_MODELVIEW);
+    g.LoadIdentity();
+    g.GenBuffers(1, &s.vbo);
+    s.c.upload_vertices(s.vbo, vertices);
     check_gl("set-up");
   } catch (...) {
-    OSMesaDestroyContext(s.ctx);
+    OSMesaDestroyContext(s.c.ctx);
     throw;
   }
 }
 
 LlvmpipeTriangles::~LlvmpipeTriangles() {
-  Impl& s = *impl_;
-  if (OSMesaMakeCurrent(s.ctx, s.buffer.data(), GL_UNSIGNED_BYTE, s.width, s.height))
-    gl().DeleteBuffers(1, &s.vbo);
-  OSMesaDestroyContext(s.ctx);
+  impl_->c.destroy(1, &impl_->vbo);
 }
 
 void LlvmpipeTriangles::draw() {
   Impl& s = *impl_;
-  s.make_current();
-  const Gl& g = gl();
-  g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  g.DrawArrays(GL_TRIANGLES, 0, s.count);
-  g.Finish();
+  s.c.clear();
+  gl().DrawArrays(GL_TRIANGLES, 0, s.count);
+  gl().Finish();
 }
 
 std::vector<std::uint8_t> LlvmpipeTriangles::picture() {
   draw();
   check_gl("draw");
-  return impl_->buffer;
+  return impl_->c.buffer;
 }
 
 std::string LlvmpipeTriangles::renderer() const {
-  impl_->make_current();
+  impl_->c.make_current();
   const GLubyte* r = gl().GetString(GL_RENDERER);
   return r != nullptr ? reinterpret_cast<const char*>(r) : "?";
 }
 
 struct LlvmpipeMesh::Impl {
-  int width = 0, height = 0;
+  GlContext c;
   GLsizei count = 0;
-  OSMesaContext ctx = nullptr;
-  std::vector<std::uint8_t> buffer;  // RGBA8, bottom row first
-  GLuint buffers[2] = {0, 0};        // vertices, indices
-
-  void make_current() {
-    if (OSMesaGetCurrentContext() == ctx) return;
-    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height))
-      throw std::runtime_error("OSMesaMakeCurrent failed");
-  }
+  GLuint buffers[2] = {0, 0};  // vertices, indices
 };
 
 LlvmpipeMesh::LlvmpipeMesh(int width, int height, const double (&mvp)[16], bool cull_back,
-                           std::span<const GlMeshVertex> vertices,
+                           std::span<const GlVertex> vertices,
                            std::span<const std::uint32_t> indices)
     : impl_(std::make_unique<Impl>()) {
-  static_assert(sizeof(GlMeshVertex) == 16, "GlMeshVertex: 3 floats and 4 bytes, interleaved");
-  setenv("LP_NUM_THREADS", "0", 0);
-  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
   Impl& s = *impl_;
-  s.width = width;
-  s.height = height;
   s.count = static_cast<GLsizei>(indices.size());
-  s.buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
-  s.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (s.ctx == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+  s.c.create(width, height);
   try {
-    s.make_current();
     const Gl& g = gl();
-    g.Viewport(0, 0, width, height);
     g.MatrixMode(GL_PROJECTION);
     g.LoadTransposeMatrixd(mvp);
     g.MatrixMode(GL_MODELVIEW);
     g.LoadIdentity();
-    g.Enable(GL_DEPTH_TEST);
-    g.DepthFunc(GL_LESS);
     if (cull_back) {
       g.Enable(GL_CULL_FACE);
       g.CullFace(GL_BACK);
       g.FrontFace(GL_CCW);
     }
-    g.Disable(GL_DITHER);
-    g.Disable(GL_BLEND);
-    g.ShadeModel(GL_SMOOTH);
-    g.ClearColor(0, 0, 0, 0);
-    g.ClearDepth(1.0);
     g.GenBuffers(2, s.buffers);
-    g.BindBuffer(GL_ARRAY_BUFFER, s.buffers[0]);
-    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size_bytes()), vertices.data(),
-                 GL_STATIC_DRAW);
+    s.c.upload_vertices(s.buffers[0], vertices);
     g.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.buffers[1]);
     g.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size_bytes()),
                  indices.data(), GL_STATIC_DRAW);
-    g.EnableClientState(GL_VERTEX_ARRAY);
-    g.EnableClientState(GL_COLOR_ARRAY);
-    g.VertexPointer(3, GL_FLOAT, sizeof(GlMeshVertex), nullptr);
-    g.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(GlMeshVertex),
-                   reinterpret_cast<const void*>(offsetof(GlMeshVertex, r)));
     check_gl("mesh set-up");
   } catch (...) {
-    OSMesaDestroyContext(s.ctx);
+    OSMesaDestroyContext(s.c.ctx);
     throw;
   }
 }
 
 LlvmpipeMesh::~LlvmpipeMesh() {
-  Impl& s = *impl_;
-  if (OSMesaMakeCurrent(s.ctx, s.buffer.data(), GL_UNSIGNED_BYTE, s.width, s.height))
-    gl().DeleteBuffers(2, s.buffers);
-  OSMesaDestroyContext(s.ctx);
+  impl_->c.destroy(2, impl_->buffers);
 }
 
 void LlvmpipeMesh::draw() {
   Impl& s = *impl_;
-  s.make_current();
-  const Gl& g = gl();
-  g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  g.DrawElements(GL_TRIANGLES, s.count, GL_UNSIGNED_INT, nullptr);
-  g.Finish();
+  s.c.clear();
+  gl().DrawElements(GL_TRIANGLES, s.count, GL_UNSIGNED_INT, nullptr);
+  gl().Finish();
 }
 
 std::vector<std::uint8_t> LlvmpipeMesh::picture() {
   draw();
   check_gl("mesh draw");
-  return impl_->buffer;
+  return impl_->c.buffer;
 }
 
 }  // namespace clipkit_bench

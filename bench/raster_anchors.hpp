@@ -94,14 +94,10 @@ class LlvmpipeTriangles {
   std::unique_ptr<Impl> impl_;
 };
 
-// The 3D pipeline anchor: object-space vertices through GL's fixed-function
-// transform, clipping, culling and depth test. Same context set-up as
-// LlvmpipeTriangles (single-threaded llvmpipe, 24-bit depth).
-struct GlMeshVertex {
-  float x = 0, y = 0, z = 0;
-  std::uint8_t r = 0, g = 0, b = 0, a = 255;
-};
-
+// The 3D pipeline anchor: object-space vertices (GlVertex with x, y, z in
+// object space) through GL's fixed-function transform, clipping, culling and
+// depth test. Same context set-up as LlvmpipeTriangles (single-threaded
+// llvmpipe, 24-bit depth).
 class LlvmpipeMesh {
  public:
   // mvp: projection * model-view, row-major (clipkit's Mat4 storage), loaded
@@ -111,7 +107,7 @@ class LlvmpipeMesh {
   // GL_LESS; smooth shading. Triangles: every three indices, uploaded once
   // (GL_STATIC_DRAW vertex and element buffers).
   LlvmpipeMesh(int width, int height, const double (&mvp)[16], bool cull_back,
-               std::span<const GlMeshVertex> vertices, std::span<const std::uint32_t> indices);
+               std::span<const GlVertex> vertices, std::span<const std::uint32_t> indices);
   ~LlvmpipeMesh();
   LlvmpipeMesh(const LlvmpipeMesh&) = delete;
   LlvmpipeMesh& operator=(const LlvmpipeMesh&) = delete;

@@ -388,65 +388,44 @@ bool setup_fixed(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int
   const i64 wp1 = i64(s.ntx) * kTile - 1, hp1 = i64(s.nty) * kTile - 1;  // Wp - 1, Hp - 1
   const i64 ox2 = (2 * i0 + 1) << B, oy2 = (2 * j0 + 1) << B;            // first sample, doubled
   const Point2<std::int32_t> v[3] = {a, b, c};
-  bool fits32 = true;
-  // int64 set-up when every product below fits: |v| < 2^26 subpixels and
-  // B <= 8 give |dx|, |dy| < 2^27 and |first sample - 2 p| < 2^25 + 2^27
-  // (the first sample is inside the framebuffer: < 2 * 65536 * 2^8), so
-  // |g| < 2^56; with Wp, Hp <= 65536 + 8, |au|, |bv| < 2^44: no sum reaches
-  // 2^62. The same values as the int128 set-up below.
-  constexpr i64 kSmall = i64(1) << 26;
-  const auto small = [&](const Point2<std::int32_t>& p) {
-    return p.x > -kSmall && p.x < kSmall && p.y > -kSmall && p.y < kSmall;
-  };
-  if (B <= 8 && small(a) && small(b) && small(c)) {
+  // The edge set-up in W = i64 or i128. int64 suffices when every product
+  // fits: |v| < 2^26 subpixels and B <= 8 give |dx|, |dy| < 2^27 and
+  // |first sample - 2 p| < 2^25 + 2^27 (the first sample is inside the
+  // framebuffer: < 2 * 65536 * 2^8), so |g| < 2^56; with Wp, Hp <= 65536 + 8,
+  // |au|, |bv| < 2^44: no sum reaches 2^62. Both give the same values.
+  const auto edges = [&]<class W>() {
+    bool fits32 = true;
     for (int k = 0; k < 3; ++k) {
       const Point2<std::int32_t>& p = v[k];
       const Point2<std::int32_t>& q = v[k == 2 ? 0 : k + 1];
       const i64 dx = i64(q.x) - p.x, dy = i64(q.y) - p.y;
       const bool incl = dy < 0 || (dy == 0 && (tie == TieRule::bottom_left ? dx > 0 : dx < 0));
-      const i64 g = dx * (oy2 - 2 * i64(p.y)) - dy * (ox2 - 2 * i64(p.x));
-      const i64 qq = g >> (B + 1);  // floor (arithmetic shift)
-      const i64 rem = g - (qq << (B + 1));
-      const i64 f0 = qq - ((rem == 0 && !incl) ? 1 : 0);
+      const W g = W(dx) * (oy2 - 2 * i64(p.y)) - W(dy) * (ox2 - 2 * i64(p.x));
+      const W qq = g >> (B + 1);  // floor (arithmetic shift)
+      const W rem = g - (qq << (B + 1));
+      const W f0 = qq - ((rem == 0 && !incl) ? 1 : 0);
       const i64 ea = -dy, eb = dx;
-      const i64 au = ea * wp1, bv = eb * hp1;
-      const i64 lo = f0 + std::min<i64>(au, 0) + std::min<i64>(bv, 0);
-      const i64 hi = f0 + std::max<i64>(au, 0) + std::max<i64>(bv, 0);
-      if (hi < 0) return false;
-      if (lo >= 0) {
+      const W au = W(ea) * wp1, bv = W(eb) * hp1;
+      const W lo = f0 + std::min<W>(au, 0) + std::min<W>(bv, 0);
+      const W hi = f0 + std::max<W>(au, 0) + std::max<W>(bv, 0);
+      if (hi < 0) return false;  // the edge fails on the whole box
+      if (lo >= 0) {             // passes on the whole box: drop it
         s.edge[k] = FixedEdge{0, 0, 0};
         continue;
       }
-      s.edge[k] = FixedEdge{f0, ea, eb};
+      // lo < 0 <= hi: |F| <= hi - lo = S < 2^50 on the box.
+      s.edge[k] = FixedEdge{static_cast<i64>(f0), ea, eb};
       if (hi - lo > INT32_MAX) fits32 = false;
     }
     s.int32 = fits32 && arithmetic == EdgeArithmetic::automatic;
     return true;
-  }
-  for (int k = 0; k < 3; ++k) {
-    const Point2<std::int32_t>& p = v[k];
-    const Point2<std::int32_t>& q = v[k == 2 ? 0 : k + 1];
-    const i64 dx = i64(q.x) - p.x, dy = i64(q.y) - p.y;
-    const bool incl = dy < 0 || (dy == 0 && (tie == TieRule::bottom_left ? dx > 0 : dx < 0));
-    const i128 g = i128(dx) * (oy2 - 2 * i64(p.y)) - i128(dy) * (ox2 - 2 * i64(p.x));
-    const i128 qq = g >> (B + 1);  // floor
-    const i128 rem = g - (qq << (B + 1));
-    const i128 f0 = qq - ((rem == 0 && !incl) ? 1 : 0);
-    const i64 ea = -dy, eb = dx;
-    const i128 au = i128(ea) * wp1, bv = i128(eb) * hp1;
-    const i128 lo = f0 + std::min<i128>(au, 0) + std::min<i128>(bv, 0);
-    const i128 hi = f0 + std::max<i128>(au, 0) + std::max<i128>(bv, 0);
-    if (hi < 0) return false;  // the edge fails on the whole box
-    if (lo >= 0) {             // passes on the whole box: drop it
-      s.edge[k] = FixedEdge{0, 0, 0};
-      continue;
-    }
-    // lo < 0 <= hi: |F| <= hi - lo = S < 2^50 on the box.
-    s.edge[k] = FixedEdge{static_cast<i64>(f0), ea, eb};
-    if (hi - lo > INT32_MAX) fits32 = false;
-  }
-  s.int32 = fits32 && arithmetic == EdgeArithmetic::automatic;
-  return true;
+  };
+  constexpr i64 kSmall = i64(1) << 26;
+  const auto small = [&](const Point2<std::int32_t>& p) {
+    return p.x > -kSmall && p.x < kSmall && p.y > -kSmall && p.y < kSmall;
+  };
+  if (B <= 8 && small(a) && small(b) && small(c)) return edges.template operator()<i64>();
+  return edges.template operator()<i128>();
 }
 
 void traverse_fixed(const FixedSetup& s, Traversal traversal, SpanFn fn, void* ctx) {

@@ -1078,12 +1078,20 @@ TEST(RasterTriangleProperty, FansAreWatertight) {
 // Coarse depth rejection is exact: with and without it, draws of many
 // overlapping large and small triangles (>= 32 per draw, so it is used)
 // give identical colour and depth, and both equal rasterize_triangle's
-// fragments pushed through GL_LESS by hand.
+// fragments pushed through the depth function by hand, in every function
+// it applies to (segment maxima for LESS / LEQUAL, minima for GREATER /
+// GEQUAL, i.e. reverse-Z, with the buffer cleared to 0), each with constant
+// and with sloped depth.
 TEST(RasterTriangleDepth, CoarseDepthRejectionChangesNothing) {
   std::mt19937 rng(4242);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   const int W = 96, H = 64;
-  for (int n = 0; n < 12; ++n) {
+  const raster::DepthFunc funcs[4] = {raster::DepthFunc::less, raster::DepthFunc::lequal,
+                                      raster::DepthFunc::greater, raster::DepthFunc::gequal};
+  std::size_t nonempty = 0;
+  for (int n = 0; n < 24; ++n) {
+    const raster::DepthFunc func = funcs[n % 4];
+    const bool sloped = (n / 4) % 2 == 1, xor_op = (n / 8) % 2 == 1;
     std::vector<raster::Vertex> vs;
     for (int t = 0; t < 60; ++t) {
       // Large triangles (spans of many segments) and small ones; constant or
@@ -1097,7 +1105,7 @@ TEST(RasterTriangleDepth, CoarseDepthRejectionChangesNothing) {
         raster::Vertex v;
         v.x = x0 + off(rng);
         v.y = y0 + off(rng);
-        v.z = n % 2 == 0 ? zc : unit(rng);
+        v.z = sloped ? unit(rng) : zc;
         v.w = 1.0f + unit(rng);
         v.attr = {unit(rng), unit(rng), unit(rng), 1.0f};
         vs.push_back(v);
@@ -1106,27 +1114,35 @@ TEST(RasterTriangleDepth, CoarseDepthRejectionChangesNothing) {
     std::vector<std::uint32_t> idx(vs.size());
     for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
     raster::DrawOptions on;
-    on.depth_write = n % 4 != 3;
+    on.depth_func = func;
+    on.depth_write = n % 3 != 2;
     on.interpolation =
-        n % 3 == 0 ? raster::Interpolation::screen : raster::Interpolation::perspective;
+        n % 5 == 0 ? raster::Interpolation::screen : raster::Interpolation::perspective;
     raster::DrawOptions off = on;
     off.coarse_depth = false;
     raster::Framebuffer a(W, H), b(W, H), want(W, H);
-    if (n % 2 == 1) {
-      for (auto* f : {&a, &b, &want}) f->set_logic_op(raster::LogicOp::xor_);
+    for (auto* f : {&a, &b, &want}) {
+      if (xor_op) f->set_logic_op(raster::LogicOp::xor_);
+      if (func == raster::DepthFunc::greater || func == raster::DepthFunc::gequal)
+        f->clear_depth_near();
     }
     raster::draw_triangles(a, vs, idx, on);
     raster::draw_triangles(b, vs, idx, off);
-    EXPECT_EQ(a, b) << "case " << n;
+    EXPECT_EQ(a, b) << "case " << n << " " << raster::to_string(func);
     raster::RasterOptions ro;
     ro.interpolation = on.interpolation;
     for (std::size_t t = 0; t < vs.size(); t += 3)
       raster::rasterize_triangle(vs[t], vs[t + 1], vs[t + 2], W, H, ro,
                                  [&](int i, int j, const raster::Fragment& f) {
-                                   if (!(f.z < want.depth(i, j))) return;
+                                   if (!raster::depth_passes(func, f.z, want.depth(i, j))) return;
                                    if (on.depth_write) want.set_depth(i, j, f.z);
                                    want.write(i, j, raster::fragment_color(f.attr));
                                  });
-    EXPECT_EQ(a, want) << "case " << n;
+    EXPECT_EQ(a, want) << "case " << n << " " << raster::to_string(func);
+    // Not an empty picture (the comparisons would be vacuous).
+    std::size_t covered = 0;
+    for (const auto& c : want.colors()) covered += !(c == raster::Rgba8{});
+    nonempty += covered > 0;
   }
+  EXPECT_EQ(nonempty, 24u);
 }

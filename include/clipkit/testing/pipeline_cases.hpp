@@ -118,8 +118,6 @@ inline HsrScene decode_hsr_scene(std::span<const std::uint8_t> bytes) {
   o.cull = (kind & 2) != 0 ? raster::CullMode::back : raster::CullMode::none;
   o.draw.subpixel_bits = s.subpixel_bits;
   const auto a = raster::assemble_triangles(pos, col, polys, o);
-  s.vertices = a.vertices;
-  s.indices = a.indices;
   s.stats = a.stats;
   // Triangle colours identify the source polygon; give each triangle its own.
   std::vector<raster::Vertex> flat;
@@ -180,10 +178,7 @@ inline std::optional<std::string> check_hsr(const HsrScene& s) {
       if (oracle.gap[p] > 0x1p-20 && !(zb.pixel(i, j) == want)) {
         // The cleared depth 1 is a surface too: a fragment at (or within
         // the bound of) depth 1 may fail GL_LESS against it.
-        if (oracle.nearest[p] >= 0 &&
-            depth_at_centre(s.vertices, s.indices, static_cast<std::size_t>(oracle.nearest[p]), i,
-                            j, s.subpixel_bits) > Rational(1) - Rational(1, 1 << 20))
-          continue;
+        if (oracle.nearest[p] >= 0 && oracle.depth[p] > 1 - 0x1p-20) continue;
         return "z-buffer shows triangle " + std::to_string(int(zb.pixel(i, j).r) - 1) + where();
       }
     }
