@@ -34,6 +34,7 @@ pkg_check_modules(CLIPKIT_GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 # ---- the library ----
 file(GLOB CLIPKIT_CLIP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/clip/*.cpp)
 file(GLOB CLIPKIT_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/raster/*.cpp)
+file(GLOB CLIPKIT_TESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tess/*.cpp)
 set(CLIPKIT_IO_SOURCES "")
 if(CLIPKIT_WITH_IO)
   file(GLOB CLIPKIT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
@@ -45,6 +46,7 @@ add_library(clipkit
   src/core/kernel.cpp
   ${CLIPKIT_CLIP_SOURCES}
   ${CLIPKIT_RASTER_SOURCES}
+  ${CLIPKIT_TESS_SOURCES}
   ${CLIPKIT_IO_SOURCES})
 add_library(clipkit::clipkit ALIAS clipkit)
 target_include_directories(clipkit PUBLIC

@@ -7,15 +7,24 @@ find_package(GEOS 3.10 CONFIG REQUIRED)  # GEOSCoordSeq_copyFromBuffer_r is 3.10
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # Clipper1
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # Mesa's llvmpipe, off-screen
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)  # the GLU tessellator (libtess)
+if(NOT TARGET clipkit_oracle)
+  message(FATAL_ERROR "the bench needs the oracle (tessellate's reference areas): "
+                      "configure with CLIPKIT_BUILD_ORACLE=ON")
+endif()
 
 # The CGAL anchors are one object library: it compiles once, and
 # CGAL::CGAL's interface flags (-frounding-math) apply to it only, not to the
 # translation units that time clipkit and the other anchors. Its link
-# requirements (CGAL's GMP/MPFR) still reach clipkit_bench.
+# requirements (CGAL's GMP/MPFR, GLU) still reach clipkit_bench.
+# tess_anchors.cpp holds both tessellate anchors (CGAL's triangulation and
+# GLU's tessellator); GLU's tessellator calls no GL function, and libGLU
+# pulls in only GLVND's libOpenGL, not the libGL that OSMesa's contexts avoid.
 add_library(clipkit_bench_cgal OBJECT
   cgal_anchor.cpp
-  cgal_polygon_anchor.cpp)
-target_link_libraries(clipkit_bench_cgal PUBLIC clipkit PRIVATE CGAL::CGAL)
+  cgal_polygon_anchor.cpp
+  tess_anchors.cpp)
+target_link_libraries(clipkit_bench_cgal PUBLIC clipkit PRIVATE CGAL::CGAL PkgConfig::GLU)
 clipkit_warnings(clipkit_bench_cgal)
 
 # The Cairo and OSMesa anchors likewise: one translation unit, so their
@@ -35,11 +44,12 @@ add_executable(clipkit_bench
   raster_fill.cpp
   raster_triangles.cpp
   pipeline_painter.cpp
-  pipeline_mesh.cpp)
+  pipeline_mesh.cpp
+  tessellate.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor
 # libraries' headers are exempt from -Wall -Wextra -Wpedantic -Werror.
 target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit_bench_raster_anchors
-                      clipkit benchmark::benchmark Boost::headers GEOS::geos_c
+                      clipkit clipkit_oracle benchmark::benchmark Boost::headers GEOS::geos_c
                       PkgConfig::POLYCLIPPING)
 clipkit_warnings(clipkit_bench)
 # Boost 1.74's geometry headers include a deprecated Boost header (a #pragma message).

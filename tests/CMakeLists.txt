@@ -12,8 +12,8 @@ target_link_libraries(clipkit_unit_tests PRIVATE clipkit clipkit_oracle GTest::g
 clipkit_warnings(clipkit_unit_tests)
 gtest_discover_tests(clipkit_unit_tests DISCOVERY_TIMEOUT 60)
 
-# Polygon-clipping and raster-oracle properties run an exact CGAL boolean
-# operation or an arrangement per case (about 100x a line case), so they get a
+# Polygon-clipping, raster-oracle and tessellation properties run an exact
+# CGAL boolean operation, an arrangement or a constrained triangulation per case (about 100x a line case), so they get a
 # tenth of the cases (CLIPKIT_POLYGON_PROPERTY_CASES, at least 100) in their own binary.
 math(EXPR CLIPKIT_POLYGON_CASES_DEFAULT "${CLIPKIT_PROPERTY_CASES} / 10")
 if(CLIPKIT_POLYGON_CASES_DEFAULT LESS 100)
@@ -22,7 +22,8 @@ endif()
 set(CLIPKIT_POLYGON_PROPERTY_CASES ${CLIPKIT_POLYGON_CASES_DEFAULT})
 set(CLIPKIT_POLYGON_PROPERTY_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/property/polygon_clip_properties.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/property/raster_oracle_properties.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/property/raster_oracle_properties.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/property/tess_properties.cpp)
 add_executable(clipkit_polygon_property_tests ${CLIPKIT_POLYGON_PROPERTY_SOURCES})
 target_link_libraries(clipkit_polygon_property_tests PRIVATE clipkit clipkit_testing
                       clipkit_oracle GTest::gtest_main)

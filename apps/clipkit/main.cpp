@@ -31,6 +31,7 @@ verbs:
   clip-homogeneous   clip segments in homogeneous clip coordinates (x y z w)
   raster             fill polygons and draw lines into an image (PNG, netpbm)
   render             shade and render an OBJ mesh or the built-in 3D scene
+  tessellate         triangulate polygons under a fill rule (or convex pieces)
   demo               write an HTML report with figures and an oracle check
 
 Run 'clipkit <verb> --help' for the options of a verb.
@@ -60,6 +61,7 @@ int dispatch(const std::vector<std::string>& argv, std::string& out) {
   if (verb == "clip-homogeneous") return run_clip_homogeneous(rest, out);
   if (verb == "raster") return run_raster(rest, out);
   if (verb == "render") return run_render(rest, out);
+  if (verb == "tessellate") return run_tessellate(rest, out);
   if (verb == "demo") {
 #ifdef CLIPKIT_HAVE_ORACLE
     return run_demo(rest, out);

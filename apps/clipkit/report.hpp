@@ -109,6 +109,7 @@ std::string kernel_label(KernelId k, int F);
 // Chapters.
 void chapter_line_clipping(Report& r, const DemoOptions& opt);
 void chapter_polygon_clipping(Report& r, const DemoOptions& opt);
+void chapter_tessellation(Report& r, const DemoOptions& opt);
 void chapter_bitmaps(Report& r, const DemoOptions& opt);
 void chapter_rasterization(Report& r, const DemoOptions& opt);
 void chapter_pipeline(Report& r, const DemoOptions& opt);

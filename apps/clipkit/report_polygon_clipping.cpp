@@ -5,6 +5,7 @@
 
 #include "cli.hpp"
 #include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/testing/seed_cases.hpp"
 #include "polygon_agreement.hpp"
 #include "report.hpp"
 
@@ -83,22 +84,7 @@ void draw_input(Svg& svg, const Polygon<Rational>& p) {
 
 // The seed's Figure 7.10: a comb whose back lies above the window.
 Polygon<Rational> seed_comb() {
-  return Polygon<Rational>(rring({{11, 14},
-                                  {0, 14},
-                                  {0, 12},
-                                  {1, 12},
-                                  {1, 5},
-                                  {2, 5},
-                                  {2, 12},
-                                  {4, 12},
-                                  {4, 5},
-                                  {5, 5},
-                                  {5, 12},
-                                  {7, 12},
-                                  {7, 5},
-                                  {8, 5},
-                                  {8, 12},
-                                  {11, 12}}));
+  return Polygon<Rational>(clipkit::testing::seed_concave_comb());
 }
 
 // The same idea with slanted teeth: the cut points are thirds, off every grid.

@@ -63,12 +63,7 @@ const Rational& to_exact(const Rational& v) {
 }
 
 mpz_class mpz_of(int128 v) {
-  const bool neg = v < 0;
-  const uint128 m = neg ? -static_cast<uint128>(v) : static_cast<uint128>(v);
-  mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
-  z <<= 64;
-  z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
-  return neg ? mpz_class(-z) : z;
+  return mpz_from_int128(v);
 }
 
 // ---------------------------------------------------------------------------

@@ -35,12 +35,7 @@ Rational plane_distance(const HPoint<Rational>& h, int plane) {
 }
 
 mpz_class mpz_from_i128(int128 v) {
-  const bool neg = v < 0;
-  uint128 m = neg ? -static_cast<uint128>(v) : static_cast<uint128>(v);
-  mpz_class hi(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
-  mpz_class lo(static_cast<unsigned long>(static_cast<std::uint64_t>(m)));
-  mpz_class r = (hi << 64) + lo;
-  return neg ? mpz_class(-r) : r;
+  return mpz_from_int128(v);
 }
 
 }  // namespace

@@ -13,30 +13,8 @@
 
 namespace clipkit::raster {
 
-std::string_view to_string(FillRule r) {
-  switch (r) {
-    case FillRule::even_odd:
-      return "even-odd";
-    case FillRule::nonzero:
-      return "nonzero";
-    case FillRule::positive:
-      return "positive";
-    case FillRule::negative:
-      return "negative";
-  }
-  return "?";
-}
-
 std::string_view to_string(TieRule r) {
   return r == TieRule::bottom_left ? "bottom-left" : "top-left";
-}
-
-std::optional<FillRule> parse_fill_rule(std::string_view s) {
-  if (s == "even-odd" || s == "evenodd") return FillRule::even_odd;
-  if (s == "nonzero" || s == "non-zero") return FillRule::nonzero;
-  if (s == "positive") return FillRule::positive;
-  if (s == "negative") return FillRule::negative;
-  return std::nullopt;
 }
 
 std::optional<TieRule> parse_tie_rule(std::string_view s) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/testing/seed_cases.hpp"
 
 namespace clipkit {
 namespace {
@@ -33,22 +34,10 @@ Box2<typename K::FT> box(long x0, long y0, long x1, long y1) {
 // the window) that the window cuts into three pieces.
 template <Kernel K>
 Polygon<typename K::FT> seed_comb() {
-  return Polygon<typename K::FT>(ring<K>({{11, 14},
-                                          {0, 14},
-                                          {0, 12},
-                                          {1, 12},
-                                          {1, 5},
-                                          {2, 5},
-                                          {2, 12},
-                                          {4, 12},
-                                          {4, 5},
-                                          {5, 5},
-                                          {5, 12},
-                                          {7, 12},
-                                          {7, 5},
-                                          {8, 5},
-                                          {8, 12},
-                                          {11, 12}}));
+  Ring<typename K::FT> r;
+  for (const auto& p : clipkit::testing::seed_concave_comb())
+    r.push_back({num<K>(p.x.get_num().get_si()), num<K>(p.y.get_num().get_si())});
+  return Polygon<typename K::FT>(std::move(r));
 }
 
 TYPED_TEST(PolygonClipTest, SeedConcavePolygonSplitsIntoThreePieces) {

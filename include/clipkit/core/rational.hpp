@@ -45,6 +45,16 @@ Rational rational_from_double(double v);
 // underflow). Values beyond the double range round to +-infinity.
 double round_to_double(const Rational& v);
 
+// The integer v as a GMP integer, exactly.
+inline mpz_class mpz_from_int128(int128 v) {
+  const bool neg = v < 0;
+  const uint128 m = neg ? -static_cast<uint128>(v) : static_cast<uint128>(v);
+  mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
+  z <<= 64;
+  z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
+  return neg ? mpz_class(-z) : z;
+}
+
 // Floor and ceiling of n / d for d > 0 (integers of one type: int, int64,
 // int128); C++ division truncates toward zero.
 template <class T>

@@ -49,34 +49,23 @@
 #include <string_view>
 #include <vector>
 
+#include "clipkit/core/fill_rule.hpp"
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/raster/framebuffer.hpp"
 
 namespace clipkit::raster {
 
-enum class FillRule : std::uint8_t { even_odd, nonzero, positive, negative };
+using ::clipkit::FillRule;
+using ::clipkit::fills;
+using ::clipkit::parse_fill_rule;
+using ::clipkit::to_string;  // FillRule (core/fill_rule.hpp); TieRule below
+
 enum class TieRule : std::uint8_t { bottom_left, top_left };
 
-// "even-odd", "nonzero", "positive", "negative" / "bottom-left", "top-left".
-std::string_view to_string(FillRule r);
+// "bottom-left", "top-left".
 std::string_view to_string(TieRule r);
-std::optional<FillRule> parse_fill_rule(std::string_view s);  // also "evenodd", "non-zero"
 std::optional<TieRule> parse_tie_rule(std::string_view s);
-
-constexpr bool fills(FillRule r, int winding) {
-  switch (r) {
-    case FillRule::even_odd:
-      return (winding & 1) != 0;
-    case FillRule::nonzero:
-      return winding != 0;
-    case FillRule::positive:
-      return winding > 0;
-    case FillRule::negative:
-      return winding < 0;
-  }
-  return false;
-}
 
 struct FillOptions {
   FillRule fill = FillRule::nonzero;

@@ -62,12 +62,7 @@ struct NearestSurface {
 namespace depth_oracle_detail {
 
 inline mpz_class mpz_of(int128 v) {
-  const bool neg = v < 0;
-  uint128 m = neg ? uint128(0) - uint128(v) : uint128(v);
-  mpz_class r(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
-  r <<= 64;
-  r += mpz_class(static_cast<unsigned long>(static_cast<std::uint64_t>(m)));
-  return neg ? mpz_class(-r) : r;
+  return mpz_from_int128(v);
 }
 
 // The edge functions at the centre of pixel (i, j) and D, in doubled subpixel

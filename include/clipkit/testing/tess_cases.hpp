@@ -1,0 +1,507 @@
+// Tessellation test cases: one byte decoder for polygon sets biased to what
+// breaks triangulators, and one contract checker, shared by the property
+// tests, fuzz/fuzz_tessellate.cpp and the demo report, so a case found by one
+// reproduces in all. Public (targets clipkit::testing and clipkit::oracle).
+//
+// decode_tess_case(bytes) draws one of:
+//   random   1-3 rings of 3-12 vertices on a 4, 8, 16 or 1000 grid (crossings,
+//            overlaps, repeats: anything)
+//   star     a star-shaped shell (vertices in exact angular order about the
+//            origin, no gap of 90 degrees or more) with 0-6 square or diamond
+//            holes in cells near the centre, pairwise disjoint and inside it:
+//            simple input, so the count n + 2h - 2 is checked
+//   cells    a square shell with cell holes that share edges and corners with
+//            each other and with the shell (touching path)
+//   walk     a closed rectilinear grid walk (self-overlapping, collinear runs)
+//   bench    one ring of 4-40 random vertices in a box (benchmark style)
+//   comb     a comb or a spiral with collinear runs
+// then optionally injects repeated vertices, collinear midpoints, spikes,
+// reversed orientation and a rotated start (all rings), scales by 2^k, and
+// picks the fill rule. Coordinates are integers below 2^31 in magnitude, so
+// every kernel takes them exactly.
+//
+// check_tess<K>(case, opts) runs triangulate<K> (and convex_partition<K>)
+// and checks, exactly, against clipkit::oracle::reference_tessellation:
+//   - simple and touching paths: no Steiner points, the input vertices
+//     unchanged; the triangulation valid for the oracle's region
+//     (oracle::check_triangulation: positive ccw triangles, disjoint
+//     interiors, inside the region, exact area, no T-junctions, boundary
+//     covered); for `simple_expected` cases path simple and exactly
+//     n + 2h - 2 triangles (the oracle's count);
+//   - general path, exact kernel: valid for the oracle's region (exact area);
+//   - general path, fixed and float (snap rounding): valid as a
+//     triangulation of its own union, vertices on the snap grid, and the area
+//     within the snapping bound of the exact region (docs/ALGORITHMS.md):
+//     |area - exact| <= sum over input edges of (2 sqrt2 len + 2 pi) g^2
+//     (a tube of radius sqrt2 g around every edge, g the grid unit);
+//   - convex partition: every piece weakly convex with positive area, the
+//     pieces (fanned) valid for the same region and area;
+//   - with opts.delaunay: same count, valid, and locally Delaunay at every
+//     edge that does not lie on an input edge (not checked on the rounded
+//     general path, whose constraints are the snapped edges).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "clipkit/core/fill_rule.hpp"
+#include "clipkit/core/kernel.hpp"
+#include "clipkit/core/polygon.hpp"
+#include "clipkit/oracle/tess_oracle.hpp"
+#include "clipkit/oracle/triangulation_check.hpp"
+#include "clipkit/tess/triangulate.hpp"
+#include "clipkit/testing/fuzz_decoder.hpp"
+
+namespace clipkit::testing {
+
+struct TessCase {
+  std::vector<Ring<Rational>> rings;  // integer coordinates, |v| < 2^31
+  FillRule rule = FillRule::even_odd;
+  bool simple_expected = false;  // one simple shell with disjoint holes, nothing injected
+  std::string kind;
+};
+
+namespace tesscase_detail {
+
+using RP = Point2<Rational>;
+
+inline RP rp(long x, long y) {
+  return {Rational(x), Rational(y)};
+}
+
+// Exact angular order about the origin (counter-clockwise from the +x axis).
+inline bool angle_less(const std::array<long, 2>& a, const std::array<long, 2>& b) {
+  auto half = [](const std::array<long, 2>& p) { return p[1] < 0 || (p[1] == 0 && p[0] < 0); };
+  if (half(a) != half(b)) return half(b);
+  return int128(a[0]) * b[1] - int128(a[1]) * b[0] > 0;
+}
+
+inline Ring<Rational> star(ByteReader& in, long R) {
+  // Four vertices on the axes keep every angular gap below 90 degrees.
+  std::vector<std::array<long, 2>> v;
+  for (int q = 0; q < 4; ++q) {
+    const long r = R / 2 + in.consume_in_range<long>(0, R / 2);
+    v.push_back(q == 0   ? std::array<long, 2>{r, 0}
+                : q == 1 ? std::array<long, 2>{0, r}
+                : q == 2 ? std::array<long, 2>{-r, 0}
+                         : std::array<long, 2>{0, -r});
+  }
+  const int extra = in.consume_in_range(0, 28);
+  for (int i = 0; i < extra; ++i) {
+    // A point in the annulus R/2 <= |p| <= R (integer, exact test).
+    for (int tries = 0; tries < 4; ++tries) {
+      const long x = in.consume_in_range<long>(-R, R), y = in.consume_in_range<long>(-R, R);
+      const long d2 = x * x + y * y;
+      if (4 * d2 >= R * R && d2 <= R * R) {
+        v.push_back({x, y});
+        break;
+      }
+    }
+  }
+  std::sort(v.begin(), v.end(), angle_less);
+  // One vertex per direction (collinear with the centre: keep the first).
+  std::vector<std::array<long, 2>> u;
+  for (const auto& p : v)
+    if (u.empty() || angle_less(u.back(), p)) u.push_back(p);
+  Ring<Rational> r;
+  for (const auto& p : u) r.push_back(rp(p[0], p[1]));
+  return r;
+}
+
+}  // namespace tesscase_detail
+
+inline TessCase decode_tess_case(ByteReader& in) {
+  using namespace tesscase_detail;
+  TessCase c;
+  c.rule = static_cast<FillRule>(in.consume_byte() % 5);
+  const std::size_t kind = in.consume_weighted({5, 4, 3, 2, 2, 2});
+  switch (kind) {
+    case 0: {
+      c.kind = "random";
+      static constexpr long kGrid[] = {4, 8, 16, 1000};
+      const long G = kGrid[in.consume_byte() % 4];
+      const int rings = in.consume_in_range(1, 3);
+      for (int k = 0; k < rings; ++k) {
+        Ring<Rational> r;
+        const int n = in.consume_in_range(3, 12);
+        for (int i = 0; i < n; ++i)
+          r.push_back(rp(in.consume_in_range<long>(0, G), in.consume_in_range<long>(0, G)));
+        c.rings.push_back(std::move(r));
+      }
+      break;
+    }
+    case 1: {
+      c.kind = "star";
+      const long R = 1000;
+      c.rings.push_back(star(in, R));
+      // Holes in the cells of a 4 x 4 grid over [-R/5, R/5]^2, each inside its cell.
+      const int holes = in.consume_in_range(0, 6);
+      const long cell = (2 * R / 5) / 4;
+      std::vector<bool> used(16, false);
+      for (int h = 0; h < holes; ++h) {
+        const int idx = in.consume_in_range(0, 15);
+        if (used[idx]) continue;
+        used[idx] = true;
+        const long x0 = -R / 5 + (idx % 4) * cell, y0 = -R / 5 + (idx / 4) * cell;
+        const long m = 1 + in.consume_in_range<long>(0, cell / 4);
+        const long x1 = x0 + cell - 1 - in.consume_in_range<long>(0, cell / 4);
+        const long y1 = y0 + cell - 1 - in.consume_in_range<long>(0, cell / 4);
+        const long xa = x0 + m, ya = y0 + m;
+        if (in.consume_bool())  // clockwise square
+          c.rings.push_back({rp(xa, ya), rp(xa, y1), rp(x1, y1), rp(x1, ya)});
+        else  // clockwise diamond
+          c.rings.push_back({rp((xa + x1) / 2, ya), rp(xa, (ya + y1) / 2), rp((xa + x1) / 2, y1),
+                             rp(x1, (ya + y1) / 2)});
+      }
+      c.simple_expected = true;
+      break;
+    }
+    case 2: {
+      c.kind = "cells";
+      const long n = in.consume_in_range(2, 5), s = 4;
+      c.rings.push_back({rp(0, 0), rp(n * s, 0), rp(n * s, n * s), rp(0, n * s)});
+      const std::uint32_t bits = in.consume_uint<std::uint32_t>();
+      for (long i = 0; i < n * n; ++i) {
+        if (!((bits >> (i % 32)) & 1)) continue;
+        const long x = (i % n) * s, y = (i / n) * s;
+        const long inset = (bits >> ((i + 7) % 32)) & 1;  // touch the cell border or not
+        c.rings.push_back({rp(x + inset, y + inset), rp(x + inset, y + s - inset),
+                           rp(x + s - inset, y + s - inset), rp(x + s - inset, y + inset)});
+      }
+      break;
+    }
+    case 3: {
+      c.kind = "walk";
+      Ring<Rational> r;
+      long x = 0, y = 0;
+      const int n = in.consume_in_range(2, 16);
+      for (int i = 0; i < n; ++i) {
+        r.push_back(rp(x, y));
+        const long len = in.consume_in_range(1, 4);
+        if (i % 2 == 0)
+          x += in.consume_bool() ? len : -len;
+        else
+          y += in.consume_bool() ? len : -len;
+      }
+      r.push_back(rp(x, 0));  // close rectilinearly
+      c.rings.push_back(std::move(r));
+      break;
+    }
+    case 4: {
+      c.kind = "bench";
+      Ring<Rational> r;
+      const int n = in.consume_in_range(4, 40);
+      for (int i = 0; i < n; ++i)
+        r.push_back(rp(in.consume_in_range<long>(0, 800), in.consume_in_range<long>(0, 600)));
+      c.rings.push_back(std::move(r));
+      break;
+    }
+    default: {
+      c.kind = "comb";
+      const long teeth = in.consume_in_range(1, 8);
+      Ring<Rational> r;
+      if (in.consume_bool()) {  // comb: base along y = 0, teeth up, collinear runs
+        r.push_back(rp(0, 0));
+        r.push_back(rp(2 * teeth, 0));
+        for (long t = teeth; t >= 1; --t) {
+          const long h = in.consume_in_range(1, 6);
+          r.push_back(rp(2 * t, h));
+          r.push_back(rp(2 * t - 1, h));
+          r.push_back(rp(2 * t - 1, 1));
+          r.push_back(rp(2 * t - 2, 1));
+        }
+      } else {  // rectilinear spiral, width 1
+        long x0 = 0, y0 = 0, x1 = 4 * teeth + 2, y1 = 4 * teeth + 2;
+        std::vector<RP> outer, inner;
+        while (x1 - x0 >= 3 && y1 - y0 >= 3) {
+          outer.push_back(rp(x0, y0));
+          outer.push_back(rp(x1, y0));
+          outer.push_back(rp(x1, y1));
+          outer.push_back(rp(x0 + 2, y1));
+          x0 += 2;
+          y1 -= 2;
+          x1 -= 2;
+          y0 += 2;
+        }
+        r = Ring<Rational>(outer.begin(), outer.end());
+        if (r.size() < 3) r = {rp(0, 0), rp(1, 0), rp(0, 1)};
+      }
+      c.rings.push_back(std::move(r));
+      break;
+    }
+  }
+  // Degeneracies that do not change the region.
+  const std::uint8_t inject = in.consume_byte();
+  if (inject & 4) c.simple_expected = false;  // a spike may touch or cross other edges
+  for (auto& r : c.rings) {
+    if (r.empty()) continue;
+    if (inject & 1) {  // repeat a vertex
+      const std::size_t i = in.consume_in_range<std::size_t>(0, r.size() - 1);
+      r.insert(r.begin() + static_cast<long>(i), r[i]);
+    }
+    if ((inject & 2) && r.size() >= 2) {  // collinear midpoint (when integral)
+      const std::size_t i = in.consume_in_range<std::size_t>(0, r.size() - 1);
+      const RP& a = r[i];
+      const RP& b = r[(i + 1) % r.size()];
+      const Rational mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
+      if (mx.get_den() == 1 && my.get_den() == 1)
+        r.insert(r.begin() + static_cast<long>(i) + 1, {mx, my});
+    }
+    if (inject & 4) {  // spike out and back
+      const std::size_t i = in.consume_in_range<std::size_t>(0, r.size() - 1);
+      const RP tip = rp(in.consume_in_range<long>(-8, 8), in.consume_in_range<long>(-8, 8));
+      const RP tipabs{r[i].x + tip.x, r[i].y + tip.y};
+      r.insert(r.begin() + static_cast<long>(i) + 1, {tipabs, r[i]});
+    }
+    if (inject & 8) std::reverse(r.begin(), r.end());
+    if (inject & 16) std::rotate(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+  }
+  if (inject & 32) {  // scale by 2^k (k = 1..19): large coordinates, same structure
+    const int k = 1 + in.consume_in_range(0, 18);
+    for (auto& r : c.rings)
+      for (auto& p : r) {
+        p.x *= Rational(1L << k);
+        p.y *= Rational(1L << k);
+      }
+  }
+  return c;
+}
+
+inline TessCase decode_tess_case(std::span<const std::uint8_t> bytes) {
+  ByteReader in(bytes.data(), bytes.size());
+  return decode_tess_case(in);
+}
+
+inline std::string text_of(const TessCase& c) {
+  std::ostringstream os;
+  os << c.kind << " rule " << to_string(c.rule) << ":";
+  for (const auto& r : c.rings) {
+    os << " (";
+    for (std::size_t i = 0; i < r.size(); ++i)
+      os << (i ? ", " : "") << r[i].x.get_str() << " " << r[i].y.get_str();
+    os << ")";
+  }
+  return os.str();
+}
+
+namespace tesscase_detail {
+
+using Seg = std::array<Point2<Rational>, 2>;
+
+inline Rational twice_area(const RP& a, const RP& b, const RP& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+// The edges of the triangles that no other triangle shares (the boundary of
+// their union when they are a valid triangulation of it).
+inline std::vector<Seg> own_boundary(const std::vector<RP>& v,
+                                     const std::vector<tess::Triangle>& t) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> count;
+  for (const auto& tr : t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = tr[k], b = tr[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      ++count[{a, b}];
+    }
+  std::vector<Seg> s;
+  for (const auto& [e, n] : count)
+    if (n == 1) s.push_back({v[e.first], v[e.second]});
+  return s;
+}
+
+template <Kernel K>
+std::vector<RP> to_rational(const std::vector<typename K::Point>& pts) {
+  std::vector<RP> v;
+  v.reserve(pts.size());
+  for (const auto& p : pts) v.push_back({K::to_rational(p.x, 0), K::to_rational(p.y, 0)});
+  return v;
+}
+
+}  // namespace tesscase_detail
+
+// The case's rings in kernel K (exact conversions: coordinates are integers).
+template <Kernel K>
+std::vector<Ring<typename K::FT>> rings_in(const TessCase& c) {
+  std::vector<Ring<typename K::FT>> out;
+  for (const auto& r : c.rings) {
+    Ring<typename K::FT> q;
+    for (const auto& p : r)
+      q.push_back({K::from_rational(p.x, 0, "case", true), K::from_rational(p.y, 0, "case", true)});
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
+// nullopt when every contract holds, else what failed.
+// `reference`: the case's oracle::reference_tessellation when the caller has
+// it already (it depends only on the case, not on the kernel).
+template <Kernel K>
+std::optional<std::string> check_tess(const TessCase& c, const tess::TessOptions& base = {},
+                                      const oracle::TessReference* reference = nullptr) {
+  using namespace tesscase_detail;
+  tess::TessOptions opts = base;
+  opts.fill = c.rule;
+  const auto rings = rings_in<K>(c);
+  const std::span<const Ring<typename K::FT>> span(rings);
+  const tess::Triangulation<typename K::FT> t = tess::triangulate<K>(span, opts);
+  oracle::TessReference own;
+  if (!reference) own = oracle::reference_tessellation(c.rings, c.rule);
+  const oracle::TessReference& ref = reference ? *reference : own;
+  const std::vector<RP> v = to_rational<K>(t.vertices);
+  std::size_t n_in = 0;
+  for (const auto& r : c.rings) n_in += r.size();
+  const std::string tag = std::string(K::name) + " " + std::string(to_string(t.path)) + ": ";
+  if (t.num_input_vertices != n_in) return tag + "num_input_vertices is wrong";
+  for (const auto& tr : t.triangles)
+    for (std::uint32_t i : tr)
+      if (i >= v.size()) return tag + "index out of range";
+
+  const bool rounded_general = t.path == tess::TessPath::general && !std::is_same_v<K, ExactKernel>;
+  std::vector<Seg> boundary;
+  Rational area;
+  if (!rounded_general) {
+    if (t.path != tess::TessPath::general) {
+      if (t.num_steiner() != 0) return tag + "Steiner points without crossings";
+      std::size_t i = 0;
+      for (const auto& r : c.rings)
+        for (const auto& p : r) {
+          if (v[i] != p) return tag + "input vertex " + std::to_string(i) + " moved";
+          ++i;
+        }
+    }
+    boundary = ref.boundary;
+    area = ref.area;
+    if (c.simple_expected) {
+      if (t.path != tess::TessPath::simple) return tag + "simple input not on the simple path";
+      if (t.triangles.size() != ref.triangles)
+        return tag + std::to_string(t.triangles.size()) +
+               " triangles, expected n + 2h - 2 = " + std::to_string(ref.triangles);
+    }
+  } else {
+    boundary = own_boundary(v, t.triangles);
+    for (const auto& tr : t.triangles) area += twice_area(v[tr[0]], v[tr[1]], v[tr[2]]);
+    area /= 2;
+    // Snapping bound (grid unit g): a tube of radius sqrt2 g around each edge.
+    double g = 1;
+    if constexpr (std::is_same_v<K, FloatKernel>) {
+      double mag = 0;
+      for (const auto& r : rings)
+        for (const auto& p : r) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
+      int e = 0;
+      if (mag > 0) std::frexp(mag, &e);
+      g = std::ldexp(1.0, e - 52);
+      for (const auto& p : t.vertices)
+        for (double x : {p.x, p.y})
+          if (std::ldexp(x, 52 - e) != std::floor(std::ldexp(x, 52 - e)))
+            return tag + "a vertex is off the snap grid";
+    }
+    double bound = 0;
+    for (const auto& r : c.rings)
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const auto& a = r[i];
+        const auto& b = r[(i + 1) % r.size()];
+        const double len = std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
+        bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
+      }
+    const Rational diff = abs(area - ref.area);
+    if (diff > Rational(bound * 1.000001))
+      return tag + "area " + area.get_str() + " differs from the exact " + ref.area.get_str() +
+             " by more than the snapping bound " + std::to_string(bound);
+  }
+  if (auto r = oracle::check_triangulation(v, t.triangles, boundary, area))
+    return tag + "triangulation: " + *r;
+
+  if (opts.delaunay) {
+    tess::TessOptions plain = opts;
+    plain.delaunay = false;
+    const auto t0 = tess::triangulate<K>(span, plain);
+    if (t0.triangles.size() != t.triangles.size())
+      return tag + "Delaunay flips changed the triangle count";
+    if (t0.vertices != t.vertices) return tag + "Delaunay flips changed the vertex array";
+    // Locally Delaunay at every edge shared by two triangles that is not an
+    // edge of the plain triangulation's input (approximated by: flippable
+    // edges are those not on any input ring segment).
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> opp;
+    for (const auto& tr : t.triangles)
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t a = tr[k], b = tr[(k + 1) % 3];
+        if (a > b) std::swap(a, b);
+        opp[{a, b}].push_back(tr[(k + 2) % 3]);
+      }
+    std::vector<Seg> input_segs;
+    for (const auto& r : c.rings)
+      for (std::size_t i = 0; i < r.size(); ++i)
+        input_segs.push_back({r[i], r[(i + 1) % r.size()]});
+    auto on_input = [&](const RP& a, const RP& b) {
+      for (const auto& s : input_segs) {
+        if (twice_area(s[0], s[1], a) != 0 || twice_area(s[0], s[1], b) != 0) continue;
+        auto within = [&](const RP& p) {
+          return std::min(s[0].x, s[1].x) <= p.x && p.x <= std::max(s[0].x, s[1].x) &&
+                 std::min(s[0].y, s[1].y) <= p.y && p.y <= std::max(s[0].y, s[1].y);
+        };
+        if (within(a) && within(b)) return true;
+      }
+      return false;
+    };
+    for (const auto& [e, o] : opp) {
+      if (o.size() != 2) continue;
+      const RP &a = v[e.first], &b = v[e.second], &p = v[o[0]], &q = v[o[1]];
+      if (rounded_general || on_input(a, b)) continue;  // snapped constraints are not the input's
+      // In-circle of (a, b, p) counter-clockwise against q.
+      const RP *A = &a, *B = &b;
+      if (twice_area(a, b, p) < 0) std::swap(A, B);
+      const Rational adx = A->x - q.x, ady = A->y - q.y, bdx = B->x - q.x, bdy = B->y - q.y,
+                     cdx = p.x - q.x, cdy = p.y - q.y;
+      const Rational det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                           (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                           (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+      if (sgn(det) > 0) return tag + "Delaunay: an unconstrained edge is not locally Delaunay";
+    }
+  }
+
+  // Convex partition of the same triangulation.
+  const auto cp = tess::convex_partition<K>(tess::triangulate<K>(span, [&] {
+    tess::TessOptions o = opts;
+    o.delaunay = false;
+    return o;
+  }()));
+  const std::vector<RP> cv = to_rational<K>(cp.vertices);
+  std::vector<tess::Triangle> fan;
+  for (const auto& piece : cp.pieces) {
+    if (piece.size() < 3) return tag + "convex piece with fewer than 3 vertices";
+    {
+      std::vector<std::uint32_t> sorted(piece.begin(), piece.end());
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        return tag + "convex piece visits a vertex twice";
+    }
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      const RP& a = cv[piece[i]];
+      const RP& b = cv[piece[(i + 1) % piece.size()]];
+      const RP& d = cv[piece[(i + 2) % piece.size()]];
+      if (sgn(twice_area(a, b, d)) < 0) return tag + "convex piece has a reflex vertex";
+    }
+    // Each piece triangulated on its own (a weakly convex ring: the simple
+    // path); the checker below validates the union independently.
+    Ring<Rational> pr;
+    for (std::uint32_t i : piece) pr.push_back(cv[i]);
+    const std::vector<Ring<Rational>> one{pr};
+    const auto pt = tess::triangulate<ExactKernel>(std::span<const Ring<Rational>>(one));
+    if (pt.num_steiner() != 0) return tag + "convex piece is not simple";
+    for (const auto& tr : pt.triangles) fan.push_back({piece[tr[0]], piece[tr[1]], piece[tr[2]]});
+  }
+  if (cp.pieces.size() > t.triangles.size()) return tag + "more convex pieces than triangles";
+  std::vector<Seg> cboundary = rounded_general ? own_boundary(cv, fan) : boundary;
+  if (auto r = oracle::check_triangulation(cv, fan, cboundary, area))
+    return tag + "convex partition (fanned): " + *r;
+  return std::nullopt;
+}
+
+}  // namespace clipkit::testing
