@@ -244,7 +244,7 @@ std::optional<std::string> check_pieces(const std::vector<RP>& v,
     const std::string name = "piece " + std::to_string(p);
     if (const auto bad = check_convex(v, c)) return name + " " + *bad;
     std::map<Edge, bool> boundary;
-    std::vector<std::size_t> todo;
+    std::vector<std::size_t> frontier;
     Rational twice_piece(0), twice_tris(0);
     for (std::size_t i = 0; i < c.size(); ++i) {
       const Edge e{c[i], c[(i + 1) % c.size()]};
@@ -253,12 +253,12 @@ std::optional<std::string> check_pieces(const std::vector<RP>& v,
         return name + ": its edge " + text(v[e.first]) + text(v[e.second]) +
                " is not a triangle edge";
       boundary[e] = true;
-      todo.push_back(t->second);
+      frontier.push_back(t->second);
       twice_piece += v[e.first].x * v[e.second].y - v[e.first].y * v[e.second].x;
     }
-    while (!todo.empty()) {
-      const std::size_t t = todo.back();
-      todo.pop_back();
+    while (!frontier.empty()) {
+      const std::size_t t = frontier.back();
+      frontier.pop_back();
       if (owner[t] == static_cast<std::ptrdiff_t>(p)) continue;
       if (owner[t] >= 0)
         return "triangle " + std::to_string(t) + " is in piece " + std::to_string(owner[t]) +
@@ -272,7 +272,7 @@ std::optional<std::string> check_pieces(const std::vector<RP>& v,
         if (n == tri_of.end())
           return name + " is not closed: its triangles reach the region's boundary at " +
                  text(v[e.first]) + text(v[e.second]);
-        todo.push_back(n->second);
+        frontier.push_back(n->second);
       }
     }
     if (twice_piece != twice_tris) return name + " is not the union of its triangles";

@@ -40,14 +40,6 @@ bool properly_cross(const GridPoint& p, const GridPoint& q, const GridPoint& a,
   return o3 != 0 && o4 != 0 && o3 != o4;
 }
 
-mpz_class to_mpz(i64 v) {
-  return mpz_from_int128(v);
-}
-
-mpz_class to_mpz(int128 v) {
-  return mpz_from_int128(v);
-}
-
 // The hot pixel of the crossing of pq and ab (which cross properly): the
 // grid point nearest to it, halves rounded up (floor(v + 1/2)). With
 // t = N / D, v = p + t (q - p): X = floor((2 p.x D + 2 N dx + D) / 2D), D > 0.
@@ -63,12 +55,12 @@ GridPoint crossing_pixel(const GridPoint& p, const GridPoint& q, const GridPoint
     const int128 y = floor_div<int128>(2 * int128(p[1]) * d + 2 * n * dy + d, 2 * d);
     return {static_cast<i64>(x), static_cast<i64>(y)};
   }
-  mpz_class d = to_mpz(int128(dx) * ey - int128(dy) * ex);
-  mpz_class n = to_mpz(int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex);
+  mpz_class d = mpz_from_int128(int128(dx) * ey - int128(dy) * ex);
+  mpz_class n = mpz_from_int128(int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex);
   if (sgn(d) < 0) d = -d, n = -n;
   const mpz_class d2 = 2 * d;
-  mpz_class x = 2 * to_mpz(p[0]) * d + 2 * n * to_mpz(dx) + d;
-  mpz_class y = 2 * to_mpz(p[1]) * d + 2 * n * to_mpz(dy) + d;
+  mpz_class x = 2 * mpz_from_int128(p[0]) * d + 2 * n * mpz_from_int128(dx) + d;
+  mpz_class y = 2 * mpz_from_int128(p[1]) * d + 2 * n * mpz_from_int128(dy) + d;
   mpz_fdiv_q(x.get_mpz_t(), x.get_mpz_t(), d2.get_mpz_t());
   mpz_fdiv_q(y.get_mpz_t(), y.get_mpz_t(), d2.get_mpz_t());
   return {static_cast<i64>(x.get_si()), static_cast<i64>(y.get_si())};

@@ -57,10 +57,7 @@ using detail::GridGraph;
 using detail::GridPoint;
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-template <class P>
-bool lex_less(const P& a, const P& b) {
-  return a.x < b.x || (a.x == b.x && a.y < b.y);
-}
+using clipkit::detail::lex_less;
 
 // Sort by (a, b), sum multiplicities of equal pairs, drop zero.
 void merge_edges(std::vector<GraphEdge>& edges) {
@@ -787,16 +784,6 @@ Graph<K> snap(const Graph<K>& g, const Grid<K>& grid) {
 // In-circle (constrained Delaunay flips).
 // ---------------------------------------------------------------------------
 
-Rational as_rational(double v) {
-  return rational_from_double(v);
-}
-Rational as_rational(std::int32_t v) {
-  return Rational(v);
-}
-const Rational& as_rational(const Rational& v) {
-  return v;
-}
-
 // > 0 iff d lies strictly inside the circle through the counter-clockwise a, b, c.
 template <Kernel K>
 int incircle(const typename K::Point& a, const typename K::Point& b, const typename K::Point& c,
@@ -821,10 +808,10 @@ int incircle(const typename K::Point& a, const typename K::Point& b, const typen
       if (-det > bound) return -1;
     }
   }
-  const Rational dx = as_rational(d.x), dy = as_rational(d.y);
-  const Rational adx = as_rational(a.x) - dx, ady = as_rational(a.y) - dy;
-  const Rational bdx = as_rational(b.x) - dx, bdy = as_rational(b.y) - dy;
-  const Rational cdx = as_rational(c.x) - dx, cdy = as_rational(c.y) - dy;
+  const Rational dx = K::to_rational(d.x, 0), dy = K::to_rational(d.y, 0);
+  const Rational adx = K::to_rational(a.x, 0) - dx, ady = K::to_rational(a.y, 0) - dy;
+  const Rational bdx = K::to_rational(b.x, 0) - dx, bdy = K::to_rational(b.y, 0) - dy;
+  const Rational cdx = K::to_rational(c.x, 0) - dx, cdy = K::to_rational(c.y, 0) - dy;
   const Rational det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
                        (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
                        (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
