@@ -22,6 +22,7 @@ endif()
 # pulls in only GLVND's libOpenGL, not the libGL that OSMesa's contexts avoid.
 add_library(clipkit_bench_cgal OBJECT
   cgal_anchor.cpp
+  cgal_boolean_anchor.cpp
   cgal_polygon_anchor.cpp
   tess_anchors.cpp)
 target_link_libraries(clipkit_bench_cgal PUBLIC clipkit PRIVATE CGAL::CGAL PkgConfig::GLU)
@@ -45,7 +46,10 @@ add_executable(clipkit_bench
   raster_triangles.cpp
   pipeline_painter.cpp
   pipeline_mesh.cpp
-  tessellate.cpp)
+  tessellate.cpp
+  boolean.cpp
+  boolean_anchors.cpp
+  boolean_anchors_boost.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor
 # libraries' headers are exempt from -Wall -Wextra -Wpedantic -Werror.
 target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit_bench_raster_anchors
@@ -53,5 +57,27 @@ target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit_bench_ras
                       PkgConfig::POLYCLIPPING)
 clipkit_warnings(clipkit_bench)
 # Boost 1.74's geometry headers include a deprecated Boost header (a #pragma message).
-set_source_files_properties(polygon_anchors_boost.cpp PROPERTIES
+set_source_files_properties(polygon_anchors_boost.cpp boolean_anchors_boost.cpp PROPERTIES
                             COMPILE_DEFINITIONS BOOST_ALLOW_DEPRECATED_HEADERS)
+# bg::intersection(polygon, polygon) inlines Boost's rescale policy, whose
+# `factor` GCC 12 flags as maybe-uninitialized from inside the (system)
+# header; the warning is Boost's, not ours.
+set_source_files_properties(boolean_anchors_boost.cpp PROPERTIES
+                            COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The boolean workloads compare clipkit_exact with the CGAL oracle's
+# reference_boolean_area when the oracle has it.
+if(EXISTS ${PROJECT_SOURCE_DIR}/oracle/src/boolean_oracle.cpp)
+  set_source_files_properties(boolean.cpp PROPERTIES
+                              COMPILE_DEFINITIONS CLIPKIT_BENCH_HAVE_BOOLEAN_ORACLE=1)
+endif()
+
+# clipkit_bench_boolean_memory: bench/boolean.cpp again, as a tool that
+# measures the peak heap of one Boolean call per workload (counting global
+# operator new / delete and GMP's allocations; see the end of boolean.cpp).
+# Its own executable, so the replaced operator new never runs in the timed
+# benchmarks.
+add_executable(clipkit_bench_boolean_memory boolean.cpp boolean_anchors.cpp)
+target_compile_definitions(clipkit_bench_boolean_memory PRIVATE CLIPKIT_BENCH_BOOLEAN_MEMORY=1)
+target_link_libraries(clipkit_bench_boolean_memory PRIVATE clipkit benchmark::benchmark
+                      GEOS::geos_c PkgConfig::POLYCLIPPING)
+clipkit_warnings(clipkit_bench_boolean_memory)

@@ -31,7 +31,7 @@ compile() {  # compile <source> <object>
 
 # The library (the io module is not needed by the harnesses) and the oracle.
 objects=()
-for src in src/core/*.cpp src/clip/*.cpp oracle/src/*.cpp; do
+for src in src/core/*.cpp src/clip/*.cpp src/tess/*.cpp src/raster/*.cpp oracle/src/*.cpp; do
   obj="$WORK/$(echo "$src" | tr '/' '_').o"
   compile "$SRC/$src" "$obj"
   objects+=("$obj")

@@ -15,4 +15,11 @@ set_target_properties(clipkit_oracle PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # derived class that adds no members: formally undefined, and flagged by
 # UBSan's vptr check (ASan+UBSan and fuzz builds) inside CGAL's own code.
 # Exempt this one translation unit from that one check; every other check stays.
-set_source_files_properties(src/polygon_oracle.cpp src/raster_oracle.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+set_source_files_properties(src/polygon_oracle.cpp src/raster_oracle.cpp src/boolean_oracle.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+
+# GCC 12 at -O2 reports a false maybe-uninitialized inside CGAL's
+# is_simple_polygon (CGAL/Polygon_2/Polygon_2_algorithms_impl.h), reached from
+# the Boolean oracle's validity checks; the warning is CGAL's, not ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE src/boolean_oracle.cpp APPEND PROPERTY COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

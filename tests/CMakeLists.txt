@@ -23,7 +23,8 @@ set(CLIPKIT_POLYGON_PROPERTY_CASES ${CLIPKIT_POLYGON_CASES_DEFAULT})
 set(CLIPKIT_POLYGON_PROPERTY_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/property/polygon_clip_properties.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/property/raster_oracle_properties.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/property/tess_properties.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/property/tess_properties.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/property/boolean_properties.cpp)
 add_executable(clipkit_polygon_property_tests ${CLIPKIT_POLYGON_PROPERTY_SOURCES})
 target_link_libraries(clipkit_polygon_property_tests PRIVATE clipkit clipkit_testing
                       clipkit_oracle GTest::gtest_main)

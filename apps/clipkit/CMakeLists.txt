@@ -1,7 +1,7 @@
 # The clipkit command-line tool. The demo verb needs the CGAL-backed oracle;
 # without it the tool still builds and `clipkit demo` reports that it is missing.
 add_executable(clipkit_cli main.cpp cli.cpp cmd_clip.cpp cmd_clip_homogeneous.cpp cmd_raster.cpp
-                           cmd_render.cpp cmd_tessellate.cpp)
+                           cmd_render.cpp cmd_tessellate.cpp cmd_boolean.cpp)
 set_target_properties(clipkit_cli PROPERTIES OUTPUT_NAME clipkit)
 target_link_libraries(clipkit_cli PRIVATE clipkit)
 target_compile_definitions(clipkit_cli PRIVATE CLIPKIT_VERSION="${PROJECT_VERSION}")
@@ -18,7 +18,8 @@ if(TARGET clipkit_oracle)
     report_bitmap.cpp
     report_raster.cpp
     report_pipeline.cpp
-    report_tessellation.cpp)
+    report_tessellation.cpp
+    report_boolean.cpp)
   target_link_libraries(clipkit_cli PRIVATE clipkit_oracle)
   target_compile_definitions(clipkit_cli PRIVATE CLIPKIT_HAVE_ORACLE=1)
 endif()

@@ -20,10 +20,12 @@ seed chapter with figures computed in all three kernels, and a table of how
 each kernel and algorithm agreed with the exact CGAL oracle on N random,
 degenerate-biased cases per family. Chapters: 1. Line clipping, 2. Polygon
 clipping, 3. Tessellation (triangles and convex pieces under each fill rule),
-4. Bitmaps (the seed's program; also writes DIR/bitmap-0.png, bitmap-1.png
-and bitmap-2.png), 5. Rasterization (DDA and Bresenham, fill rules, the tie
-rule, a triangle mesh, agreement with the coverage oracle), 6. The 3D
-pipeline and hidden-surface removal.
+4. Boolean operations (the seed's shadow example, every operation under
+every fill rule, the kernels against the oracle), 5. Bitmaps (the seed's
+program; also writes DIR/bitmap-0.png, bitmap-1.png and bitmap-2.png),
+6. Rasterization (DDA and Bresenham, fill rules, the tie rule, a triangle
+mesh, agreement with the coverage oracle), 7. The 3D pipeline and
+hidden-surface removal.
 
 options:
   --out DIR      output directory (required)
@@ -43,9 +45,9 @@ disagreement (the report is still written); 2 bad usage or a file error.
 )";
 
 using Chapter = void (*)(Report&, const DemoOptions&);
-constexpr Chapter kChapters[] = {chapter_line_clipping, chapter_polygon_clipping,
-                                 chapter_tessellation,  chapter_bitmaps,
-                                 chapter_rasterization, chapter_pipeline};
+constexpr Chapter kChapters[] = {
+    chapter_line_clipping, chapter_polygon_clipping, chapter_tessellation, chapter_boolean,
+    chapter_bitmaps,       chapter_rasterization,    chapter_pipeline};
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   // Write a sibling temporary and rename it over the target: never half-written.

@@ -13,6 +13,7 @@ int run_clip_homogeneous(const std::vector<std::string>& args, std::string& out)
 int run_raster(const std::vector<std::string>& args, std::string& out);
 int run_render(const std::vector<std::string>& args, std::string& out);
 int run_tessellate(const std::vector<std::string>& args, std::string& out);
+int run_boolean(const std::vector<std::string>& args, std::string& out);
 int run_demo(const std::vector<std::string>& args, std::string& out);
 
 }  // namespace clipkit::cli

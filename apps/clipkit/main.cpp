@@ -32,6 +32,7 @@ verbs:
   raster             fill polygons and draw lines into an image (PNG, netpbm)
   render             shade and render an OBJ mesh or the built-in 3D scene
   tessellate         triangulate polygons under a fill rule (or convex pieces)
+  boolean            intersection, union, difference, xor of polygon sets
   demo               write an HTML report with figures and an oracle check
 
 Run 'clipkit <verb> --help' for the options of a verb.
@@ -62,6 +63,7 @@ int dispatch(const std::vector<std::string>& argv, std::string& out) {
   if (verb == "raster") return run_raster(rest, out);
   if (verb == "render") return run_render(rest, out);
   if (verb == "tessellate") return run_tessellate(rest, out);
+  if (verb == "boolean") return run_boolean(rest, out);
   if (verb == "demo") {
 #ifdef CLIPKIT_HAVE_ORACLE
     return run_demo(rest, out);

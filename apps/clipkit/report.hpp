@@ -110,6 +110,7 @@ std::string kernel_label(KernelId k, int F);
 void chapter_line_clipping(Report& r, const DemoOptions& opt);
 void chapter_polygon_clipping(Report& r, const DemoOptions& opt);
 void chapter_tessellation(Report& r, const DemoOptions& opt);
+void chapter_boolean(Report& r, const DemoOptions& opt);
 void chapter_bitmaps(Report& r, const DemoOptions& opt);
 void chapter_rasterization(Report& r, const DemoOptions& opt);
 void chapter_pipeline(Report& r, const DemoOptions& opt);

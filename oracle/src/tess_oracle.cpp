@@ -10,6 +10,8 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include "cgal_exact.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -41,28 +43,8 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag>;
 using Cdtp = CGAL::Constrained_triangulation_plus_2<Cdt>;
 
-// Conversions between clipkit's rationals (mpq_class) and ET, which is
-// mpq_class when CGAL is configured with gmpxx (CGAL_USE_GMPXX) and Gmpq
-// otherwise. Templates, so that only the branch for the actual ET is
-// instantiated.
-template <class T>
-T to_exact(const Rational& r) {
-  if constexpr (std::is_same_v<T, mpq_class>)
-    return r;
-  else
-    return T(r.get_mpq_t());
-}
-
-template <class T>
-Rational from_exact(const T& q) {
-  if constexpr (std::is_same_v<T, mpq_class>) {
-    return q;
-  } else {
-    Rational r;
-    mpq_set(r.get_mpq_t(), q.mpq());
-    return r;
-  }
-}
+using cgal::from_exact;
+using cgal::to_exact;
 
 Pt to_pt(const Point2<Rational>& p) {
   return Pt(K::FT(to_exact<ET>(p.x)), K::FT(to_exact<ET>(p.y)));

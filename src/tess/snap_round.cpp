@@ -66,6 +66,11 @@ GridPoint crossing_pixel(const GridPoint& p, const GridPoint& q, const GridPoint
   return {static_cast<i64>(x.get_si()), static_cast<i64>(y.get_si())};
 }
 
+struct ActiveEdge {
+  i64 xmax, ymin, ymax;
+  std::uint32_t edge;
+};
+
 // A bound on the segment parameter s: num / den (den > 0), closed or open.
 struct Bound {
   int128 num, den;
@@ -108,7 +113,7 @@ bool meets_pixel(const GridPoint& p, const GridPoint& q, const GridPoint& c) {
 
 }  // namespace
 
-GridGraph snap_round(const GridGraph& in) {
+void snap_round(const GridGraph& in, GridGraph& out) {
   const auto& P = in.pts;
   const auto& E = in.edges;
   i64 mag = 0;
@@ -117,32 +122,47 @@ GridGraph snap_round(const GridGraph& in) {
 
   // 1. Hot pixels: every vertex, every proper crossing (candidate pairs by a
   //    sweep over the edges' x-intervals; vertices are sorted by x already).
-  std::vector<GridPoint> hot(P.begin(), P.end());
+  // Working storage kept per thread between calls (capacity only): large
+  // buffers are not handed back to the system and faulted in again.
+  thread_local struct {
+    std::vector<GridPoint> hot, cell_pts;
+    std::vector<std::uint32_t> order, cell_start, cell_items, fill;
+    std::vector<ActiveEdge> active_edges;
+    std::vector<GraphEdge> frags;
+    std::vector<std::pair<int128, std::uint32_t>> hits;
+  } ws;
+  std::vector<GridPoint>& hot = ws.hot;
+  hot.assign(P.begin(), P.end());
   {
-    std::vector<std::uint32_t> order(E.size());
+    std::vector<std::uint32_t>& order = ws.order;
+    order.resize(E.size());
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
       return E[i].a < E[j].a;  // a's x is the edge's x minimum
     });
-    std::vector<std::uint32_t> active;
+    // Active edges with their extents inline (no indirection in the scan).
+    std::vector<ActiveEdge>& active = ws.active_edges;
+    active.clear();
     for (std::uint32_t i : order) {
       const GridPoint& p = P[E[i].a];
       const GridPoint& q = P[E[i].b];
       const i64 ylo = std::min(p[1], q[1]), yhi = std::max(p[1], q[1]);
       std::size_t keep = 0;
-      for (std::uint32_t j : active) {
-        const GridPoint& a = P[E[j].a];
-        const GridPoint& b = P[E[j].b];
-        if (b[0] < p[0]) continue;  // ended left of this edge: drop
-        active[keep++] = j;
-        if (std::max(a[1], b[1]) < ylo || std::min(a[1], b[1]) > yhi) continue;
+      for (std::size_t k = 0; k < active.size(); ++k) {
+        const ActiveEdge& ae = active[k];
+        if (ae.xmax < p[0]) continue;  // ended left of this edge: drop
+        active[keep++] = ae;
+        if (ae.ymax < ylo || ae.ymin > yhi) continue;
+        const GridPoint& a = P[E[ae.edge].a];
+        const GridPoint& b = P[E[ae.edge].b];
         if (properly_cross(p, q, a, b)) hot.push_back(crossing_pixel(p, q, a, b, small));
       }
       active.resize(keep);
-      active.push_back(i);
+      active.push_back({q[0], ylo, yhi, i});
     }
   }
-  std::sort(hot.begin(), hot.end(), lex_less);
+  std::sort(hot.begin(), hot.end(),
+            [](const GridPoint& a, const GridPoint& b) { return lex_less(a, b); });
   hot.erase(std::unique(hot.begin(), hot.end()), hot.end());
 
   // 2. Buckets: about one hot pixel per cell of an S x S grid.
@@ -154,26 +174,37 @@ GridGraph snap_round(const GridGraph& in) {
       std::max<i64>(1, static_cast<i64>(std::ceil(std::sqrt(static_cast<double>(hot.size())))));
   const i64 S = std::max<i64>(1, (extent + cells_per_side - 1) / cells_per_side);
   const i64 ncx = (maxx - minx) / S + 1, ncy = (maxy - miny) / S + 1;
-  std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(ncx * ncy) + 1, 0);
+  std::vector<std::uint32_t>& cell_start = ws.cell_start;
+  cell_start.assign(static_cast<std::size_t>(ncx * ncy) + 1, 0);
   auto cell_of = [&](const GridPoint& h) {
     return static_cast<std::size_t>(((h[0] - minx) / S) * ncy + (h[1] - miny) / S);
   };
   for (const auto& h : hot) ++cell_start[cell_of(h) + 1];
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
-  std::vector<std::uint32_t> cell_items(hot.size());
+  std::vector<std::uint32_t>& cell_items = ws.cell_items;
+  cell_items.resize(hot.size());
   {
-    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    std::vector<std::uint32_t>& fill = ws.fill;
+    fill.assign(cell_start.begin(), cell_start.end() - 1);
     for (std::uint32_t i = 0; i < hot.size(); ++i) cell_items[fill[cell_of(hot[i])]++] = i;
   }
+  // The points themselves in cell order: a column's cells are contiguous,
+  // so the scan below reads memory in order.
+  std::vector<GridPoint>& cell_pts = ws.cell_pts;
+  cell_pts.resize(hot.size());
+  for (std::size_t k = 0; k < hot.size(); ++k) cell_pts[k] = hot[cell_items[k]];
 
   // 3. Each edge through the hot pixels it meets, in order along it.
-  std::vector<GraphEdge> frags;
+  std::vector<GraphEdge>& frags = ws.frags;
+  frags.clear();
   frags.reserve(E.size() * 2);
-  std::vector<std::pair<int128, std::uint32_t>> hits;
+  std::vector<std::pair<int128, std::uint32_t>>& hits = ws.hits;
   for (const GraphEdge& e : E) {
     const GridPoint& p = P[e.a];
     const GridPoint& q = P[e.b];
     const i64 dx = q[0] - p[0], dy = q[1] - p[1];  // dx >= 0 (a < b)
+    const double ddx = double(dx), ddy = double(dy);
+    const double half_l1 = (std::fabs(ddx) + std::fabs(ddy)) * (0.5 + 0x1p-50);
     hits.clear();
     const double margin =
         2.0 + 1e-12 * (std::fabs(double(p[1])) + std::fabs(double(q[1])) + std::fabs(double(dy)));
@@ -197,8 +228,18 @@ GridGraph snap_round(const GridGraph& in) {
       for (i64 cy = cy0; cy <= cy1; ++cy) {
         const std::size_t c = static_cast<std::size_t>(cx * ncy + cy);
         for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-          const GridPoint& h = hot[cell_items[k]];
+          const GridPoint& h = cell_pts[k];
           if (h[0] < x0 || h[0] > x1) continue;
+          // Distance filter: the pixel meets the segment's line only if
+          // |cross(q - p, h - p)| <= (|dx| + |dy|) / 2 (half the pixel's
+          // width projected on the normal); in doubles the cross product is
+          // off by at most 2^-50 of its terms' magnitude.
+          {
+            const double hx = double(h[0] - p[0]), hy = double(h[1] - p[1]);
+            const double t1 = ddx * hy, t2 = ddy * hx;
+            const double cr = std::fabs(t1 - t2);
+            if (cr > half_l1 + 0x1p-50 * (std::fabs(t1) + std::fabs(t2)) + 1) continue;
+          }
           if (!meets_pixel(p, q, h)) continue;
           const int128 key = int128(h[0] - p[0]) * dx + int128(h[1] - p[1]) * dy;
           hits.emplace_back(key, cell_items[k]);
@@ -221,8 +262,8 @@ GridGraph snap_round(const GridGraph& in) {
   std::sort(frags.begin(), frags.end(), [](const GraphEdge& x, const GraphEdge& y) {
     return x.a < y.a || (x.a == y.a && x.b < y.b);
   });
-  GridGraph out;
-  out.pts = std::move(hot);
+  out.pts = hot;
+  out.edges.clear();
   for (const GraphEdge& f : frags) {
     if (!out.edges.empty() && out.edges.back().a == f.a && out.edges.back().b == f.b)
       out.edges.back().w += f.w;
@@ -230,6 +271,11 @@ GridGraph snap_round(const GridGraph& in) {
       out.edges.push_back(f);
   }
   std::erase_if(out.edges, [](const GraphEdge& g) { return g.w == 0; });
+}
+
+GridGraph snap_round(const GridGraph& in) {
+  GridGraph out;
+  snap_round(in, out);
   return out;
 }
 

@@ -15,7 +15,7 @@ using GridPoint = std::array<std::int64_t, 2>;
 // ring edges running a -> b minus those running b -> a.
 struct GraphEdge {
   std::uint32_t a = 0, b = 0;
-  std::int32_t w = 0;
+  std::int64_t w = 0;
 };
 
 struct GridGraph {
@@ -34,5 +34,7 @@ struct GridGraph {
 // overlap along collinear pieces or touch a vertex (the tessellation sweep
 // splits those), and never cross.
 GridGraph snap_round(const GridGraph& in);
+// The same into `out` (its capacity reused).
+void snap_round(const GridGraph& in, GridGraph& out);
 
 }  // namespace clipkit::tess::detail

@@ -26,7 +26,9 @@ else
   done
   grep -q 'Polygon clipping' "$out/index.html" || fail "index.html has no 'Polygon clipping' chapter"
   grep -q 'Tessellation' "$out/index.html" || fail "index.html has no 'Tessellation' chapter"
-  grep -q '^wrote .*: 6 chapters, ' "$WORK/out" || fail "expected 6 chapters: $(cat "$WORK/out")"
+  grep -q 'Boolean operations' "$out/index.html" || fail "index.html has no 'Boolean operations' chapter"
+  grep -q 'id="bool-shadow"' "$out/index.html" || fail "index.html has no shadow example"
+  grep -q '^wrote .*: 7 chapters, ' "$WORK/out" || fail "expected 7 chapters: $(cat "$WORK/out")"
   grep -q "hidden-surface removal" "$out/index.html" || fail "index.html has no pipeline chapter"
   for f in pipeline-cube pipeline-zbuffer pipeline-painter pipeline-cyclic-painter; do
     [[ -s "$out/$f.png" ]] || fail "demo did not write $out/$f.png"

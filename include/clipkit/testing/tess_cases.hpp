@@ -326,17 +326,22 @@ std::vector<RP> to_rational(const std::vector<typename K::Point>& pts) {
 
 }  // namespace tesscase_detail
 
-// The case's rings in kernel K (exact conversions: coordinates are integers).
+// Integer-coordinate rings in kernel K (exact conversions).
 template <Kernel K>
-std::vector<Ring<typename K::FT>> rings_in(const TessCase& c) {
+std::vector<Ring<typename K::FT>> rings_in(const std::vector<Ring<Rational>>& rings) {
   std::vector<Ring<typename K::FT>> out;
-  for (const auto& r : c.rings) {
+  for (const auto& r : rings) {
     Ring<typename K::FT> q;
     for (const auto& p : r)
       q.push_back({K::from_rational(p.x, 0, "case", true), K::from_rational(p.y, 0, "case", true)});
     out.push_back(std::move(q));
   }
   return out;
+}
+// The case's rings in kernel K.
+template <Kernel K>
+std::vector<Ring<typename K::FT>> rings_in(const TessCase& c) {
+  return rings_in<K>(c.rings);
 }
 
 // nullopt when every contract holds, else what failed.

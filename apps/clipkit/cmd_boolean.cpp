@@ -1,0 +1,550 @@
+// clipkit boolean: intersection, union, difference and xor of two polygon
+// sets under fill rules (clip/boolean.hpp), and polylines clipped by a
+// polygon set (clip_polylines).
+#include <cstdio>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "cli.hpp"
+#include "clipkit/clip/boolean.hpp"
+#include "clipkit/core/error.hpp"
+#include "clipkit/core/fill_rule.hpp"
+#include "clipkit/core/polygon.hpp"
+#include "commands.hpp"
+
+namespace clipkit::cli {
+namespace {
+
+constexpr const char* kBooleanHelp =
+    R"(usage: clipkit boolean --op intersection|union|difference|xor [--fill RULE]
+                       [--clip-fill RULE] [--kernel K] [--frac-bits F] [--decimal]
+                       [--stats] A B
+       clipkit boolean --op OP [options] --batch FILE|-
+       clipkit boolean --lines [--outside] [--fill RULE] [options] A B
+
+Computes op(A, B) of two polygon sets and writes it as one canonical
+MULTIPOLYGON line ('MULTIPOLYGON EMPTY' if empty): valid in the OGC sense
+(simple rings, holes inside their shells, interiors disjoint and connected),
+shells counter-clockwise, holes clockwise, each ring from its smallest vertex
+(by x, then y), holes and polygons sorted, no repeated or collinear vertices,
+no parts of zero area.
+
+Operands. Each of A and B is a POLYGON, a MULTIPOLYGON, or a
+GEOMETRYCOLLECTION of those (EMPTY forms allowed), given as
+  WKT text    an argument whose first word is a WKT keyword (POLYGON,
+              MULTIPOLYGON, GEOMETRYCOLLECTION, LINESTRING, MULTILINESTRING,
+              POINT; any case), e.g. 'POLYGON((0 0, 2 0, 2 2, 0 0))';
+  '-'         stdin (for at most one of A and B);
+  FILE        any other argument: a file of WKT geometries, one per line
+              (empty and '#' lines skipped); all of them form the operand.
+(A file whose name starts with a WKT keyword: write ./NAME.) All rings of an
+operand, exactly as written, form one polygon set: a point is in its region
+when the fill rule accepts its winding number (the sum over the rings,
+counter-clockwise +1, each ring with the orientation it is written in, holes
+included). So under nonzero, positive and negative a MULTIPOLYGON of one-ring
+polygons can carry any set of closed paths; even-odd ignores orientation.
+Rings may self-intersect, overlap, touch, repeat or line up vertices.
+
+Batch. --batch FILE (or '-' for stdin) reads one case per line, 'A<TAB>B'
+(two WKT texts, split at the first tab), and writes one line per case, in
+order. Empty and '#' lines are skipped and give no output. A bad line N is an
+error naming line N, and then nothing is written.
+
+Lines. With --lines, A is a LINESTRING, a MULTILINESTRING or a
+GEOMETRYCOLLECTION of those, B a polygon set; the output is one
+MULTILINESTRING of the parts of A inside B's closed region (--outside: the
+parts outside), each in its polyline's direction ('MULTILINESTRING EMPTY' if
+none). B's rule is --clip-fill if given, else --fill. --op is not used.
+
+options:
+  --op OP            intersection | union | difference (A minus B) | xor
+  --fill RULE        evenodd (default; also even-odd) | nonzero | positive |
+                     negative | abs-geq-two: the rule of A, and of B unless
+                     --clip-fill is given
+  --clip-fill RULE   B's own rule
+  --batch FILE       one case per line, A<TAB>B ('-': stdin); no operands then
+  --lines            clip the polylines A by the region of B
+  --outside          with --lines: the parts outside instead of inside
+  --kernel K         float (default) | fixed | exact
+  --frac-bits F      fractional bits of the fixed kernel, 0..24 (default 8)
+  --decimal          write fixed and exact coordinates as decimals instead of
+                     exact p/q tokens
+  --stats            after a successful run, one line per case on stderr:
+                     'boolean: [line N: ]path=P polygons=N holes=H vertices=V
+                     area=A' (--lines: 'parts=N vertices=V')
+  -h, --help         this text
+
+Path: simple, touching, general (edges cross: exact crossings in the exact
+kernel, snap rounding to the grid in fixed and float) or convex (the
+convex-window clipper, for an intersection with one strictly convex ring).
+Numbers are read as exact decimals or p/q rationals and converted per kernel
+as in 'clipkit clip'.
+
+examples:
+  clipkit boolean --op intersection 'POLYGON((0 0, 2 0, 2 2, 0 2, 0 0))' \
+      'POLYGON((1 1, 3 1, 3 3, 1 3, 1 1))'
+  MULTIPOLYGON(((1 1, 2 1, 2 2, 1 2, 1 1)))
+  clipkit boolean --op union --fill nonzero --kernel exact \
+      'POLYGON((0 0, 2 2, 2 0, 0 2, 0 0))' 'POLYGON EMPTY'
+  MULTIPOLYGON(((0 0, 1 1, 0 2, 0 0)), ((1 1, 2 0, 2 2, 1 1)))
+  printf 'POLYGON((0 0,2 0,2 2,0 2,0 0))\tPOLYGON((1 0,3 0,3 1,1 1,1 0))\n' |
+      clipkit boolean --op difference --batch -
+  MULTIPOLYGON(((0 0, 1 0, 1 1, 2 1, 2 2, 0 2, 0 0)))
+
+exit status: 0 ok, 2 bad input or usage (nothing is written to stdout).
+)";
+
+// ---- reading operands ----
+
+// One POLYGON / MULTIPOLYGON / LINESTRING of an operand, with where its
+// errors are reported: CliError{where, label + what}.
+struct Part {
+  io::Geometry g;
+  std::string where;
+  std::string label;
+};
+
+enum class Want { polygons, lines };
+
+bool blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f';
+}
+bool alpha(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+bool delim(char c) {
+  return blank(c) || c == ',' || c == '(' || c == ')';
+}
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return u;
+}
+
+std::size_t skip_blank(std::string_view s, std::size_t p, std::size_t e) {
+  while (p < e && blank(s[p])) ++p;
+  return p;
+}
+
+// The letters at p (upper case); p moves past them.
+std::string keyword(std::string_view s, std::size_t& p, std::size_t e) {
+  const std::size_t b = p;
+  while (p < e && alpha(s[p])) ++p;
+  return upper(s.substr(b, p - b));
+}
+
+bool is_wkt_keyword(const std::string& w) {
+  return w == "POLYGON" || w == "MULTIPOLYGON" || w == "GEOMETRYCOLLECTION" || w == "LINESTRING" ||
+         w == "MULTILINESTRING" || w == "POINT";
+}
+
+// Whether an operand argument is WKT text (else a file name).
+bool looks_like_wkt(std::string_view arg) {
+  std::size_t p = skip_blank(arg, 0, arg.size());
+  const std::string w = keyword(arg, p, arg.size());
+  return is_wkt_keyword(w) && (p == arg.size() || blank(arg[p]) || arg[p] == '(');
+}
+
+[[noreturn]] void syntax_error(std::string_view s, std::size_t at, std::size_t e,
+                               const std::string& what) {
+  std::string found = " but the text ended";
+  if (at < e) {
+    std::size_t end = at + 1;
+    if (!delim(s[at]))
+      while (end < e && !delim(s[end]) && end - at < 24) ++end;
+    found = " but found '" + std::string(s.substr(at, end - at)) + "'";
+  }
+  throw InvalidInput("column " + std::to_string(at + 1) + ": " + what + found);
+}
+
+// The members of a MULTILINESTRING or GEOMETRYCOLLECTION whose keyword ends
+// at p: [begin, end) ranges of s, none for EMPTY. Columns count from the
+// start of s.
+std::vector<std::pair<std::size_t, std::size_t>> members(std::string_view s, std::size_t p,
+                                                         std::size_t e) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  p = skip_blank(s, p, e);
+  if (p < e && alpha(s[p])) {
+    std::size_t q = p;
+    if (keyword(s, q, e) == "EMPTY") {
+      q = skip_blank(s, q, e);
+      if (q < e) syntax_error(s, q, e, "unexpected text after the geometry");
+      return out;
+    }
+  }
+  if (p >= e || s[p] != '(') syntax_error(s, p, e, "expected '(' or EMPTY");
+  int depth = 1;
+  std::size_t start = ++p;
+  for (; p < e && depth > 0; ++p) {
+    if (s[p] == '(') {
+      ++depth;
+    } else if (s[p] == ')') {
+      if (--depth == 0) out.emplace_back(start, p);
+    } else if (s[p] == ',' && depth == 1) {
+      out.emplace_back(start, p);
+      start = p + 1;
+    }
+  }
+  if (depth > 0) syntax_error(s, e, e, "expected ')'");
+  p = skip_blank(s, p, e);
+  if (p < e) syntax_error(s, p, e, "unexpected text after the geometry");
+  return out;
+}
+
+// s[b, e) parsed by the WKT reader with columns counted from the start of s
+// (the text before b replaced by blanks); `keyword_before` is written just
+// before b (a member of a MULTILINESTRING read as a LINESTRING).
+io::Geometry parse_at(std::string_view s, std::size_t b, std::size_t e,
+                      std::string_view keyword_before = {}) {
+  std::string padded(b, ' ');
+  if (!keyword_before.empty())
+    padded.replace(b - keyword_before.size(), keyword_before.size(), keyword_before);
+  padded.append(s.substr(b, e - b));
+  return io::parse_wkt(padded);
+}
+
+std::string got(const io::Geometry& g) {
+  return std::string(g.empty() ? "" : "a ") + std::string(io::to_string(g.type)) +
+         (g.empty() ? " EMPTY" : "");
+}
+
+// Appends the geometries of s[b, e) to out. Throws InvalidInput (the
+// message without where or label).
+void parse_operand(std::string_view s, std::size_t b, std::size_t e, Want want,
+                   const std::string& where, const std::string& label, std::vector<Part>& out) {
+  std::size_t p = skip_blank(s, b, e);
+  if (p >= e) syntax_error(s, p, e, "expected a WKT geometry");
+  const std::size_t kw = p;
+  const std::string w = keyword(s, p, e);
+  if (w == "GEOMETRYCOLLECTION") {
+    const auto ms = members(s, p, e);
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      const std::string sub = label + "member " + std::to_string(k + 1) + ": ";
+      try {
+        parse_operand(s, ms[k].first, ms[k].second, want, where, sub, out);
+      } catch (const InvalidInput& ex) {
+        throw InvalidInput("member " + std::to_string(k + 1) + ": " + ex.what());
+      }
+    }
+    return;
+  }
+  if (w == "MULTILINESTRING") {
+    if (want != Want::lines)
+      throw InvalidInput("expected a POLYGON or a MULTIPOLYGON, got a MULTILINESTRING");
+    const auto ms = members(s, p, e);
+    for (const auto& [mb, me] : ms) {
+      std::size_t q = skip_blank(s, mb, me);
+      const std::size_t at = q;
+      if (keyword(s, q, me) == "EMPTY" && skip_blank(s, q, me) == me) continue;
+      if (at >= me || s[at] != '(') syntax_error(s, at, me, "expected '(' or EMPTY");
+      out.push_back({parse_at(s, mb, me, "LINESTRING"), where, label});
+    }
+    return;
+  }
+  io::Geometry g = parse_at(s, kw, e);
+  const bool poly = g.type == io::GeometryType::polygon || g.type == io::GeometryType::multipolygon;
+  if (want == Want::polygons && !poly)
+    throw InvalidInput("expected a POLYGON or a MULTIPOLYGON, got " + got(g));
+  if (want == Want::lines && g.type != io::GeometryType::linestring)
+    throw InvalidInput("expected a LINESTRING or a MULTILINESTRING, got " + got(g));
+  out.push_back({std::move(g), where, label});
+}
+
+// Parses text s[b, e) as one operand; errors become CliError{where, label + what}.
+void read_text(std::string_view s, std::size_t b, std::size_t e, Want want,
+               const std::string& where, const std::string& label, std::vector<Part>& out) {
+  try {
+    parse_operand(s, b, e, want, where, label, out);
+  } catch (const InvalidInput& ex) {
+    throw CliError{where, label + ex.what()};
+  }
+}
+
+// The operand argument `arg` (A or B): WKT text, '-' or a file of lines.
+std::vector<Part> read_operand(const std::string& arg, const std::string& name, Want want) {
+  std::vector<Part> out;
+  if (arg != "-" && looks_like_wkt(arg)) {
+    read_text(arg, 0, arg.size(), want, name, "", out);
+    return out;
+  }
+  std::string text;
+  std::string prefix;
+  if (arg == "-") {
+    text = read_input("-");
+    prefix = "stdin";
+  } else {
+    text = read_input(arg);
+    prefix = arg;
+  }
+  const auto lines = split_lines(text);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (skip_line(lines[i])) continue;
+    read_text(lines[i], 0, lines[i].size(), want, prefix + ": " + input_line_where(i + 1), "", out);
+  }
+  return out;
+}
+
+// ---- conversion and output ----
+
+template <Kernel K>
+typename K::FT coord(const Rational& v, const Settings& st, const Part& part,
+                     const std::string& at) {
+  try {
+    return K::from_rational(v, st.frac_bits, at);
+  } catch (const InvalidInput& ex) {
+    throw CliError{part.where, part.label + ex.what()};
+  }
+}
+
+// All rings of the parts, as written (closing points dropped).
+template <Kernel K>
+std::vector<Ring<typename K::FT>> kernel_rings(const std::vector<Part>& parts, const Settings& st) {
+  std::vector<Ring<typename K::FT>> rings;
+  for (const Part& part : parts) {
+    const auto& polys = part.g.polygons;
+    for (std::size_t m = 0; m < polys.size(); ++m)
+      for (std::size_t r = 0; r < polys[m].rings.size(); ++r) {
+        const auto& in = polys[m].rings[r];
+        Ring<typename K::FT> ring;
+        for (std::size_t i = 0; i + 1 < in.size(); ++i) {
+          const std::string at =
+              (polys.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
+              std::to_string(r + 1) + " point " + std::to_string(i + 1);
+          ring.push_back({coord<K>(in[i].x, st, part, at), coord<K>(in[i].y, st, part, at)});
+        }
+        rings.push_back(std::move(ring));
+      }
+  }
+  return rings;
+}
+
+template <Kernel K>
+std::vector<Polyline<typename K::FT>> kernel_lines(const std::vector<Part>& parts,
+                                                   const Settings& st) {
+  std::vector<Polyline<typename K::FT>> lines;
+  for (std::size_t l = 0; l < parts.size(); ++l) {
+    const Part& part = parts[l];
+    Polyline<typename K::FT> line;
+    for (std::size_t i = 0; i < part.g.points.size(); ++i) {
+      const std::string at = "point " + std::to_string(i + 1);
+      line.push_back(
+          {coord<K>(part.g.points[i].x, st, part, at), coord<K>(part.g.points[i].y, st, part, at)});
+    }
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+template <Kernel K>
+void append_point(std::string& s, const Point2<typename K::FT>& p, const Settings& st) {
+  s += format_coord<K>(p.x, st.frac_bits, st.style);
+  s += ' ';
+  s += format_coord<K>(p.y, st.frac_bits, st.style);
+}
+
+template <Kernel K>
+void append_ring(std::string& s, const Ring<typename K::FT>& r, const Settings& st) {
+  s += '(';
+  for (std::size_t i = 0; i <= r.size(); ++i) {
+    if (i) s += ", ";
+    append_point<K>(s, r[i % r.size()], st);
+  }
+  s += ')';
+}
+
+template <Kernel K>
+std::string multipolygon_wkt(const MultiPolygon<typename K::FT>& mp, const Settings& st) {
+  if (mp.empty()) return "MULTIPOLYGON EMPTY\n";
+  std::string s = "MULTIPOLYGON(";
+  for (std::size_t p = 0; p < mp.size(); ++p) {
+    s += p ? ", (" : "(";
+    append_ring<K>(s, mp[p].outer(), st);
+    for (const auto& h : mp[p].holes()) {
+      s += ", ";
+      append_ring<K>(s, h, st);
+    }
+    s += ')';
+  }
+  return s + ")\n";
+}
+
+template <Kernel K>
+std::string multilinestring_wkt(const std::vector<Polyline<typename K::FT>>& lines,
+                                const Settings& st) {
+  if (lines.empty()) return "MULTILINESTRING EMPTY\n";
+  std::string s = "MULTILINESTRING(";
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    s += l ? ", (" : "(";
+    for (std::size_t i = 0; i < lines[l].size(); ++i) {
+      if (i) s += ", ";
+      append_point<K>(s, lines[l][i], st);
+    }
+    s += ')';
+  }
+  return s + ")\n";
+}
+
+// The exact area of a result, in input units.
+template <Kernel K>
+Rational result_area(const MultiPolygon<typename K::FT>& mp, int F) {
+  Rational twice(0);
+  for (const auto& p : mp)
+    for (std::size_t r = 0; r < p.num_rings(); ++r) twice += twice_signed_area<K>(p.ring(r));
+  if constexpr (std::is_same_v<K, FixedKernel>) {
+    const Rational unit = FixedKernel::to_rational(1, F);
+    return twice * unit * unit / 2;
+  } else {
+    (void)F;
+    return twice / 2;
+  }
+}
+
+struct BooleanSettings {
+  Settings common;
+  BooleanOp op = BooleanOp::intersection;
+  BooleanOptions opts;
+  bool lines = false;
+  bool outside = false;
+};
+
+// One case: the output line; `stats` gets its --stats fields.
+template <Kernel K>
+std::string run_case(const std::vector<Part>& a, const std::vector<Part>& b,
+                     const BooleanSettings& s, const std::string& where, std::string& stats) {
+  using FT = typename K::FT;
+  const auto clip = kernel_rings<K>(b, s.common);
+  try {
+    if (s.lines) {
+      const auto lines = kernel_lines<K>(a, s.common);
+      const auto r = clip_polylines<K>(std::span<const Polyline<FT>>(lines),
+                                       std::span<const Ring<FT>>(clip), s.opts.clip_rule());
+      const auto& parts = s.outside ? r.outside : r.inside;
+      std::size_t v = 0;
+      for (const auto& l : parts) v += l.size();
+      stats = "parts=" + std::to_string(parts.size()) + " vertices=" + std::to_string(v);
+      return multilinestring_wkt<K>(parts, s.common);
+    }
+    const auto subject = kernel_rings<K>(a, s.common);
+    const auto r = boolean_op<K>(s.op, std::span<const Ring<FT>>(subject),
+                                 std::span<const Ring<FT>>(clip), s.opts);
+    std::size_t holes = 0, v = 0;
+    for (const auto& p : r.polygons) {
+      holes += p.holes().size();
+      v += p.num_vertices();
+    }
+    const Rational area = result_area<K>(r.polygons, s.common.frac_bits);
+    stats = "path=" + std::string(to_string(r.path)) +
+            " polygons=" + std::to_string(r.polygons.size()) + " holes=" + std::to_string(holes) +
+            " vertices=" + std::to_string(v) + " area=" +
+            (std::is_same_v<K, FloatKernel> ? io::format_number(round_to_double(area))
+                                            : io::format_number(area, s.common.style));
+    return multipolygon_wkt<K>(r.polygons, s.common);
+  } catch (const InvalidInput& ex) {
+    throw CliError{where, ex.what()};
+  }
+}
+
+FillRule fill_option(const ParsedArgs& a, std::string_view name) {
+  const std::string v = a.get(name, "");
+  const auto f = parse_fill_rule(v);
+  if (!f)
+    throw CliError{"--" + std::string(name),
+                   "unknown fill rule '" + v +
+                       "' (expected evenodd, nonzero, positive, negative or abs-geq-two)"};
+  return *f;
+}
+
+}  // namespace
+
+int run_boolean(const std::vector<std::string>& args, std::string& out) {
+  const ParsedArgs a = parse_args("boolean", args,
+                                  {{"op", true},
+                                   {"fill", true},
+                                   {"clip-fill", true},
+                                   {"batch", true},
+                                   {"lines", false},
+                                   {"outside", false},
+                                   {"kernel", true},
+                                   {"frac-bits", true},
+                                   {"decimal", false},
+                                   {"stats", false}});
+  if (a.help) {
+    out = kBooleanHelp;
+    return 0;
+  }
+  const std::string see = " (see 'clipkit boolean --help')";
+  BooleanSettings s;
+  s.common = common_settings(a);
+  s.lines = a.flag("lines");
+  s.outside = a.flag("outside");
+  if (s.outside && !s.lines) throw CliError{"boolean", "--outside needs --lines" + see};
+  if (s.lines) {
+    if (a.has("op"))
+      throw CliError{"boolean",
+                     "--op is not used with --lines (use --outside for the parts "
+                     "outside)" +
+                         see};
+  } else {
+    if (!a.has("op")) throw CliError{"boolean", "missing --op" + see};
+    const std::string op = a.get("op", "");
+    const auto o = parse_boolean_op(op);
+    if (!o)
+      throw CliError{"--op", "unknown operation '" + op +
+                                 "' (expected intersection, union, difference or xor)"};
+    s.op = *o;
+  }
+  if (a.has("fill")) s.opts.fill = fill_option(a, "fill");
+  if (a.has("clip-fill")) s.opts.clip_fill = fill_option(a, "clip-fill");
+  const Want want_a = s.lines ? Want::lines : Want::polygons;
+  const bool stats = a.flag("stats");
+
+  std::string result, stats_text;
+  auto run = [&](const std::vector<Part>& pa, const std::vector<Part>& pb, const std::string& where,
+                 const std::string& stats_prefix) {
+    std::string line_stats;
+    result += with_kernel(s.common.kernel,
+                          [&]<Kernel K>() { return run_case<K>(pa, pb, s, where, line_stats); });
+    if (stats) stats_text += "boolean: " + stats_prefix + line_stats + "\n";
+  };
+
+  if (a.has("batch")) {
+    if (!a.positional.empty())
+      throw CliError{"boolean",
+                     "--batch takes no operands, got '" + a.positional.front() + "'" + see};
+    const std::string text = read_input(a.get("batch", "-"));
+    const auto lines = split_lines(text);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (skip_line(lines[i])) continue;
+      const std::string where = input_line_where(i + 1);
+      const std::string_view line = lines[i];
+      const auto tab = line.find('\t');
+      if (tab == std::string_view::npos)
+        throw CliError{where, "expected two WKT geometries separated by a tab (A<TAB>B)"};
+      std::vector<Part> pa, pb;
+      read_text(line, 0, tab, want_a, where, "A: ", pa);
+      read_text(line, tab + 1, line.size(), Want::polygons, where, "B: ", pb);
+      run(pa, pb, where, where + ": ");
+    }
+  } else {
+    if (a.positional.size() != 2)
+      throw CliError{"boolean", "expected two operands A and B, got " +
+                                    std::to_string(a.positional.size()) + see};
+    if (a.positional[0] == "-" && a.positional[1] == "-")
+      throw CliError{"boolean", "only one operand can be '-' (stdin)"};
+    const auto pa = read_operand(a.positional[0], "A", want_a);
+    const auto pb = read_operand(a.positional[1], "B", Want::polygons);
+    run(pa, pb, "boolean", "");
+  }
+  out = std::move(result);
+  if (!stats_text.empty()) std::fputs(stats_text.c_str(), stderr);
+  return 0;
+}
+
+}  // namespace clipkit::cli

@@ -1,0 +1,676 @@
+// Boolean operations on polygon sets (include/clipkit/clip/boolean.hpp;
+// docs/ALGORITHMS.md, "Boolean operations"). Noding and face labelling:
+//   1. Both operands' edges go into one vertex-sorted graph; an edge of the
+//      subject carries multiplicity +-1, an edge of the clip +-2^32, so the
+//      sum of multiplicities crossed (the sweep's winding value) packs the two
+//      winding numbers w = wa + 2^32 wb (|wa| < 2^31: there are fewer than
+//      2^32 edges). Equal edges merge, cancelling ones drop.
+//   2. The tessellation sweep (src/tess/planar.hpp) labels every edge with
+//      the winding value of the face above it, repairs touchings, and
+//      detects a crossing; crossing input is noded (exact crossings) or snap
+//      rounded (fixed, float) and swept again.
+//   3. An edge is on the result boundary iff boolean_keeps(op, ...) differs
+//      on its two sides; it is directed with the result on its left.
+//   4. Rings: at each vertex every incoming boundary edge is paired with the
+//      outgoing one next clockwise (the two bound the same result sector);
+//      the closed walks so formed are split at repeated vertices into simple
+//      cycles (OGC rings: a hole touching its shell is its own ring).
+//      Counter-clockwise cycles are shells, clockwise ones holes.
+//   5. Nesting: a second sweep over the cycles finds, at each cycle's
+//      smallest vertex, the boundary edge directly below it; the innermost
+//      cycle containing the cycle follows from that edge's direction.
+// Every decision is an exact orientation of graph vertices.
+#include "clipkit/clip/boolean.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "../tess/planar.hpp"
+#include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/core/error.hpp"
+
+namespace clipkit {
+
+std::string_view to_string(BooleanOp op) {
+  switch (op) {
+    case BooleanOp::intersection:
+      return "intersection";
+    case BooleanOp::union_:
+      return "union";
+    case BooleanOp::difference:
+      return "difference";
+    case BooleanOp::xor_:
+      return "xor";
+  }
+  return "?";
+}
+
+std::optional<BooleanOp> parse_boolean_op(std::string_view s) {
+  if (s == "intersection") return BooleanOp::intersection;
+  if (s == "union") return BooleanOp::union_;
+  if (s == "difference") return BooleanOp::difference;
+  if (s == "xor") return BooleanOp::xor_;
+  return std::nullopt;
+}
+
+std::string_view to_string(BooleanPath p) {
+  switch (p) {
+    case BooleanPath::simple:
+      return "simple";
+    case BooleanPath::touching:
+      return "touching";
+    case BooleanPath::general:
+      return "general";
+    case BooleanPath::convex:
+      return "convex";
+  }
+  return "?";
+}
+
+namespace {
+
+using tess::detail::check_rings;
+using tess::detail::Graph;
+using tess::detail::GraphEdge;
+using tess::detail::kNone;
+using tess::detail::Sweep;
+
+constexpr std::int64_t kClipUnit = std::int64_t(1) << 32;
+
+// The two winding numbers packed in a winding value w = wa + 2^32 wb.
+inline std::int32_t wind_a(std::int64_t w) {
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::uint64_t>(w)));
+}
+inline std::int64_t wind_b(std::int64_t w) {
+  return (w - wind_a(w)) / kClipUnit;
+}
+
+struct OpFill {
+  BooleanOp op;
+  FillRule fa, fb;
+  bool operator()(std::int64_t w) const {
+    return boolean_keeps(op, fills(fa, wind_a(w)), fills(fb, static_cast<int>(wind_b(w))));
+  }
+};
+
+// Per-thread graph (capacity kept between calls, as the tessellator's).
+template <Kernel K>
+Graph<K>& boolean_graph() {
+  thread_local Graph<K> g;
+  return g;
+}
+
+// What the labelling sweep saw at each vertex with edges (in sweep order):
+// the edge below it, the lowest edge ending at it, its out-edges bottom to
+// top. The nesting pass replays it once the cycles are known.
+struct SweepLog {
+  std::vector<std::uint32_t> vertex, below, low_in, out_start{0}, outs;
+  void clear() {
+    vertex.clear();
+    below.clear();
+    low_in.clear();
+    out_start.assign(1, 0);
+    outs.clear();
+  }
+  static void hook(void* ctx, std::uint32_t v, std::uint32_t below,
+                   const std::vector<std::uint32_t>& ins, const std::vector<std::uint32_t>& outs) {
+    auto& log = *static_cast<SweepLog*>(ctx);
+    log.vertex.push_back(v);
+    log.below.push_back(below);
+    log.low_in.push_back(ins.empty() ? kNone : ins.front());
+    log.outs.insert(log.outs.end(), outs.begin(), outs.end());
+    log.out_start.push_back(static_cast<std::uint32_t>(log.outs.size()));
+  }
+};
+
+// The boundary of the result as simple cycles of graph vertex ids, each with
+// the result on its left; per graph edge, its cycle (kNone: not boundary)
+// and whether the cycle runs it from a to b.
+struct Cycles {
+  std::vector<std::uint32_t> start{0};  // cycle c: verts[start[c] .. start[c + 1])
+  std::vector<std::uint32_t> verts;
+  std::vector<std::uint32_t> cycle_of;  // per graph edge
+  std::vector<std::uint8_t> forward;    // per graph edge
+  std::size_t count() const { return start.size() - 1; }
+};
+
+// Steps 3 and 4: boundary edges, sector pairing, splitting at repeated
+// vertices.
+struct Dir {
+  std::uint32_t from, to, edge;
+};
+// Per-thread working storage of the tracing (capacity kept between calls).
+struct TraceSpace {
+  std::vector<Dir> bd;
+  std::vector<std::uint32_t> rstart, rays, fill, next, at, stack, below_of, above_of;
+  std::vector<std::uint8_t> used, seen;
+};
+
+template <Kernel K, class S>
+void trace_cycles(const std::vector<typename K::Point>& pts, const S& s, const OpFill& keep,
+                  TraceSpace& ws, Cycles& out) {
+  out.start.assign(1, 0);
+  out.verts.clear();
+  out.cycle_of.assign(s.edges.size(), kNone);
+  out.forward.assign(s.edges.size(), 0);
+  std::vector<Dir>& bd = ws.bd;
+  bd.clear();
+  for (std::uint32_t e = 0; e < s.edges.size(); ++e) {
+    if (!s.live[e] || s.edges[e].w == 0) continue;
+    const bool above = keep(s.wind[e]), below = keep(s.wind[e] - s.edges[e].w);
+    if (above == below) continue;
+    out.forward[e] = above ? 1 : 0;
+    if (above)
+      bd.push_back({s.edges[e].a, s.edges[e].b, e});
+    else
+      bd.push_back({s.edges[e].b, s.edges[e].a, e});
+  }
+  const std::size_t n = pts.size(), m = bd.size();
+  // Rays at each vertex: 2i = edge i leaving its origin, 2i + 1 = edge i
+  // arriving at its destination (pointing back to the origin).
+  std::vector<std::uint32_t>&rstart = ws.rstart, &rays = ws.rays;
+  rstart.assign(n + 1, 0);
+  rays.resize(2 * m);
+  for (const Dir& d : bd) ++rstart[d.from + 1], ++rstart[d.to + 1];
+  std::partial_sum(rstart.begin(), rstart.end(), rstart.begin());
+  {
+    std::vector<std::uint32_t>& fill = ws.fill;
+    fill.assign(rstart.begin(), rstart.end() - 1);
+    for (std::uint32_t i = 0; i < m; ++i) {
+      rays[fill[bd[i].from]++] = 2 * i;
+      rays[fill[bd[i].to]++] = 2 * i + 1;
+    }
+  }
+  auto far = [&](std::uint32_t r) { return r & 1 ? bd[r / 2].from : bd[r / 2].to; };
+  std::vector<std::uint32_t>& next = ws.next;  // boundary edge -> the next one on its walk
+  next.assign(m, kNone);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const std::uint32_t b = rstart[v], e = rstart[v + 1];
+    if (e - b == 2) {  // one in, one out
+      const std::uint32_t r0 = rays[b], r1 = rays[b + 1];
+      if ((r0 & 1) == (r1 & 1)) throw std::logic_error("boolean: unbalanced boundary vertex");
+      if (r0 & 1)
+        next[r0 / 2] = r1 / 2;
+      else
+        next[r1 / 2] = r0 / 2;
+      continue;
+    }
+    if (e == b) continue;
+    // Counter-clockwise order from just after straight down: the right half
+    // (far end after v) first, then the left half.
+    std::sort(rays.begin() + b, rays.begin() + e, [&](std::uint32_t r1, std::uint32_t r2) {
+      const std::uint32_t d1 = far(r1), d2 = far(r2);
+      const int g1 = d1 > v ? 0 : 1, g2 = d2 > v ? 0 : 1;
+      if (g1 != g2) return g1 < g2;
+      return s.orient3(v, d1, d2) > 0;
+    });
+    const std::uint32_t deg = e - b;
+    for (std::uint32_t i = 0; i < deg; ++i) {
+      const std::uint32_t r = rays[b + i];
+      if (!(r & 1)) continue;
+      const std::uint32_t partner = rays[b + (i + deg - 1) % deg];  // next clockwise
+      if (partner & 1) throw std::logic_error("boolean: boundary rays do not alternate");
+      next[r / 2] = partner / 2;
+    }
+  }
+  out.verts.reserve(m);
+  std::vector<std::uint8_t>& used = ws.used;
+  used.assign(m, 0);
+  std::vector<std::uint32_t>& at = ws.at;  // position of a vertex on the stack
+  at.assign(n, kNone);
+  std::vector<std::uint32_t>& stack = ws.stack;  // boundary edges of the walk so far
+  auto emit = [&](std::size_t from) {            // stack[from ..) closes into a cycle
+    const auto c = static_cast<std::uint32_t>(out.count());
+    for (std::size_t j = from; j < stack.size(); ++j) {
+      const Dir& d = bd[stack[j]];
+      out.verts.push_back(d.from);
+      out.cycle_of[d.edge] = c;
+      at[d.from] = kNone;
+    }
+    out.start.push_back(static_cast<std::uint32_t>(out.verts.size()));
+    stack.resize(from);
+  };
+  for (std::uint32_t e0 = 0; e0 < m; ++e0) {
+    if (used[e0]) continue;
+    stack.clear();
+    std::uint32_t e = e0;
+    do {
+      if (e == kNone || used[e]) throw std::logic_error("boolean: boundary walk is not closed");
+      used[e] = 1;
+      const std::uint32_t v = bd[e].from;
+      if (at[v] != kNone) emit(at[v]);  // back at v: the loop since its last visit
+      at[v] = static_cast<std::uint32_t>(stack.size());
+      stack.push_back(e);
+      e = next[e];
+    } while (e != e0);
+    emit(0);
+  }
+}
+
+// Step 5: the parent cycle of every cycle (kNone at top level) and its
+// orientation, by replaying the sweep: for every edge, the innermost cycle
+// containing the points just below and just above it, propagated upward
+// through each vertex's out-edges from the face below the vertex.
+struct Nesting {
+  std::vector<std::uint32_t> parent;
+  std::vector<std::uint8_t> ccw;
+};
+
+template <class Orient>
+Nesting nest_cycles(const Cycles& cy, const SweepLog& log, std::size_t num_edges,
+                    const Orient& orient3, TraceSpace& ws) {
+  const std::size_t C = cy.count();
+  Nesting nest;
+  nest.parent.assign(C, kNone);
+  nest.ccw.assign(C, 0);
+  std::vector<std::uint8_t>& seen = ws.seen;
+  seen.assign(C, 0);
+  for (std::uint32_t c = 0; c < C; ++c) {
+    const std::uint32_t b = cy.start[c], e = cy.start[c + 1];
+    if (e - b < 3) throw std::logic_error("boolean: degenerate boundary cycle");
+    const std::uint32_t mi = static_cast<std::uint32_t>(
+        std::min_element(cy.verts.begin() + b, cy.verts.begin() + e) - cy.verts.begin());
+    // The smallest vertex is a strict turn of a simple cycle: its sign is
+    // the orientation.
+    const int o = orient3(cy.verts[mi == b ? e - 1 : mi - 1], cy.verts[mi],
+                          cy.verts[mi + 1 == e ? b : mi + 1]);
+    if (o == 0) throw std::logic_error("boolean: a boundary cycle without a corner");
+    nest.ccw[c] = o > 0 ? 1 : 0;
+  }
+  if (std::find(nest.ccw.begin(), nest.ccw.end(), 0) == nest.ccw.end())
+    return nest;  // no holes, so no islands: every shell is at top level
+  std::vector<std::uint32_t>&below_of = ws.below_of, &above_of = ws.above_of;
+  below_of.assign(num_edges, kNone);
+  above_of.assign(num_edges, kNone);
+  for (std::size_t i = 0; i < log.vertex.size(); ++i) {
+    std::uint32_t F = log.low_in[i] != kNone  ? below_of[log.low_in[i]]
+                      : log.below[i] != kNone ? above_of[log.below[i]]
+                                              : kNone;
+    for (std::uint32_t k = log.out_start[i]; k < log.out_start[i + 1]; ++k) {
+      const std::uint32_t o = log.outs[k];
+      below_of[o] = F;
+      const std::uint32_t X = cy.cycle_of[o];
+      if (X != kNone) {
+        if (!seen[X]) {  // X's lower edge at its smallest vertex: F is outside X
+          seen[X] = 1;
+          nest.parent[X] = F;
+        }
+        // Above o is X's bounded side iff X runs o left to right and is
+        // counter-clockwise, or runs it right to left and is clockwise.
+        F = (cy.forward[o] != 0) == (nest.ccw[X] != 0) ? X : nest.parent[X];
+      }
+      above_of[o] = F;
+    }
+  }
+  for (std::uint32_t c = 0; c < C; ++c) {
+    const std::uint32_t p = nest.parent[c];
+    if (p != kNone && nest.ccw[p] == nest.ccw[c])
+      throw std::logic_error("boolean: a cycle nested in one of the same orientation");
+    if (p == kNone && !nest.ccw[c]) throw std::logic_error("boolean: a hole outside every shell");
+  }
+  return nest;
+}
+
+// Assembles the canonical result from the cycles (graph ids are in
+// lexicographic point order, so ordering id sequences orders the rings).
+template <Kernel K, class Orient>
+BooleanResult<typename K::FT> assemble(const std::vector<typename K::Point>& pts, const Cycles& cy,
+                                       const Nesting& nest, const Orient& orient3) {
+  using FT = typename K::FT;
+  const std::size_t C = cy.count();
+  // Each cycle without its straight-through vertices, from its smallest.
+  std::vector<std::vector<std::uint32_t>> ring(C);
+  for (std::uint32_t c = 0; c < C; ++c) {
+    const std::uint32_t b = cy.start[c], e = cy.start[c + 1], len = e - b;
+    auto& r = ring[c];
+    for (std::uint32_t i = 0; i < len; ++i) {
+      const std::uint32_t p = cy.verts[b + (i + len - 1) % len], v = cy.verts[b + i],
+                          q = cy.verts[b + (i + 1) % len];
+      if (orient3(p, v, q) != 0) r.push_back(v);
+    }
+    if (r.size() < 3) throw std::logic_error("boolean: a boundary cycle with under 3 corners");
+    std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
+  }
+  // Shells and their holes.
+  std::vector<std::uint32_t> shells;
+  std::vector<std::vector<std::uint32_t>> holes_of(C);
+  for (std::uint32_t c = 0; c < C; ++c) {
+    if (nest.ccw[c])
+      shells.push_back(c);
+    else
+      holes_of[nest.parent[c]].push_back(c);
+  }
+  auto ring_less = [&](std::uint32_t x, std::uint32_t y) { return ring[x] < ring[y]; };
+  for (auto& h : holes_of) std::sort(h.begin(), h.end(), ring_less);
+  std::sort(shells.begin(), shells.end(), ring_less);  // distinct shells differ
+  std::vector<std::uint32_t> poly_of(C, kNone), hole_index(C, kNone);
+  for (std::uint32_t i = 0; i < shells.size(); ++i) {
+    poly_of[shells[i]] = i;
+    const auto& h = holes_of[shells[i]];
+    for (std::uint32_t j = 0; j < h.size(); ++j) hole_index[h[j]] = j;
+  }
+  BooleanResult<FT> res;
+  res.polygons.reserve(shells.size());
+  auto points = [&](std::uint32_t c) {
+    Ring<FT> r;
+    r.reserve(ring[c].size());
+    for (std::uint32_t v : ring[c]) r.push_back(pts[v]);
+    return r;
+  };
+  for (std::uint32_t sh : shells) {
+    std::vector<Ring<FT>> holes;
+    holes.reserve(holes_of[sh].size());
+    for (std::uint32_t h : holes_of[sh]) holes.push_back(points(h));
+    res.polygons.emplace_back(points(sh), std::move(holes));
+    const std::uint32_t hole = nest.parent[sh];
+    if (hole == kNone) {
+      res.parent.push_back(-1);
+      res.parent_hole.push_back(-1);
+    } else {
+      res.parent.push_back(static_cast<std::int32_t>(poly_of[nest.parent[hole]]));
+      res.parent_hole.push_back(static_cast<std::int32_t>(hole_index[hole]));
+    }
+  }
+  return res;
+}
+
+template <Kernel K>
+std::vector<Ring<typename K::FT>> rings_of(const MultiPolygon<typename K::FT>& mp) {
+  std::vector<Ring<typename K::FT>> rings;
+  for (const auto& poly : mp)
+    for (std::size_t i = 0; i < poly.num_rings(); ++i) rings.push_back(poly.ring(i));
+  return rings;
+}
+
+// +1 / -1: a strictly convex ring (at least 3 vertices, no repeated or
+// collinear vertices, turning once) counter-clockwise / clockwise; 0: not.
+template <Kernel K>
+int convex_sign(const Ring<typename K::FT>& r) {
+  const std::size_t n = r.size();
+  if (n < 3) return 0;
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int o = orient<K>(r[i], r[(i + 1) % n], r[(i + 2) % n]);
+    if (o == 0 || (sign != 0 && o != sign)) return 0;
+    sign = o;
+  }
+  // Turning once (not a spiral): along the ring the sign of the edges' x
+  // direction changes exactly twice, and so does the y direction's.
+  for (int axis = 0; axis < 2; ++axis) {
+    int first = 0, last = 0, changes = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = r[i];
+      const auto& q = r[(i + 1) % n];
+      const int d = axis == 0 ? K::compare(q.x, p.x) : K::compare(q.y, p.y);
+      if (d == 0) continue;
+      if (first == 0) first = d;
+      if (last != 0 && d != last) ++changes;
+      last = d;
+    }
+    if (last != first) ++changes;
+    if (changes != 2) return 0;
+  }
+  return sign;
+}
+
+}  // namespace
+
+template <Kernel K>
+BooleanResult<typename K::FT> boolean_op(BooleanOp op,
+                                         std::span<const Ring<typename K::FT>> subject,
+                                         std::span<const Ring<typename K::FT>> clip,
+                                         const BooleanOptions& opts) {
+  using P = typename K::Point;
+  const std::size_t na = check_rings<K>(subject, "boolean: subject ring ");
+  check_rings<K>(clip, "boolean: clip ring ", na);
+  const OpFill keep{op, opts.subject_rule(), opts.clip_rule()};
+
+  // Convex-window fast path (exact kernel): each subject ring through the
+  // Sutherland-Hodgman pipeline (raw mode keeps the winding number of every
+  // point inside the window and gives 0 outside), then the subject's region
+  // of the clipped rings. The regularized region is the same, and so is its
+  // canonical form. The rounded kernels would round the pipeline's
+  // crossings, so they take the general path.
+  if constexpr (std::is_same_v<K, ExactKernel>) {
+    if (opts.convex_fast_path && op == BooleanOp::intersection && clip.size() == 1) {
+      const int sign = convex_sign<K>(clip[0]);
+      if (sign != 0) {
+        BooleanResult<typename K::FT> res;
+        if (fills(opts.clip_rule(), sign)) {
+          const ConvexWindow<K> window = ConvexWindow<K>::make(clip[0], "boolean: clip ring 0");
+          PolygonClipOptions po;
+          po.mode = PolygonClipMode::raw;
+          std::vector<Ring<typename K::FT>> cut;
+          for (const auto& r : subject) {
+            if (r.size() < 3) continue;  // no area, no winding
+            for (const auto& piece : clip_polygon<K>(Polygon<typename K::FT>(r), window, po))
+              for (std::size_t i = 0; i < piece.num_rings(); ++i)
+                if (piece.ring(i).size() >= 3) cut.push_back(piece.ring(i));
+          }
+          BooleanOptions inner;
+          inner.fill = opts.subject_rule();
+          inner.convex_fast_path = false;
+          res = boolean_op<K>(BooleanOp::union_, std::span<const Ring<typename K::FT>>(cut), {},
+                              inner);
+        }
+        res.path = BooleanPath::convex;
+        return res;
+      }
+    }
+  }
+
+  Graph<K>& g = boolean_graph<K>();
+  {
+    std::vector<P> input;
+    input.reserve(na);
+    for (const auto& r : subject) input.insert(input.end(), r.begin(), r.end());
+    for (const auto& r : clip) input.insert(input.end(), r.begin(), r.end());
+    tess::detail::sort_points(g, input);
+  }
+  {
+    std::size_t base = 0;
+    auto add = [&](std::span<const Ring<typename K::FT>> rings, std::int64_t unit) {
+      for (const auto& r : rings) {
+        for (std::size_t j = 0; j < r.size(); ++j) {
+          const std::uint32_t a = g.gid[base + j], b = g.gid[base + (j + 1) % r.size()];
+          if (a < b)
+            g.edges.push_back({a, b, unit});
+          else if (b < a)
+            g.edges.push_back({b, a, -unit});
+        }
+        base += r.size();
+      }
+    };
+    add(subject, 1);
+    add(clip, kClipUnit);
+  }
+  BooleanPath path = BooleanPath::simple;
+  thread_local SweepLog log;
+  auto finish = [&](Sweep<K, OpFill>& s) {
+    thread_local TraceSpace ws;
+    thread_local Cycles cy;
+    trace_cycles<K>(g.pts, s, keep, ws, cy);
+    auto orient3 = [&s](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      return s.orient3(a, b, c);
+    };
+    const Nesting nest = nest_cycles(cy, log, s.edges.size(), orient3, ws);
+    BooleanResult<typename K::FT> res = assemble<K>(g.pts, cy, nest, orient3);
+    res.path = path;
+    return res;
+  };
+  {
+    log.clear();
+    Sweep<K, OpFill> s(g.pts, g.edges, keep);
+    s.skip_diagonals();
+    s.set_hook(&SweepLog::hook, &log);
+    if (s.run()) {
+      path = s.repaired() ? BooleanPath::touching : BooleanPath::simple;
+      return finish(s);
+    }
+  }
+  path = BooleanPath::general;
+  tess::detail::node(g);
+  log.clear();
+  Sweep<K, OpFill> s(g.pts, g.edges, keep);
+  s.skip_diagonals();
+  s.set_hook(&SweepLog::hook, &log);
+  if (!s.run()) throw std::logic_error("boolean: edges still cross after noding");
+  return finish(s);
+}
+
+template <Kernel K>
+BooleanResult<typename K::FT> boolean_op(BooleanOp op, const MultiPolygon<typename K::FT>& subject,
+                                         const MultiPolygon<typename K::FT>& clip,
+                                         const BooleanOptions& opts) {
+  const auto a = rings_of<K>(subject);
+  const auto b = rings_of<K>(clip);
+  return boolean_op<K>(op, std::span<const Ring<typename K::FT>>(a),
+                       std::span<const Ring<typename K::FT>>(b), opts);
+}
+
+// ---------------------------------------------------------------------------
+// Polylines against a region (exact, then rounded).
+// ---------------------------------------------------------------------------
+
+template <Kernel K>
+PolylineClipResult<typename K::FT> clip_polylines(std::span<const Polyline<typename K::FT>> lines,
+                                                  std::span<const Ring<typename K::FT>> rings,
+                                                  FillRule fill) {
+  using FT = typename K::FT;
+  using E = ExactKernel;
+  using Q = E::Point;
+  const std::size_t nr = check_rings<K>(rings, "clip_polylines: ring ");
+  check_rings<K>(lines, "clip_polylines: polyline ", nr);
+  auto exact = [](const Point2<FT>& p) {
+    return Q{K::to_rational(p.x, 0), K::to_rational(p.y, 0)};
+  };
+  std::vector<Q> input;
+  for (const auto& r : rings)
+    for (const auto& p : r) input.push_back(exact(p));
+  for (const auto& l : lines)
+    for (const auto& p : l) input.push_back(exact(p));
+  Graph<E> g;
+  tess::detail::sort_points(g, input);
+  std::size_t base = 0;
+  for (const auto& r : rings) {
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      const std::uint32_t a = g.gid[base + j], b = g.gid[base + (j + 1) % r.size()];
+      if (a < b)
+        g.edges.push_back({a, b, 1});
+      else if (b < a)
+        g.edges.push_back({b, a, -1});
+    }
+    base += r.size();
+  }
+  const std::size_t line_base = base;
+  for (const auto& l : lines) {
+    for (std::size_t j = 0; j + 1 < l.size(); ++j) {
+      const std::uint32_t a = g.gid[base + j], b = g.gid[base + j + 1];
+      if (a != b) g.edges.push_back({std::min(a, b), std::max(a, b), kClipUnit});
+    }
+    base += l.size();
+  }
+  const std::vector<Q> original = input;  // for id lookup after noding
+  const OpFill label{BooleanOp::intersection, fill, FillRule::nonzero};
+  std::optional<Sweep<E, OpFill>> sw;
+  sw.emplace(g.pts, g.edges, label);
+  sw->skip_diagonals();
+  if (!sw->run()) {
+    sw.reset();
+    g = tess::detail::node_exact(g);
+    sw.emplace(g.pts, g.edges, label);
+    sw->skip_diagonals();
+    if (!sw->run()) throw std::logic_error("clip_polylines: edges still cross after noding");
+  }
+  Sweep<E, OpFill>& s = *sw;
+  auto id_of = [&](const Q& p) {
+    const auto it = std::lower_bound(g.pts.begin(), g.pts.end(), p, tess::detail::lex_less<Q>);
+    return static_cast<std::uint32_t>(it - g.pts.begin());
+  };
+  // Polyline edges at each vertex, with their side.
+  const std::size_t n = g.pts.size();
+  std::vector<std::uint32_t> start(n + 1, 0), list;
+  std::vector<std::uint32_t> pl;
+  for (std::uint32_t e = 0; e < s.edges.size(); ++e)
+    if (s.live[e] && wind_b(s.edges[e].w) != 0) pl.push_back(e);
+  for (std::uint32_t e : pl) ++start[s.edges[e].a + 1], ++start[s.edges[e].b + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  list.resize(start[n]);
+  {
+    std::vector<std::uint32_t> f(start.begin(), start.end() - 1);
+    for (std::uint32_t e : pl) list[f[s.edges[e].a]++] = e, list[f[s.edges[e].b]++] = e;
+  }
+  auto inside = [&](std::uint32_t e) {
+    const std::int64_t up = s.wind[e], down = s.wind[e] - s.edges[e].w;
+    return fills(fill, wind_a(up)) || fills(fill, wind_a(down));
+  };
+  PolylineClipResult<FT> res;
+  auto round = [](const Q& q) {
+    return Point2<FT>{K::from_rational(q.x, 0), K::from_rational(q.y, 0)};
+  };
+  base = line_base;
+  for (const auto& l : lines) {
+    Polyline<FT> cur;
+    int side = -1;  // of `cur`
+    auto flush = [&]() {
+      if (cur.size() >= 2) (side ? res.inside : res.outside).push_back(std::move(cur));
+      cur.clear();
+    };
+    auto append = [&](const Point2<FT>& p) {
+      if (cur.empty() || !(cur.back() == p)) cur.push_back(p);
+    };
+    for (std::size_t j = 0; j + 1 < l.size(); ++j) {
+      std::uint32_t c = id_of(original[base + j]);
+      const std::uint32_t t = id_of(original[base + j + 1]);
+      if (c == t) continue;
+      while (c != t) {
+        std::uint32_t step = kNone, to = kNone;
+        for (std::uint32_t i = start[c]; i < start[c + 1]; ++i) {
+          const std::uint32_t e = list[i];
+          const std::uint32_t d = s.edges[e].a == c ? s.edges[e].b : s.edges[e].a;
+          if (s.orient3(c, d, t) != 0) continue;
+          if (c < t ? (d > c && d <= t) : (d < c && d >= t)) {
+            step = e;
+            to = d;
+            break;
+          }
+        }
+        if (step == kNone) throw std::logic_error("clip_polylines: lost the polyline's path");
+        const int sd = inside(step) ? 1 : 0;
+        if (sd != side) {
+          Point2<FT> from = cur.empty() ? round(g.pts[c]) : cur.back();
+          flush();
+          side = sd;
+          append(from);
+        }
+        append(round(g.pts[to]));
+        c = to;
+      }
+    }
+    flush();
+    base += l.size();
+  }
+  // Pieces whose rounded points all coincide were dropped by flush().
+  return res;
+}
+
+#define CLIPKIT_BOOLEAN_INSTANTIATE(K)                                                            \
+  template BooleanResult<K::FT> boolean_op<K>(BooleanOp, std::span<const Ring<K::FT>>,            \
+                                              std::span<const Ring<K::FT>>,                       \
+                                              const BooleanOptions&);                             \
+  template BooleanResult<K::FT> boolean_op<K>(BooleanOp, const MultiPolygon<K::FT>&,              \
+                                              const MultiPolygon<K::FT>&, const BooleanOptions&); \
+  template PolylineClipResult<K::FT> clip_polylines<K>(std::span<const Polyline<K::FT>>,          \
+                                                       std::span<const Ring<K::FT>>, FillRule);
+CLIPKIT_BOOLEAN_INSTANTIATE(FloatKernel)
+CLIPKIT_BOOLEAN_INSTANTIATE(FixedKernel)
+CLIPKIT_BOOLEAN_INSTANTIATE(ExactKernel)
+#undef CLIPKIT_BOOLEAN_INSTANTIATE
+
+}  // namespace clipkit

@@ -1,0 +1,726 @@
+// Internal: the planar machinery shared by tessellation (src/tess/triangulate.cpp)
+// and the Boolean operations (src/clip/boolean.cpp): the vertex-sorted edge
+// graph, exact orientation of graph vertices, the sweep (winding labels,
+// touching repair, crossing detection, monotone-decomposition diagonals),
+// exact noding and snap rounding. See docs/ALGORITHMS.md, "Tessellation" and
+// "Boolean operations".
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <memory_resource>
+#include <numeric>
+#include <set>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "clipkit/core/error.hpp"
+#include "clipkit/core/fill_rule.hpp"
+#include "clipkit/core/kernel.hpp"
+#include "clipkit/core/rational.hpp"
+#include "snap_round.hpp"
+
+namespace clipkit::tess::detail {
+
+inline constexpr std::uint32_t kNone = 0xffffffffu;
+using clipkit::detail::lex_less;
+
+// Sort by (a, b), sum multiplicities of equal pairs, drop zero.
+inline void merge_edges(std::vector<GraphEdge>& edges) {
+  std::sort(edges.begin(), edges.end(), [](const GraphEdge& x, const GraphEdge& y) {
+    return x.a < y.a || (x.a == y.a && x.b < y.b);
+  });
+  std::size_t n = 0;
+  for (const GraphEdge& e : edges) {
+    if (n > 0 && edges[n - 1].a == e.a && edges[n - 1].b == e.b)
+      edges[n - 1].w += e.w;
+    else
+      edges[n++] = e;
+  }
+  edges.resize(n);
+  std::erase_if(edges, [](const GraphEdge& e) { return e.w == 0; });
+}
+
+// Points sorted and unique; src[i] = smallest input index at point i, or
+// kNone for a Steiner point; edges a < b, merged.
+template <Kernel K>
+struct Graph {
+  std::vector<typename K::Point> pts;
+  std::vector<std::uint32_t> src;
+  std::vector<GraphEdge> edges;
+  std::vector<std::uint32_t> order, gid;  // scratch of the construction
+  struct Keyed {
+    typename K::FT x, y;
+    std::uint32_t i;
+  };
+  std::vector<Keyed> keyed;
+};
+
+template <Kernel K>
+Graph<K>& graph_space() {
+  thread_local Graph<K> g;
+  return g;
+}
+
+// Validates ring coordinates for kernel K: float NaN / infinite / outside the
+// domain, fixed -2^31 (InvalidInput naming `where` + "r vertex j"); more than
+// 2^32 - 2 vertices in all (counting `already` vertices checked before).
+// Returns the vertex count.
+template <Kernel K>
+std::size_t check_rings(std::span<const std::vector<typename K::Point>> rings,
+                        std::string_view where, std::size_t already = 0) {
+  std::size_t total = already;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    total += rings[r].size();
+    if constexpr (std::is_same_v<K, FloatKernel>) {
+      for (std::size_t j = 0; j < rings[r].size(); ++j) {
+        const auto& p = rings[r][j];
+        if (FloatKernel::in_domain(p.x) && FloatKernel::in_domain(p.y)) [[likely]]
+          continue;
+        const std::string at =
+            std::string(where) + std::to_string(r) + " vertex " + std::to_string(j);
+        FloatKernel::check(p.x, at);
+        FloatKernel::check(p.y, at);
+      }
+    } else if constexpr (std::is_same_v<K, FixedKernel>) {
+      for (std::size_t j = 0; j < rings[r].size(); ++j)
+        if (rings[r][j].x == INT32_MIN || rings[r][j].y == INT32_MIN)
+          throw InvalidInput(std::string(where) + std::to_string(r) + " vertex " +
+                             std::to_string(j) +
+                             ": coordinate -2147483648 is outside the fixed kernel range |v| <= "
+                             "2^31 - 1");
+    }
+  }
+  if (total >= kNone)
+    throw InvalidInput(std::string(where.substr(0, where.find(':') + 1)) + " " +
+                       std::to_string(total) + " vertices; at most 2^32 - 2 are supported");
+  return total;
+}
+
+// Fills g.pts (the distinct input points, lexicographically sorted), g.src
+// (the smallest input index at each) and g.gid (input index -> point id);
+// clears g.edges.
+template <Kernel K>
+void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
+  const std::size_t N = input.size();
+  g.pts.clear();
+  g.src.clear();
+  g.edges.clear();
+  std::vector<std::uint32_t>& gid = g.gid;
+  gid.resize(N);
+  std::vector<std::uint32_t>& order = g.order;
+  order.resize(N);
+  std::iota(order.begin(), order.end(), 0u);
+  if constexpr (std::is_same_v<K, ExactKernel>) {
+    std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+      if (lex_less(input[i], input[j])) return true;
+      if (lex_less(input[j], input[i])) return false;
+      return i < j;
+    });
+  } else {  // sort the coordinates themselves (no indirection)
+    auto& keyed = g.keyed;
+    keyed.resize(N);
+    for (std::uint32_t i = 0; i < N; ++i) keyed[i] = {input[i].x, input[i].y, i};
+    std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) {
+      return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.i < q.i)));
+    });
+    for (std::uint32_t i = 0; i < N; ++i) order[i] = keyed[i].i;
+  }
+  for (std::uint32_t i : order) {
+    if (g.pts.empty() || !(g.pts.back() == input[i])) {
+      g.pts.push_back(input[i]);
+      g.src.push_back(i);
+    }
+    gid[i] = static_cast<std::uint32_t>(g.pts.size() - 1);
+  }
+}
+
+// Orientation of three graph vertices. The exact kernel caches, per vertex,
+// whether it is exactly a double in the float domain (input that came from
+// doubles or integers): then the float kernel's exact predicate decides, with
+// no rational arithmetic and no per-call test of the operands.
+template <Kernel K>
+class Orienter {
+ public:
+  explicit Orienter(const std::vector<typename K::Point>& pts) : pts_(pts) {}
+  int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    return orient<K>(pts_[a], pts_[b], pts_[c]);
+  }
+
+ private:
+  const std::vector<typename K::Point>& pts_;
+};
+
+// Float kernel: vertices whose coordinates are integers below 2^26 in
+// magnitude (integer data, pixel and map grids) are decided in int64 (exact:
+// differences < 2^27, products < 2^54), which settles collinear triples
+// without the filter's exact fallback; anything else goes to the kernel.
+template <>
+class Orienter<FloatKernel> {
+ public:
+  explicit Orienter(const std::vector<FloatKernel::Point>& pts) : pts_(pts) {
+    ints_.resize(pts.size());
+    small_.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double x = pts[i].x, y = pts[i].y;
+      small_[i] = std::fabs(x) < 0x1p26 && std::fabs(y) < 0x1p26 && x == std::trunc(x) &&
+                  y == std::trunc(y);
+      if (small_[i]) ints_[i] = {static_cast<std::int64_t>(x), static_cast<std::int64_t>(y)};
+    }
+  }
+  int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    if (small_[a] & small_[b] & small_[c]) {
+      const auto &p = ints_[a], &q = ints_[b], &r = ints_[c];
+      const std::int64_t v = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+      return (v > 0) - (v < 0);
+    }
+    return orient<FloatKernel>(pts_[a], pts_[b], pts_[c]);
+  }
+
+ private:
+  const std::vector<FloatKernel::Point>& pts_;
+  std::vector<Point2<std::int64_t>> ints_;
+  std::vector<std::uint8_t> small_;
+};
+
+template <>
+class Orienter<ExactKernel> {
+ public:
+  explicit Orienter(const std::vector<ExactKernel::Point>& pts) : pts_(pts) {
+    approx_.resize(pts.size());
+    err_.resize(pts.size());
+    dyadic_.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      dyadic_[i] = ExactKernel::as_double(pts[i].x, approx_[i].x) &&
+                   ExactKernel::as_double(pts[i].y, approx_[i].y);
+      if (dyadic_[i]) continue;
+      // mpq_get_d truncates: |v - d| < ulp(d) <= 2^-52 |d|, plus an absolute
+      // term for values at or below the normal range.
+      approx_[i] = {pts[i].x.get_d(), pts[i].y.get_d()};
+      err_[i] = {std::fabs(approx_[i].x) * 0x1p-52 + 0x1p-1021,
+                 std::fabs(approx_[i].y) * 0x1p-52 + 0x1p-1021};
+    }
+  }
+  int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const auto &p = approx_[a], &q = approx_[b], &r = approx_[c];
+    if (dyadic_[a] && dyadic_[b] && dyadic_[c])
+      return fp::diff_det_sign(q.x, p.x, r.y, p.y, q.y, p.y, r.x, p.x);
+    // Interval filter: each difference D carries |D - d| <= E (input errors
+    // plus its rounding), each product and the final difference add their
+    // rounding; the bound is itself computed with rounding, hence the slack.
+    constexpr double u = 0x1p-53;
+    const auto &ep = err_[a], &eq = err_[b], &er = err_[c];
+    const double d1 = q.x - p.x, d2 = r.y - p.y, d3 = q.y - p.y, d4 = r.x - p.x;
+    const double e1 = eq.x + ep.x + u * std::fabs(d1), e2 = er.y + ep.y + u * std::fabs(d2);
+    const double e3 = eq.y + ep.y + u * std::fabs(d3), e4 = er.x + ep.x + u * std::fabs(d4);
+    const double P = d1 * d2, Q = d3 * d4, det = P - Q;
+    const double eP = std::fabs(d1) * e2 + std::fabs(d2) * e1 + e1 * e2 + u * std::fabs(P);
+    const double eQ = std::fabs(d3) * e4 + std::fabs(d4) * e3 + e3 * e4 + u * std::fabs(Q);
+    const double bound = (eP + eQ + u * std::fabs(det)) * (1 + 16 * u) + 0x1p-1000;
+    if (std::isfinite(bound) && std::fabs(det) > bound) return det > 0 ? 1 : -1;
+    return orient<ExactKernel>(pts_[a], pts_[b], pts_[c]);
+  }
+
+ private:
+  const std::vector<ExactKernel::Point>& pts_;
+  std::vector<Point2<double>> approx_, err_;  // err_: 0 for dyadic points
+  std::vector<std::uint8_t> dyadic_;
+};
+
+// Per-thread working storage of the sweep and the face tracing: reused from
+// call to call (cleared, capacity kept), so a tessellation allocates little
+// beyond its result and does not hand pages back to the system and fault them
+// in again on the next call. It keeps the capacity of the largest input seen
+// on the thread. One sweep at a time per thread (a sweep never starts
+// another one).
+struct SweepSpace {
+  std::vector<GraphEdge> edges;
+  std::vector<std::int64_t> wind;
+  std::vector<std::uint8_t> live, merge;
+  std::vector<std::uint32_t> helper, out_start, out_list, fill, ins, outs;
+  std::vector<std::array<std::uint32_t, 2>> diagonals;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> extra;  // a min-heap
+  std::vector<std::byte> pool;
+  // face tracing
+  std::vector<std::array<std::uint32_t, 2>> und;
+  std::vector<std::uint8_t> left, seen;
+  std::vector<std::uint32_t> start, list, pos, cyc;
+  std::vector<std::pair<std::uint32_t, int>> seq, stack;
+};
+
+inline SweepSpace& sweep_space() {
+  thread_local SweepSpace space;
+  return space;
+}
+
+// ---------------------------------------------------------------------------
+// The sweep.
+// ---------------------------------------------------------------------------
+// The fill of a face from its winding value (tessellation: one fill rule).
+struct RuleFill {
+  FillRule rule;
+  bool operator()(std::int64_t w) const { return fills(rule, static_cast<int>(w)); }
+};
+
+// `Filled` decides whether a face with a given winding value is filled (it
+// steers only the monotone-decomposition diagonals; `decompose` false skips
+// them). Winding values are sums of edge multiplicities, so any additive
+// encoding works (the Boolean operations pack two operands' windings).
+template <Kernel K, class Filled = RuleFill>
+class Sweep {
+ public:
+  using P = typename K::Point;
+
+  Sweep(const std::vector<P>& pts, const std::vector<GraphEdge>& in, Filled filled,
+        SweepSpace& ws = sweep_space())
+      : edges(ws.edges),
+        wind(ws.wind),
+        live(ws.live),
+        diagonals(ws.diagonals),
+        pts_(pts),
+        orient_(pts),
+        filled_(filled),
+        ws_(ws),
+        out_start_(ws.out_start),
+        out_list_(ws.out_list),
+        extra_(ws.extra),
+        helper_(ws.helper),
+        merge_(ws.merge),
+        ins_(ws.ins),
+        outs_(ws.outs),
+        pool_bytes_(reserve_pool(ws, in.size())),
+        pool_(ws.pool.data(), pool_bytes_, std::pmr::new_delete_resource()),
+        status_(Cmp{this}, &pool_) {
+    edges.assign(in.begin(), in.end());
+    diagonals.clear();
+    extra_.clear();
+    const std::size_t n = pts_.size();
+    out_start_.assign(n + 1, 0);
+    for (const GraphEdge& e : edges) ++out_start_[e.a + 1];
+    std::partial_sum(out_start_.begin(), out_start_.end(), out_start_.begin());
+    out_list_.resize(edges.size());
+    ws_.fill.assign(out_start_.begin(), out_start_.end() - 1);
+    for (std::uint32_t i = 0; i < edges.size(); ++i) out_list_[ws_.fill[edges[i].a]++] = i;
+    wind.assign(edges.size(), 0);
+    live.assign(edges.size(), 0);
+    helper_.assign(edges.size(), kNone);
+    merge_.assign(edges.size(), 0);
+  }
+  Sweep(const Sweep&) = delete;
+  Sweep& operator=(const Sweep&) = delete;
+
+  // No monotone-decomposition diagonals (callers that need only the labels).
+  void skip_diagonals() { decompose_ = false; }
+  // Called at every vertex v with edges, after its out-edges are collected
+  // (sorted bottom to top, merged) and before they enter the status: `below`
+  // is the edge directly below v that does not end at v (kNone if none);
+  // `ins` the edges ending at v, bottom to top (ins.front() is the one just
+  // above `below`).
+  using Hook = void (*)(void* ctx, std::uint32_t v, std::uint32_t below,
+                        const std::vector<std::uint32_t>& ins,
+                        const std::vector<std::uint32_t>& outs);
+  void set_hook(Hook hook, void* ctx) {
+    hook_ = hook;
+    hook_ctx_ = ctx;
+  }
+
+  // False when two edges cross at a point interior to both (nothing else is
+  // usable then). True: `edges` (split and merged where they touched),
+  // `wind`, `live` and `diagonals` describe a planar subdivision.
+  bool run() {
+    const std::uint32_t n = static_cast<std::uint32_t>(pts_.size());
+    for (std::uint32_t v = 0; v < n; ++v) {
+      if (!event(v)) return false;
+    }
+    return true;
+  }
+  bool repaired() const { return repaired_; }
+  int orient3(std::uint32_t a, std::uint32_t b, std::uint32_t c) const { return orient_(a, b, c); }
+
+  std::vector<GraphEdge>& edges;
+  std::vector<std::int64_t>& wind;  // winding number of the face above (left of a -> b)
+  std::vector<std::uint8_t>& live;  // swept (edges that were merged away or cancel are not)
+  std::vector<std::array<std::uint32_t, 2>>& diagonals;
+  SweepSpace& space() const { return ws_; }
+
+ private:
+  struct Key {
+    std::uint32_t v;
+  };
+  struct Cmp {
+    using is_transparent = void;
+    const Sweep* s;
+    bool operator()(std::uint32_t e1, std::uint32_t e2) const { return s->below(e1, e2); }
+    bool operator()(std::uint32_t e, Key k) const { return s->side(e, k.v) > 0; }
+    bool operator()(Key k, std::uint32_t e) const { return s->side(e, k.v) < 0; }
+  };
+
+  // > 0: vertex v is above edge e (left of a -> b); 0: on its line.
+  int side(std::uint32_t e, std::uint32_t v) const { return orient3(edges[e].a, edges[e].b, v); }
+  // Edge e1 below edge e2 on the sweep line (both active, not crossing).
+  bool below(std::uint32_t e1, std::uint32_t e2) const {
+    if (e1 == e2) return false;
+    const GraphEdge& x = edges[e1];
+    const GraphEdge& y = edges[e2];
+    if (x.a == y.a) return orient3(x.a, x.b, y.b) > 0;
+    if (x.a > y.a) {
+      const int s = orient3(y.a, y.b, x.a);
+      return s != 0 ? s < 0 : orient3(y.a, y.b, x.b) < 0;
+    }
+    const int s = orient3(x.a, x.b, y.a);
+    return s != 0 ? s > 0 : orient3(x.a, x.b, y.b) > 0;
+  }
+  bool crossing(std::uint32_t e1, std::uint32_t e2) const {
+    const GraphEdge& x = edges[e1];
+    const GraphEdge& y = edges[e2];
+    if (x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b) return false;
+    const int o1 = orient3(x.a, x.b, y.a), o2 = orient3(x.a, x.b, y.b);
+    if (o1 == 0 || o2 == 0 || o1 == o2) return false;
+    const int o3 = orient3(y.a, y.b, x.a), o4 = orient3(y.a, y.b, x.b);
+    return o3 != 0 && o4 != 0 && o3 != o4;
+  }
+  std::uint32_t add_edge(std::uint32_t a, std::uint32_t b, std::int64_t w) {
+    edges.push_back({a, b, w});
+    wind.push_back(0);
+    live.push_back(0);
+    helper_.push_back(kNone);
+    merge_.push_back(0);
+    return static_cast<std::uint32_t>(edges.size() - 1);
+  }
+  void add_diagonal(std::uint32_t u, std::uint32_t v) {
+    if (!decompose_) return;
+    diagonals.push_back({std::min(u, v), std::max(u, v)});
+  }
+
+  // The out-edges of v sorted bottom to top, collinear ones merged: the
+  // shortest keeps the sum of their multiplicities, each longer one is cut to
+  // start at the shorter one's far end (handled at that vertex).
+  void collect_out(std::uint32_t v) {
+    for (std::uint32_t i = out_start_[v]; i < out_start_[v + 1]; ++i) outs_.push_back(out_list_[i]);
+    while (!extra_.empty() && extra_.front().first == v) {
+      outs_.push_back(extra_.front().second);
+      std::pop_heap(extra_.begin(), extra_.end(), std::greater<>());
+      extra_.pop_back();
+    }
+    if (outs_.size() < 2) return;
+    std::sort(outs_.begin(), outs_.end(), [&](std::uint32_t e1, std::uint32_t e2) {
+      const int s = orient3(v, edges[e1].b, edges[e2].b);
+      return s != 0 ? s > 0 : edges[e1].b < edges[e2].b;
+    });
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < outs_.size(); ++i) {
+      const std::uint32_t e = outs_[i];
+      if (n > 0) {
+        const std::uint32_t f = outs_[n - 1];  // shorter or equal, same direction
+        if (orient3(v, edges[f].b, edges[e].b) == 0) {
+          repaired_ = true;
+          edges[f].w += edges[e].w;
+          if (edges[e].b != edges[f].b) {
+            edges[e].a = edges[f].b;
+            extra_.emplace_back(edges[e].a, e);
+            std::push_heap(extra_.begin(), extra_.end(), std::greater<>());
+          }
+          continue;
+        }
+      }
+      outs_[n++] = e;
+    }
+    outs_.resize(n);
+  }
+
+  bool event(std::uint32_t v) {
+    outs_.clear();
+    ins_.clear();
+    auto [lo, hi] = status_.equal_range(Key{v});
+    for (auto it = lo; it != hi; ++it) {
+      const std::uint32_t e = *it;
+      if (edges[e].b != v) {  // v lies inside e: split it there
+        repaired_ = true;
+        const std::uint32_t f = add_edge(v, edges[e].b, edges[e].w);
+        edges[e].b = v;
+        outs_.push_back(f);
+      }
+      ins_.push_back(e);
+    }
+    collect_out(v);
+    std::erase_if(outs_, [&](std::uint32_t e) { return edges[e].w == 0; });
+    const std::size_t k = ins_.size(), m = outs_.size();
+    if (k == 0 && m == 0) return true;  // a point without edges
+    const std::uint32_t B = lo == status_.begin() ? kNone : *std::prev(lo);
+    const std::uint32_t A = hi == status_.end() ? kNone : *hi;
+    if (hook_) hook_(hook_ctx_, v, B, ins_, outs_);
+    const std::int64_t wb = B == kNone ? 0 : wind[B];
+    const bool filled_b = filled_(wb);
+
+    // Monotone decomposition. The face above edge e has helper_[e], the last
+    // vertex swept on its boundary; merge_[e] marks a helper where two filled
+    // faces joined (it needs a diagonal to the next vertex of the face).
+    if (k == 0) {
+      if (filled_b) add_diagonal(helper_[B], v);  // split: v inside a filled face
+    } else {
+      if (B != kNone && merge_[B] && filled_b) add_diagonal(helper_[B], v);
+      for (std::uint32_t e : ins_)
+        if (merge_[e] && filled_(wind[e])) add_diagonal(helper_[e], v);
+    }
+    if (B != kNone) {
+      helper_[B] = v;
+      merge_[B] = static_cast<std::uint8_t>(m == 0 && filled_b);
+    }
+
+    const auto hint = status_.erase(lo, hi);
+    std::int64_t w = wb;
+    for (std::uint32_t e : outs_) {
+      w += edges[e].w;
+      wind[e] = w;
+      helper_[e] = v;
+      merge_[e] = 0;
+      live[e] = 1;
+      status_.emplace_hint(hint, e);
+    }
+    if (m == 0) {
+      if (B != kNone && A != kNone && crossing(B, A)) return false;
+    } else {
+      if (B != kNone && crossing(B, outs_.front())) return false;
+      if (A != kNone && crossing(outs_.back(), A)) return false;
+    }
+    return true;
+  }
+
+  const std::vector<P>& pts_;
+  Orienter<K> orient_;
+  Filled filled_;
+  bool decompose_ = true;
+  Hook hook_ = nullptr;
+  void* hook_ctx_ = nullptr;
+  SweepSpace& ws_;
+  std::vector<std::uint32_t>&out_start_, &out_list_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra_;  // min-heap by vertex
+  std::vector<std::uint32_t>& helper_;
+  std::vector<std::uint8_t>& merge_;
+  std::vector<std::uint32_t>&ins_, &outs_;
+  // Status nodes come from a monotonic arena over the workspace's buffer
+  // (about 64 bytes per edge; beyond it, from the heap).
+  static std::size_t reserve_pool(SweepSpace& ws, std::size_t edges) {
+    ws.pool.resize(std::max<std::size_t>({4096, ws.pool.size(), edges * 64}));
+    return ws.pool.size();
+  }
+  std::size_t pool_bytes_;
+  std::pmr::monotonic_buffer_resource pool_;
+  std::pmr::set<std::uint32_t, Cmp> status_;
+  bool repaired_ = false;
+};
+
+// ---------------------------------------------------------------------------
+// Noding (general path).
+// ---------------------------------------------------------------------------
+
+// Pairs of edges whose x-intervals and y-intervals overlap (a sweep over x).
+template <class Pts, class F>
+void candidate_pairs(const Pts& pts, const std::vector<GraphEdge>& edges, F&& f) {
+  std::vector<std::uint32_t> order(edges.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t i, std::uint32_t j) { return edges[i].a < edges[j].a; });
+  std::vector<std::uint32_t> active;
+  for (std::uint32_t i : order) {
+    const auto& p = pts[edges[i].a];
+    const auto& q = pts[edges[i].b];
+    const auto& ylo = p.y < q.y ? p.y : q.y;
+    const auto& yhi = p.y < q.y ? q.y : p.y;
+    std::size_t keep = 0;
+    for (std::uint32_t j : active) {
+      const auto& a = pts[edges[j].a];
+      const auto& b = pts[edges[j].b];
+      if (b.x < p.x) continue;
+      active[keep++] = j;
+      if ((a.y < b.y ? b.y : a.y) < ylo || yhi < (a.y < b.y ? a.y : b.y)) continue;
+      f(i, j);
+    }
+    active.resize(keep);
+    active.push_back(i);
+  }
+}
+
+// Exact kernel: split every edge at its crossings with the others. Each
+// crossing is constructed once; points are ordered once (merged with the
+// vertices, which are sorted already), after which everything is integer ids
+// (ids are in lexicographic order, and so is every point along an edge).
+template <Kernel K>
+Graph<K> node_exact(const Graph<K>& g) {
+  using P = typename K::Point;
+  const Orienter<K> orient3(g.pts);
+  std::vector<std::vector<std::uint32_t>> on(g.edges.size());  // crossings on each edge
+  std::vector<P> fresh;
+  // Integer vertices below 2^40 (integer input): their crossings are built in
+  // int128, p + (N / D)(q - p) with every term < 2^124, and reduced once.
+  std::vector<std::array<std::int64_t, 2>> ints(g.pts.size());
+  std::vector<std::uint8_t> is_int(g.pts.size(), 0);
+  for (std::size_t i = 0; i < g.pts.size(); ++i) {
+    const auto& p = g.pts[i];
+    if (p.x.get_den() != 1 || p.y.get_den() != 1) continue;
+    if (mpz_sizeinbase(p.x.get_num_mpz_t(), 2) > 40 || mpz_sizeinbase(p.y.get_num_mpz_t(), 2) > 40)
+      continue;
+    is_int[i] = 1;
+    ints[i] = {p.x.get_num().get_si(), p.y.get_num().get_si()};
+  }
+  auto crossing = [&](std::uint32_t pi, std::uint32_t qi, std::uint32_t ai, std::uint32_t bi) {
+    if (is_int[pi] & is_int[qi] & is_int[ai] & is_int[bi]) {
+      const auto &p = ints[pi], &q = ints[qi], &a = ints[ai], &b = ints[bi];
+      const int128 dx = q[0] - p[0], dy = q[1] - p[1], ex = b[0] - a[0], ey = b[1] - a[1];
+      int128 d = dx * ey - dy * ex, n = int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex;
+      if (d < 0) d = -d, n = -n;
+      const mpz_class den = mpz_from_int128(d);
+      Rational x(mpz_from_int128(int128(p[0]) * d + n * dx), den);
+      Rational y(mpz_from_int128(int128(p[1]) * d + n * dy), den);
+      x.canonicalize();
+      y.canonicalize();
+      return P{std::move(x), std::move(y)};
+    }
+    return K::intersect_lines(g.pts[pi], g.pts[qi], g.pts[ai], g.pts[bi]);
+  };
+  candidate_pairs(g.pts, g.edges, [&](std::uint32_t i, std::uint32_t j) {
+    const GraphEdge& x = g.edges[i];
+    const GraphEdge& y = g.edges[j];
+    if (x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b) return;
+    const int o1 = orient3(x.a, x.b, y.a), o2 = orient3(x.a, x.b, y.b);
+    if (o1 == 0 || o2 == 0 || o1 == o2) return;
+    const int o3 = orient3(y.a, y.b, x.a), o4 = orient3(y.a, y.b, x.b);
+    if (o3 == 0 || o4 == 0 || o3 == o4) return;
+    fresh.push_back(crossing(x.a, x.b, y.a, y.b));
+    const auto f = static_cast<std::uint32_t>(fresh.size() - 1);
+    on[i].push_back(f);
+    on[j].push_back(f);
+  });
+  std::vector<std::uint32_t> ord(fresh.size());
+  std::iota(ord.begin(), ord.end(), 0u);
+  std::sort(ord.begin(), ord.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return lex_less(fresh[a], fresh[b]); });
+  Graph<K> out;
+  out.pts.reserve(g.pts.size() + fresh.size());
+  out.src.reserve(g.pts.size() + fresh.size());
+  std::vector<std::uint32_t> old_id(g.pts.size()), fresh_id(fresh.size());
+  for (std::size_t i = 0, j = 0; i < g.pts.size() || j < ord.size();) {
+    const bool old = j == ord.size() || (i < g.pts.size() && !lex_less(fresh[ord[j]], g.pts[i]));
+    const P& p = old ? g.pts[i] : fresh[ord[j]];
+    if (out.pts.empty() || !(out.pts.back() == p)) {  // equal points share an id
+      out.src.push_back(old ? g.src[i] : kNone);
+      out.pts.push_back(old ? g.pts[i] : std::move(fresh[ord[j]]));
+    }
+    const auto id = static_cast<std::uint32_t>(out.pts.size() - 1);
+    if (old)
+      old_id[i++] = id;
+    else
+      fresh_id[ord[j++]] = id;
+  }
+  std::vector<std::uint32_t> mid;
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    mid.clear();
+    for (std::uint32_t f : on[e]) mid.push_back(fresh_id[f]);
+    std::sort(mid.begin(), mid.end());
+    mid.erase(std::unique(mid.begin(), mid.end()), mid.end());
+    std::uint32_t prev = old_id[g.edges[e].a];
+    for (std::uint32_t cur : mid) {
+      out.edges.push_back({prev, cur, g.edges[e].w});
+      prev = cur;
+    }
+    out.edges.push_back({prev, old_id[g.edges[e].b], g.edges[e].w});
+  }
+  merge_edges(out.edges);
+  return out;
+}
+
+// Rounded kernels: the grid of the snap rounding.
+template <Kernel K>
+struct Grid {
+  int exp = 0;  // float: grid unit 2^(exp - 52)
+  GridPoint to_grid(const typename K::Point& p) const {
+    if constexpr (std::is_same_v<K, FixedKernel>) {
+      return {p.x, p.y};
+    } else {
+      return {round(p.x), round(p.y)};
+    }
+  }
+  typename K::Point from_grid(const GridPoint& g) const {
+    if constexpr (std::is_same_v<K, FixedKernel>) {
+      return {static_cast<std::int32_t>(g[0]), static_cast<std::int32_t>(g[1])};
+    } else {
+      return {std::ldexp(static_cast<double>(g[0]), exp - 52),
+              std::ldexp(static_cast<double>(g[1]), exp - 52)};
+    }
+  }
+
+ private:
+  std::int64_t round(double v) const {  // floor(v / unit + 1/2), exactly
+    const double s = std::ldexp(v, 52 - exp);
+    const double f = std::floor(s);
+    return static_cast<std::int64_t>(s - f >= 0.5 ? f + 1 : f);
+  }
+};
+
+// The rounded kernels' grid for points `pts`: fixed, the integer unit; float,
+// 2^(E - 52) with 2^E the smallest power of two >= the largest magnitude.
+template <Kernel K>
+Grid<K> grid_for(const std::vector<typename K::Point>& pts) {
+  Grid<K> grid;
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    double mag = 0;
+    for (const auto& p : pts) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
+    if (mag > 0) std::frexp(mag, &grid.exp);
+  }
+  return grid;
+}
+
+// Exact kernel: exact noding; rounded kernels: snap rounding on grid_for(pts).
+template <Kernel K>
+void node(Graph<K>& g) {
+  if constexpr (std::is_same_v<K, ExactKernel>) {
+    g = node_exact(g);
+  } else {
+    snap(g, grid_for<K>(g.pts));
+  }
+}
+
+// Snap rounding of g in place on `grid`. The intermediate graphs live in
+// per-thread storage (capacity kept), and g's old arrays become the next
+// call's scratch: repeated calls do not allocate.
+template <Kernel K>
+void snap(Graph<K>& g, const Grid<K>& grid) {
+  thread_local GridGraph in, sn;
+  thread_local std::vector<std::uint32_t> remap;
+  thread_local Graph<K> out;
+  in.pts.clear();
+  in.edges.clear();
+  for (const auto& p : g.pts) in.pts.push_back(grid.to_grid(p));
+  // Rounding keeps the order (weakly); equal neighbours merge.
+  remap.resize(g.pts.size());
+  {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < in.pts.size(); ++i) {
+      if (n == 0 || in.pts[n - 1] != in.pts[i]) in.pts[n++] = in.pts[i];
+      remap[i] = static_cast<std::uint32_t>(n - 1);
+    }
+    in.pts.resize(n);
+  }
+  for (const GraphEdge& e : g.edges) {
+    const std::uint32_t a = remap[e.a], b = remap[e.b];
+    if (a != b) in.edges.push_back({a, b, e.w});
+  }
+  merge_edges(in.edges);
+  detail::snap_round(in, sn);
+  out.pts.clear();
+  for (const auto& q : sn.pts) out.pts.push_back(grid.from_grid(q));
+  out.edges.assign(sn.edges.begin(), sn.edges.end());
+  out.src.assign(sn.pts.size(), kNone);
+  std::swap(g.pts, out.pts);
+  std::swap(g.edges, out.edges);
+  std::swap(g.src, out.src);
+}
+
+}  // namespace clipkit::tess::detail
