@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "clipkit/clip/boolean.hpp"
+#include "clipkit/oracle/boolean_oracle.hpp"
 #include "clipkit/testing/polygon_contracts.hpp"
 
 namespace {
@@ -316,6 +317,43 @@ TYPED_TEST(BooleanUnit, PolylinesInsideAndOutside) {
                                           ring<K>({{4, 2}, {5, 2}}), ring<K>({{4, 0}, {4, -1}})};
   EXPECT_EQ(r.inside, in);
   EXPECT_EQ(r.outside, out);
+}
+
+}  // namespace
+
+namespace {
+
+// The fixed kernel's full range: crossings of edges spanning +-(2^31 - 1)
+// need int128 intermediates (products near 2^126); the snapped result is
+// valid (the independent OGC checker) and its area within the snapping bound.
+TEST(BooleanFixedRange, FullInt32RangeCrossings) {
+  constexpr std::int32_t M = 2147483647;
+  using FR = ck::Ring<std::int32_t>;
+  const std::vector<FR> a{{{-M, -M}, {M, -M + 3}, {M - 7, M}, {-M + 1, M - 2}}};
+  const std::vector<FR> b{{{-M, 0}, {0, -M}, {M, 1}, {3, M}},
+                          {{-M / 3, -M / 5}, {M / 7, -M / 2}, {M / 2, M / 3}}};
+  std::vector<ck::Ring<Rational>> ea, eb;
+  for (const auto* in : {&a, &b})
+    for (const auto& r : *in) {
+      ck::Ring<Rational> q;
+      for (const auto& p : r) q.push_back({Rational(p.x), Rational(p.y)});
+      (in == &a ? ea : eb).push_back(std::move(q));
+    }
+  for (BooleanOp op :
+       {BooleanOp::intersection, BooleanOp::union_, BooleanOp::difference, BooleanOp::xor_}) {
+    const auto r =
+        ck::boolean_op<ck::FixedKernel>(op, std::span<const FR>(a), std::span<const FR>(b));
+    EXPECT_EQ(r.path, ck::BooleanPath::general);
+    const auto got = as_exact<ck::FixedKernel>(r.polygons);
+    EXPECT_EQ(ck::oracle::ogc_invalidity(got), "") << to_string(op);
+    // Every vertex moved by at most half a unit: the area changes by at most
+    // the tube around the input edges (8 edges of length < 2^33 here).
+    const Rational exact =
+        ck::oracle::reference_boolean_area(op, ea, eb, FillRule::even_odd, FillRule::even_odd);
+    const Rational diff = abs(ck::area<ck::ExactKernel>(got) - exact);
+    EXPECT_LE(diff, Rational(11 * 4) * Rational(mpz_class(1) << 33)) << to_string(op);
+    EXPECT_GT(exact, 0);
+  }
 }
 
 }  // namespace
