@@ -71,16 +71,7 @@ inline constexpr GridPoint kStarCentreB{60 * 65536, 40 * 65536};
 // simple (throws std::logic_error otherwise).
 inline GridRing make_star(std::mt19937_64& rng, std::size_t n, GridPoint c, double rmin,
                           double rmax, const std::string& what) {
-  std::uniform_real_distribution<double> u(0.25, 0.75);
-  std::uniform_real_distribution<double> radius(rmin, rmax);
-  GridRing r(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a =
-        2 * std::numbers::pi * (static_cast<double>(i) + u(rng)) / static_cast<double>(n);
-    const double rad = radius(rng);
-    r[i] = {static_cast<std::int32_t>(c.x + std::lround(rad * std::cos(a))),
-            static_cast<std::int32_t>(c.y + std::lround(rad * std::sin(a)))};
-  }
+  GridRing r = tess_shapes::detail::make_star(rng, n, c, rmin, rmax);
   tess_shapes::detail::check_star(r, c, what);
   return r;
 }
