@@ -380,14 +380,6 @@ BooleanResult<typename K::FT> assemble(const std::vector<typename K::Point>& pts
   return res;
 }
 
-template <Kernel K>
-std::vector<Ring<typename K::FT>> rings_of(const MultiPolygon<typename K::FT>& mp) {
-  std::vector<Ring<typename K::FT>> rings;
-  for (const auto& poly : mp)
-    for (std::size_t i = 0; i < poly.num_rings(); ++i) rings.push_back(poly.ring(i));
-  return rings;
-}
-
 // +1 / -1: a strictly convex ring (at least 3 vertices, no repeated or
 // collinear vertices, turning once) counter-clockwise / clockwise; 0: not.
 template <Kernel K>
@@ -473,23 +465,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
     for (const auto& r : clip) input.insert(input.end(), r.begin(), r.end());
     tess::detail::sort_points(g, input);
   }
-  {
-    std::size_t base = 0;
-    auto add = [&](std::span<const Ring<typename K::FT>> rings, std::int64_t unit) {
-      for (const auto& r : rings) {
-        for (std::size_t j = 0; j < r.size(); ++j) {
-          const std::uint32_t a = g.gid[base + j], b = g.gid[base + (j + 1) % r.size()];
-          if (a < b)
-            g.edges.push_back({a, b, unit});
-          else if (b < a)
-            g.edges.push_back({b, a, -unit});
-        }
-        base += r.size();
-      }
-    };
-    add(subject, 1);
-    add(clip, kClipUnit);
-  }
+  tess::detail::add_ring_edges(g, clip, tess::detail::add_ring_edges(g, subject, 0, 1), kClipUnit);
   BooleanPath path = BooleanPath::simple;
   thread_local SweepLog log;
   auto finish = [&](Sweep<K, OpFill>& s) {
@@ -528,8 +504,8 @@ template <Kernel K>
 BooleanResult<typename K::FT> boolean_op(BooleanOp op, const MultiPolygon<typename K::FT>& subject,
                                          const MultiPolygon<typename K::FT>& clip,
                                          const BooleanOptions& opts) {
-  const auto a = rings_of<K>(subject);
-  const auto b = rings_of<K>(clip);
+  const auto a = tess::detail::rings_of_polygons(subject);
+  const auto b = tess::detail::rings_of_polygons(clip);
   return boolean_op<K>(op, std::span<const Ring<typename K::FT>>(a),
                        std::span<const Ring<typename K::FT>>(b), opts);
 }
@@ -557,17 +533,7 @@ PolylineClipResult<typename K::FT> clip_polylines(std::span<const Polyline<typen
     for (const auto& p : l) input.push_back(exact(p));
   Graph<E> g;
   tess::detail::sort_points(g, input);
-  std::size_t base = 0;
-  for (const auto& r : rings) {
-    for (std::size_t j = 0; j < r.size(); ++j) {
-      const std::uint32_t a = g.gid[base + j], b = g.gid[base + (j + 1) % r.size()];
-      if (a < b)
-        g.edges.push_back({a, b, 1});
-      else if (b < a)
-        g.edges.push_back({b, a, -1});
-    }
-    base += r.size();
-  }
+  std::size_t base = tess::detail::add_ring_edges(g, rings, 0, 1);
   const std::size_t line_base = base;
   for (const auto& l : lines) {
     for (std::size_t j = 0; j + 1 < l.size(); ++j) {

@@ -24,6 +24,7 @@
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/fill_rule.hpp"
 #include "clipkit/core/kernel.hpp"
+#include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"
 #include "snap_round.hpp"
 
@@ -140,6 +141,34 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
     }
     gid[i] = static_cast<std::uint32_t>(g.pts.size() - 1);
   }
+}
+
+// Appends the closed edges of `rings` (input indices from `base` on, as
+// sort_points numbered them) with multiplicity +unit where the ring runs
+// from the smaller point id to the larger, -unit the other way; edges
+// between equal points are skipped. Returns the index after the last vertex.
+template <Kernel K, class Rings>
+std::size_t add_ring_edges(Graph<K>& g, const Rings& rings, std::size_t base, std::int64_t unit) {
+  for (const auto& r : rings) {
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      const std::uint32_t a = g.gid[base + j], b = g.gid[base + (j + 1) % r.size()];
+      if (a < b)
+        g.edges.push_back({a, b, unit});
+      else if (b < a)
+        g.edges.push_back({b, a, -unit});
+    }
+    base += r.size();
+  }
+  return base;
+}
+
+// Every ring of every polygon (outer, then holes), as written.
+template <class T>
+std::vector<std::vector<Point2<T>>> rings_of_polygons(const std::vector<Polygon<T>>& mp) {
+  std::vector<std::vector<Point2<T>>> rings;
+  for (const auto& poly : mp)
+    for (std::size_t i = 0; i < poly.num_rings(); ++i) rings.push_back(poly.ring(i));
+  return rings;
 }
 
 // Orientation of three graph vertices. The exact kernel caches, per vertex,

@@ -347,22 +347,9 @@ Swept<K> tessellate(std::span<const Ring<typename K::FT>> rings, const TessOptio
   const std::size_t N = res.input.size();
   Graph<K>& g = res.graph;
   sort_points(g, res.input);
-  const std::vector<std::uint32_t>& gid = g.gid;
-  {
-    std::size_t base = 0;
-    for (const auto& r : rings) {
-      for (std::size_t j = 0; j < r.size(); ++j) {
-        const std::uint32_t a = gid[base + j], b = gid[base + (j + 1) % r.size()];
-        if (a < b)
-          g.edges.push_back({a, b, 1});
-        else if (b < a)
-          g.edges.push_back({b, a, -1});
-      }
-      base += r.size();
-    }
-    // Not merged here: the sweep merges equal edges (and drops those that
-    // cancel) as it meets them, at the cost of one angular sort per vertex.
-  }
+  add_ring_edges(g, rings, 0, 1);
+  // Not merged here: the sweep merges equal edges (and drops those that
+  // cancel) as it meets them, at the cost of one angular sort per vertex.
 
   auto finish = [&](Sweep<K>& s) {
     if (opts.delaunay)
@@ -414,14 +401,6 @@ std::vector<std::uint32_t> output_ids(Swept<K>& sw, std::vector<typename K::Poin
       vertices.push_back(sw.graph.pts[v]);
     }
   return id;
-}
-
-template <class T>
-std::vector<Ring<T>> rings_of(const MultiPolygon<T>& mp) {
-  std::vector<Ring<T>> rings;
-  for (const auto& poly : mp)
-    for (std::size_t i = 0; i < poly.num_rings(); ++i) rings.push_back(poly.ring(i));
-  return rings;
 }
 
 // Hertel-Mehlhorn on triangles given in `ids` over `pts`.
@@ -552,7 +531,7 @@ Triangulation<typename K::FT> triangulate(std::span<const Ring<typename K::FT>> 
 template <Kernel K>
 Triangulation<typename K::FT> triangulate(const MultiPolygon<typename K::FT>& mp,
                                           const TessOptions& opts) {
-  const auto rings = rings_of(mp);
+  const auto rings = rings_of_polygons(mp);
   return triangulate<K>(std::span<const Ring<typename K::FT>>(rings), opts);
 }
 
@@ -577,7 +556,7 @@ ConvexPartition<typename K::FT> convex_partition(std::span<const Ring<typename K
 template <Kernel K>
 ConvexPartition<typename K::FT> convex_partition(const MultiPolygon<typename K::FT>& mp,
                                                  const TessOptions& opts) {
-  const auto rings = rings_of(mp);
+  const auto rings = rings_of_polygons(mp);
   return convex_partition<K>(std::span<const Ring<typename K::FT>>(rings), opts);
 }
 

@@ -95,7 +95,6 @@ RC_GTEST_PROP(BooleanExact, valid, ()) {
 RC_GTEST_PROP(BooleanLaws, commutative_idempotent_disjoint, ()) {
   const ckt::BooleanCase c = gen_case();
   RC_TAG(c.kind);
-  const std::string what = ckt::text_of(c);
   // Both operands as their regions under their rules (the laws are about regions).
   const MP A = op(BooleanOp::union_, c.a, {}, c.fa), B = op(BooleanOp::union_, c.b, {}, c.fb);
   const Rings a = rings(A), b = rings(B);
@@ -112,7 +111,6 @@ RC_GTEST_PROP(BooleanLaws, commutative_idempotent_disjoint, ()) {
   RC_ASSERT(op(BooleanOp::xor_, a, b) == op(BooleanOp::difference, rings(uni), rings(inter)));
   // The operation on the raw operands equals the operation on their regions.
   RC_ASSERT(op(c.op, c.a, c.b, c.fa, c.fb) == op(c.op, a, b));
-  (void)what;
 }
 
 RC_GTEST_PROP(BooleanLaws, orientation_and_start_invariance, ()) {

@@ -194,12 +194,11 @@ inline int winding(const Ring<Rational>& r, const Point2<Rational>& p) {
   return w;
 }
 
-// A point strictly inside the ring near its smallest vertex: the centroid of
-// the smallest vertex and its two neighbours, which is interior to the
-// triangle they form. For a simple ring whose smallest vertex is a strict
-// convex corner, points of that triangle near the corner are inside the
-// ring; the centroid may not be when another part of the ring cuts in, so
-// the caller uses it only as a necessary check.
+// A point inside the ring next to its smallest vertex b (a strict convex
+// corner of a simple ring): 2^-20 of the way from b toward the centroid of b
+// and its two neighbours. It is inside the ring unless another edge of the
+// ring passes within that distance of b; should that ever happen, the
+// nesting check reports a mismatch (a false alarm, never a missed error).
 inline Point2<Rational> near_corner(const Ring<Rational>& r) {
   const auto& a = r.back();
   const auto& b = r[0];
