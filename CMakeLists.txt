@@ -42,6 +42,7 @@ if(CLIPKIT_WITH_IO)
 endif()
 add_library(clipkit
   src/core/rational.cpp
+  src/core/gmp_memory.cpp
   src/core/expansion.cpp
   src/core/kernel.cpp
   ${CLIPKIT_CLIP_SOURCES}

@@ -36,8 +36,15 @@ target_link_libraries(clipkit_bench_raster_anchors PUBLIC clipkit
                       PRIVATE PkgConfig::CAIRO PkgConfig::OSMESA)
 clipkit_warnings(clipkit_bench_raster_anchors)
 
+# heap_counter.cpp (both executables) replaces the global operator new /
+# delete family and GMP's memory functions with versions that count the heap
+# of one measured call on its thread (bench/heap_counter.hpp): the
+# peak_bytes / kept_bytes counters of the boolean and tessellate rows, and
+# clipkit_bench_boolean_memory's table. Not measuring, an allocation costs
+# one thread-local flag test more.
 add_executable(clipkit_bench
   main.cpp
+  heap_counter.cpp
   line_clip_rect.cpp
   polygon_clip_rect.cpp
   polygon_anchors.cpp
@@ -72,11 +79,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/oracle/src/boolean_oracle.cpp)
 endif()
 
 # clipkit_bench_boolean_memory: bench/boolean.cpp again, as a tool that
-# measures the peak heap of one Boolean call per workload (counting global
-# operator new / delete and GMP's allocations; see the end of boolean.cpp).
-# Its own executable, so the replaced operator new never runs in the timed
-# benchmarks.
-add_executable(clipkit_bench_boolean_memory boolean.cpp boolean_anchors.cpp)
+# measures the peak heap of one Boolean call per workload with the same
+# counter (heap_counter.cpp; see the end of boolean.cpp), without
+# Google Benchmark's timing, the anchors but Clipper1, and the CGAL oracle.
+add_executable(clipkit_bench_boolean_memory boolean.cpp boolean_anchors.cpp heap_counter.cpp)
 target_compile_definitions(clipkit_bench_boolean_memory PRIVATE CLIPKIT_BENCH_BOOLEAN_MEMORY=1)
 target_link_libraries(clipkit_bench_boolean_memory PRIVATE clipkit benchmark::benchmark
                       GEOS::geos_c PkgConfig::POLYCLIPPING)

@@ -6,11 +6,17 @@
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
+
+#include "clipkit/core/workspace.hpp"
+#include "heap_counter.hpp"
 
 namespace clipkit_bench {
 
@@ -65,6 +71,16 @@ bool run_checked(benchmark::State& bstate, State& s, Pass&& pass) {
     return false;
   }
   try {
+    // Repeated calls keep clipkit's working storage between iterations
+    // (clipkit::KeepWorkspace), as a program making many calls would ask
+    // for; CLIPKIT_BENCH_DEFAULT_WORKSPACE=1 times default calls instead,
+    // each of which trims the storage back to the default budget (960 KiB)
+    // when it returns, so larger inputs allocate and fault in their buffers
+    // on every call.
+    const char* mode = std::getenv("CLIPKIT_BENCH_DEFAULT_WORKSPACE");
+    const bool keep = mode == nullptr || std::string_view(mode) != "1";
+    std::optional<clipkit::KeepWorkspace> workspace;
+    if (keep) workspace.emplace();
     for (auto _ : bstate) pass();
   } catch (const std::exception& e) {
     s.error = e.what();
@@ -72,6 +88,15 @@ bool run_checked(benchmark::State& bstate, State& s, Pass&& pass) {
     return false;
   }
   return true;
+}
+
+// The heap counters of one measured call (heap_counter.hpp), in bytes (the
+// console's k and M are 1000 and 10^6): peak_bytes, the peak heap allocated
+// and not yet freed during the call, above the level before it, result
+// included; kept_bytes, what stays allocated after the result is freed.
+inline void set_heap_counters(benchmark::State& bstate, const HeapUse& h) {
+  bstate.counters["peak_bytes"] = static_cast<double>(h.peak);
+  bstate.counters["kept_bytes"] = static_cast<double>(h.kept);
 }
 
 }  // namespace clipkit_bench

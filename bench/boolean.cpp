@@ -16,8 +16,14 @@
 // iteration is one call on the same input (anchors: operands converted to
 // the library's types once, untimed; the result counted and dropped).
 // Counters: polygons, rings, vertices (of the output; closing points counted
-// once), input_vertices, area (box units^2), rel_diff (|area - exact| /
-// exact, against clipkit_exact's area). clipkit's label names its path.
+// once), out_vertices (the same count under the name every boolean and
+// tessellate row shares), input_vertices, area (box units^2), rel_diff
+// (|area - exact| / exact, against clipkit_exact's area), and from one
+// untimed call on a fresh thread before timing (bench/heap_counter.hpp):
+// peak_bytes (the peak heap allocated and not yet freed during the call,
+// above the level before it, result included) and kept_bytes (what stays
+// allocated once the result is freed: per-thread caches, or what an anchor
+// object keeps). clipkit's label names its path.
 //
 // Cross-check (untimed, once per implementation, before timing): the
 // area of its result against the exact area of the region, which is
@@ -62,7 +68,6 @@
 // file is clipkit_bench_boolean_memory instead (see the end of the file):
 // the peak heap of one call per workload and kernel.
 #include <benchmark/benchmark.h>
-#include <pthread.h>
 
 #include <chrono>
 #include <cmath>
@@ -88,6 +93,7 @@
 #include "clipkit/clip/boolean.hpp"
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/core/polygon.hpp"
+#include "heap_counter.hpp"
 #if defined(CLIPKIT_BENCH_HAVE_BOOLEAN_ORACLE) && !defined(CLIPKIT_BENCH_BOOLEAN_MEMORY)
 #include "clipkit/oracle/boolean_oracle.hpp"
 #endif
@@ -366,6 +372,7 @@ struct Verdict {
   double area = 0;      // box units^2
   double rel_diff = 0;  // against the exact area
   std::string path;     // clipkit only
+  HeapUse heap;         // one measured call (bench/heap_counter.hpp)
 };
 
 // `exact_result`: the implementation's area is exact (up to Area's
@@ -464,26 +471,49 @@ Prepared clipkit_impl(Data& d, const char* name) {
               v = compare(d, name, area_of<K>(r.polygons), count(r.polygons), tol, g, secs, false);
               v.path = std::string(clipkit::to_string(r.path));
             }
+            // One more call, measured (heap_counter.hpp: on a fresh thread,
+            // so that the peak includes the growth of clipkit's per-thread
+            // workspaces; the checked call above stays on the benchmark's
+            // thread, whose workspaces it warms for the timed loop as before).
+            if (v.ok)
+              v.heap = measure_heap(
+                  0, [&d] { return clipkit_call<K>(d); },
+                  [](const clipkit::BooleanResult<typename K::FT>&) {});
             v.message += ", path " + v.path + (v.ok ? ": ok" : ": MISMATCH");
             return v;
           }};
 }
 
-Prepared anchor_impl(Data& d, const char* name, std::shared_ptr<BooleanAnchor> a, double g) {
+using AnchorFactory = std::function<std::unique_ptr<BooleanAnchor>()>;
+
+// `make` builds the anchor (operands converted); the timed one, and a fresh
+// one for the measured call (heap_counter.hpp: one run() on a thread with
+// `stack` bytes of stack, after the check), so that what the first anchor
+// keeps from the checked run does not hide the call's own allocations.
+Prepared anchor_impl(Data& d, const char* name, const AnchorFactory& make, double g,
+                     std::size_t stack) {
+  const std::shared_ptr<BooleanAnchor> a = make();
   const Tol tol = d.def->kind == Kind::random_scale1                     ? Tol::report_only
                   : a->exact_area() && std::string(name) == "cgal_epeck" ? Tol::exact
                                                                          : Tol::working;
   return {[a] { return a->run(); },
-          [&d, a, name, g, tol] {
+          [&d, a, make, name, g, tol, stack] {
             const auto start = std::chrono::steady_clock::now();
             const BoolCounts c = a->run();
             const double secs = seconds_since(start);
             const Area area = a->area();
             Verdict v = compare(d, name, area, c, tol, g, secs, tol == Tol::exact);
+            if (v.ok) {
+              const std::unique_ptr<BooleanAnchor> fresh = make();
+              v.heap = measure_heap(
+                  stack, [&fresh] { return fresh->run(); }, [](const BoolCounts&) {});
+            }
             v.message += v.ok ? ": ok" : ": MISMATCH";
             return v;
           }};
 }
+
+constexpr std::size_t kBigStack = std::size_t{1} << 30;
 
 struct ImplDef {
   const char* name;
@@ -505,60 +535,37 @@ const std::vector<ImplDef>& impl_defs() {
        [](Data& d) { return clipkit_impl<ExactKernel>(d, "clipkit_exact"); }},
       {"clipper1", false,
        [](Data& d) {
-         return anchor_impl(d, "clipper1",
-                            make_clipper1_boolean_anchor(d.float_subject, d.float_clip, d.ops.fill,
-                                                         /*scale_bits=*/0),
-                            1.0);
+         return anchor_impl(
+             d, "clipper1",
+             [&d] {
+               return make_clipper1_boolean_anchor(d.float_subject, d.float_clip, d.ops.fill,
+                                                   /*scale_bits=*/0);
+             },
+             1.0, 0);
        }},
       {"boost", false,
        [](Data& d) {
-         return anchor_impl(d, "boost",
-                            make_boost_boolean_anchor(d.float_subject[0], d.float_clip[0]),
-                            anchor_double_grid(d));
+         return anchor_impl(
+             d, "boost",
+             [&d] { return make_boost_boolean_anchor(d.float_subject[0], d.float_clip[0]); },
+             anchor_double_grid(d), 0);
        }},
       {"geos", false,
        [](Data& d) {
-         return anchor_impl(d, "geos",
-                            make_geos_boolean_anchor(d.float_subject[0], d.float_clip[0]),
-                            anchor_double_grid(d));
+         return anchor_impl(
+             d, "geos",
+             [&d] { return make_geos_boolean_anchor(d.float_subject[0], d.float_clip[0]); },
+             anchor_double_grid(d), 0);
        }},
       {"cgal_epeck", true,
        [](Data& d) {
-         return anchor_impl(d, "cgal_epeck",
-                            make_cgal_epeck_boolean_anchor(d.float_subject[0], d.float_clip[0]),
-                            0.0);
+         return anchor_impl(
+             d, "cgal_epeck",
+             [&d] { return make_cgal_epeck_boolean_anchor(d.float_subject[0], d.float_clip[0]); },
+             0.0, kBigStack);
        }},
   };
   return v;
-}
-
-// Runs f on a new thread with a `bytes` stack and waits for it; an
-// exception from f is rethrown here.
-void run_on_stack(std::size_t bytes, const std::function<void()>& f) {
-  struct Job {
-    const std::function<void()>* f;
-    std::exception_ptr error;
-  } job{&f, nullptr};
-  pthread_attr_t attr;
-  if (pthread_attr_init(&attr) != 0 || pthread_attr_setstacksize(&attr, bytes) != 0)
-    throw std::runtime_error("pthread_attr_setstacksize failed");
-  pthread_t t;
-  const int rc = pthread_create(
-      &t, &attr,
-      [](void* p) -> void* {
-        auto* j = static_cast<Job*>(p);
-        try {
-          (*j->f)();
-        } catch (...) {
-          j->error = std::current_exception();
-        }
-        return nullptr;
-      },
-      &job);
-  pthread_attr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("pthread_create failed");
-  pthread_join(t, nullptr);
-  if (job.error) std::rethrow_exception(job.error);
 }
 
 struct Bench {
@@ -595,9 +602,11 @@ void run(benchmark::State& bstate, const Bench& b) {
   bstate.counters["polygons"] = static_cast<double>(c.polygons);
   bstate.counters["rings"] = static_cast<double>(c.rings);
   bstate.counters["vertices"] = static_cast<double>(c.vertices);
+  bstate.counters["out_vertices"] = static_cast<double>(c.vertices);
   bstate.counters["input_vertices"] = static_cast<double>(d.ops.vertices());
   bstate.counters["area"] = s.verdict.area;
   bstate.counters["rel_diff"] = s.verdict.rel_diff;
+  set_heap_counters(bstate, s.verdict.heap);
   if (!s.verdict.path.empty()) bstate.SetLabel("path=" + s.verdict.path);
 }
 
@@ -634,7 +643,7 @@ void register_boolean() {
     const std::string name = b.workload->name + "/" + b.impl->name;
     auto* reg = benchmark::RegisterBenchmark(name.c_str(), [&b](benchmark::State& st) {
       if (b.impl->big_stack)
-        run_on_stack(std::size_t{1} << 30, [&] { run(st, b); });
+        run_on_thread(kBigStack, [&] { run(st, b); });
       else
         run(st, b);
     });
@@ -657,207 +666,50 @@ void register_boolean() {
 //   clipkit_bench_boolean_memory [substring]
 //
 // For every workload above (those whose "<workload>/<implementation>" name
-// contains `substring`), one call of each clipkit kernel and of Clipper1 on
-// a fresh thread (so clipkit's per-thread workspaces start empty), after
-// the inputs are built: the peak of the bytes allocated and not yet freed
-// during the call, above the level before it (the result, which is still
-// alive at the end, is included); the result's own heap; and what stays
-// allocated once the result is freed (clipkit's per-thread workspaces, kept
-// for the next call on the thread). Counted: every global operator new / delete (replaced below; a
-// 16-byte header records the size) and every GMP allocation
-// (mp_set_memory_functions: GMP passes the sizes), i.e. all of clipkit's
-// heap use and that of the rationals' limbs. Not counted: the allocator's
-// own overhead per block, and direct malloc calls (clipkit makes none).
-// Compared with the input + output size, vertices x sizeof(Point2<FT>)
-// (16 bytes for float, 8 for fixed, 64 for exact, whose limbs come on top
-// and are part of the measured heap; Clipper1's IntPoint: 16).
-#include <gmp.h>
-
-#include <atomic>
-#include <cstring>
-#include <new>
-#include <thread>
-
-namespace {
-
-std::atomic<long long> g_live{0}, g_peak{0};
-
-void heap_add(std::size_t n) {
-  const long long now = g_live.fetch_add(static_cast<long long>(n)) + static_cast<long long>(n);
-  long long p = g_peak.load();
-  while (now > p && !g_peak.compare_exchange_weak(p, now)) {
-  }
-}
-void heap_sub(std::size_t n) {
-  g_live.fetch_sub(static_cast<long long>(n));
-}
-
-constexpr std::size_t kHeader = 16;  // >= alignof(std::max_align_t), holds the size
-
-void* counted_new(std::size_t n, std::size_t align) {
-  const std::size_t h = align > kHeader ? align : kHeader;
-  void* p = nullptr;
-  if (posix_memalign(&p, h, n + h) != 0) return nullptr;
-  char* q = static_cast<char*>(p) + h;
-  std::memcpy(q - sizeof n, &n, sizeof n);
-  heap_add(n);
-  return q;
-}
-
-void counted_delete(void* q, std::size_t align) noexcept {
-  if (q == nullptr) return;
-  const std::size_t h = align > kHeader ? align : kHeader;
-  std::size_t n = 0;
-  std::memcpy(&n, static_cast<char*>(q) - sizeof n, sizeof n);
-  heap_sub(n);
-  std::free(static_cast<char*>(q) - h);
-}
-
-void* checked_new(std::size_t n, std::size_t align) {
-  void* p = counted_new(n, align);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
-void* gmp_alloc(std::size_t n) {
-  void* p = std::malloc(n);
-  if (p == nullptr) std::abort();
-  heap_add(n);
-  return p;
-}
-void* gmp_realloc(void* p, std::size_t old, std::size_t n) {
-  void* q = std::realloc(p, n);
-  if (q == nullptr) std::abort();
-  heap_sub(old);
-  heap_add(n);
-  return q;
-}
-void gmp_free(void* p, std::size_t n) {
-  heap_sub(n);
-  std::free(p);
-}
-
-}  // namespace
-
-void* operator new(std::size_t n) {
-  return checked_new(n, 0);
-}
-void* operator new[](std::size_t n) {
-  return checked_new(n, 0);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_new(n, 0);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_new(n, 0);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  return checked_new(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return checked_new(n, static_cast<std::size_t>(a));
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_new(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_new(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept {
-  counted_delete(p, 0);
-}
-void operator delete[](void* p) noexcept {
-  counted_delete(p, 0);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  counted_delete(p, 0);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  counted_delete(p, 0);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  counted_delete(p, 0);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  counted_delete(p, 0);
-}
-void operator delete(void* p, std::align_val_t a) noexcept {
-  counted_delete(p, static_cast<std::size_t>(a));
-}
-void operator delete[](void* p, std::align_val_t a) noexcept {
-  counted_delete(p, static_cast<std::size_t>(a));
-}
-void operator delete(void* p, std::size_t, std::align_val_t a) noexcept {
-  counted_delete(p, static_cast<std::size_t>(a));
-}
-void operator delete[](void* p, std::size_t, std::align_val_t a) noexcept {
-  counted_delete(p, static_cast<std::size_t>(a));
-}
-void operator delete(void* p, std::align_val_t a, const std::nothrow_t&) noexcept {
-  counted_delete(p, static_cast<std::size_t>(a));
-}
-void operator delete[](void* p, std::align_val_t a, const std::nothrow_t&) noexcept {
-  counted_delete(p, static_cast<std::size_t>(a));
-}
-
+// contains `substring`), one call of each clipkit kernel and of Clipper1,
+// after the inputs are built, measured by bench/heap_counter.hpp (the
+// counter clipkit_bench's peak_bytes and kept_bytes come from): on a fresh
+// thread (so clipkit's per-thread workspaces start empty), the peak of the
+// bytes allocated and not yet freed during the call, above the level before
+// it (the result, which is still alive at the end, is included); the
+// result's own heap; and what stays allocated once the result is freed
+// (clipkit's per-thread workspaces, kept for the next call on the thread).
+// Counted, on the measuring thread: every global operator new / delete and
+// every GMP allocation (mp_set_memory_functions), each block by
+// malloc_usable_size, i.e. all of clipkit's heap use and that of the
+// rationals' limbs. Not counted: the allocator's own overhead per block, and
+// direct malloc calls (clipkit makes none). Compared with the input + output
+// size, vertices x sizeof(Point2<FT>) (16 bytes for float, 8 for fixed, 64
+// for exact, whose limbs come on top and are part of the measured heap;
+// Clipper1's IntPoint: 16).
 namespace clipkit_bench {
 namespace {
 
 struct Measurement {
   std::size_t in_vertices = 0, out_vertices = 0, point_bytes = 0;
-  long long peak = 0;    // above the level before the call
-  long long result = 0;  // held by the result (live at the end, minus `kept`)
-  long long kept = 0;    // still held once the result is freed (per-thread workspaces)
-  double seconds = 0;
+  HeapUse heap;
 };
-
-// f(begin, end) calls begin(), makes the result, calls end() while the
-// result is alive, and returns the result's vertex count (freeing it).
-template <class F>
-Measurement measure(F&& f) {
-  Measurement m;
-  std::thread t([&] {
-    long long base = 0, live_at_end = 0;
-    auto start = std::chrono::steady_clock::now();
-    m.out_vertices = f(
-        [&] {
-          base = g_live.load();
-          g_peak.store(base);
-          start = std::chrono::steady_clock::now();
-        },
-        [&] {
-          m.seconds = seconds_since(start);
-          m.peak = g_peak.load() - base;
-          live_at_end = g_live.load() - base;
-        });
-    m.kept = g_live.load() - base;
-    m.result = live_at_end - m.kept;
-  });
-  t.join();
-  return m;
-}
 
 template <clipkit::Kernel K>
 Measurement measure_clipkit(const Data& d) {
-  Measurement m = measure([&](auto begin, auto end) {
-    begin();
-    auto r = clipkit_call<K>(d);
-    end();
-    return count(r.polygons).vertices;
-  });
+  Measurement m;
+  m.heap = measure_heap(
+      0, [&d] { return clipkit_call<K>(d); },
+      [&m](const clipkit::BooleanResult<typename K::FT>& r) {
+        m.out_vertices = count(r.polygons).vertices;
+      });
   m.in_vertices = d.ops.vertices();
   m.point_bytes = sizeof(clipkit::Point2<typename K::FT>);
   return m;
 }
 
 Measurement measure_clipper1(const Data& d) {
-  auto a = make_clipper1_boolean_anchor(d.float_subject, d.float_clip, d.ops.fill, 0);
-  Measurement m = measure([&](auto begin, auto end) {
-    begin();
-    const BoolCounts c = a->run();  // the result is dropped inside: retained ~ 0
-    end();
-    return c.vertices;
-  });
+  const auto a = make_clipper1_boolean_anchor(d.float_subject, d.float_clip, d.ops.fill, 0);
+  Measurement m;
+  // The result is dropped inside run(): result ~ 0; `kept` is what the
+  // Clipper object holds until its next Clear().
+  m.heap = measure_heap(
+      0, [&a] { return a->run(); }, [&m](const BoolCounts& c) { m.out_vertices = c.vertices; });
   m.in_vertices = d.ops.vertices();
   m.point_bytes = 16;  // ClipperLib::IntPoint
   return m;
@@ -865,10 +717,11 @@ Measurement measure_clipper1(const Data& d) {
 
 void print(const std::string& name, const Measurement& m) {
   const double io = static_cast<double>((m.in_vertices + m.out_vertices) * m.point_bytes);
-  const auto mib = [](long long b) { return static_cast<double>(b) / 1048576.0; };
+  const auto mib = [](std::int64_t b) { return static_cast<double>(b) / 1048576.0; };
   std::printf("| %s | %zu | %zu | %.3f | %.3f | %.1fx | %.3f | %.3f | %.3g |\n", name.c_str(),
-              m.in_vertices, m.out_vertices, io / 1048576.0, mib(m.peak),
-              static_cast<double>(m.peak) / io, mib(m.result), mib(m.kept), m.seconds);
+              m.in_vertices, m.out_vertices, io / 1048576.0, mib(m.heap.peak),
+              static_cast<double>(m.heap.peak) / io, mib(m.heap.result), mib(m.heap.kept),
+              m.heap.seconds);
   std::fflush(stdout);
 }
 
@@ -898,8 +751,8 @@ int memory_main(int argc, char** argv) {
 }  // namespace
 }  // namespace clipkit_bench
 
+// GMP's memory functions are installed by heap_counter.cpp.
 int main(int argc, char** argv) {
-  mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
   return clipkit_bench::memory_main(argc, argv);
 }
 #endif  // CLIPKIT_BENCH_BOOLEAN_MEMORY

@@ -20,9 +20,19 @@
 // timing. Counters: triangles, vertices (of the output: input vertices and
 // Steiner points; CGAL merges repeated points), steiner (vertices beyond the
 // input's), degenerate (zero-area triangles: GLU emits them along collinear
-// runs), area_ratio (the output's exact area / the region's), and
-// items_per_second = input vertices per second. clipkit's label names the
-// path it took (simple, touching, general).
+// runs), area_ratio (the output's exact area / the region's),
+// out_vertices (the distinct vertices that the output triangles use:
+// `vertices` less any the output lists but no triangle references; the
+// count every boolean and tessellate row shares), items_per_second = input
+// vertices per second, and from one untimed call on a fresh thread before
+// timing (bench/heap_counter.hpp; anchors: on a fresh anchor object)
+// peak_bytes (the peak heap allocated and not yet freed during the call,
+// above the level before it, result included) and kept_bytes (what stays
+// allocated once the result is freed: per-thread caches, or what the anchor
+// object keeps, e.g. GLU's index vector). GLU's tessellator allocates its
+// mesh with malloc, which is not counted: glu's peak_bytes is only the
+// anchor's C++ containers. clipkit's label names the path it took (simple,
+// touching, general).
 //
 // Cross-check (untimed, once per implementation, in its benchmark, before
 // timing): the exact sum of the output triangles' signed areas (each vertex
@@ -76,6 +86,7 @@
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/oracle/tess_oracle.hpp"
 #include "clipkit/tess/triangulate.hpp"
+#include "heap_counter.hpp"
 #include "tess_anchors.hpp"
 #include "tess_shapes.hpp"
 
@@ -203,14 +214,16 @@ struct Verdict {
   std::string message;
   double area_ratio = 0;
   std::size_t triangles = 0, vertices = 0, steiner = 0, degenerate = 0;
-  std::string path;  // clipkit only
+  std::size_t out_vertices = 0;  // distinct vertices used by the triangles
+  std::string path;              // clipkit only
+  HeapUse heap;                  // one measured call (bench/heap_counter.hpp)
 };
 
-// Exact signed area of index triangles, and how many have negative (the
-// wrong orientation) or zero area.
+// Exact signed area of index triangles, how many have negative (the
+// wrong orientation) or zero area, and how many distinct vertices they use.
 struct AreaSum {
   Rational area;
-  std::size_t negative = 0, zero = 0;
+  std::size_t negative = 0, zero = 0, used = 0;
 };
 
 template <class T, class ToRational>
@@ -220,6 +233,10 @@ AreaSum triangles_area(std::span<const clipkit::Point2<T>> v,
   ev.reserve(v.size());
   for (const auto& p : v) ev.push_back({q(p.x), q(p.y)});
   AreaSum s;
+  std::vector<bool> used(v.size());
+  for (const auto& tr : tris)
+    for (const std::uint32_t i : tr) used[i] = true;
+  s.used = static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
   Rational twice = 0, t;
   for (const auto& tr : tris) {
     const auto& a = ev[tr[0]];
@@ -260,6 +277,7 @@ Verdict compare(const ShapeData& d, const std::string& impl, const AreaSum& a, C
   v.vertices = c.vertices;
   v.steiner = c.vertices > d.shape.vertices() ? c.vertices - d.shape.vertices() : 0;
   v.degenerate = a.zero;
+  v.out_vertices = a.used;
   Rational diff = a.area - d.area;
   if (diff < 0) diff = -diff;
   const double ref = clipkit::round_to_double(d.area);
@@ -325,19 +343,34 @@ Prepared clipkit_impl(const ShapeData& d, const char* name,
               v.message +=
                   "; expected n + 2h - 2 = " + std::to_string(d.expected_triangles) + " triangles";
             }
+            // One more call, measured (heap_counter.hpp: on a fresh thread,
+            // so that the peak includes the growth of clipkit's per-thread
+            // workspace; the checked call above stays on the benchmark's
+            // thread, whose workspace it warms for the timed loop as before).
+            if (v.ok)
+              v.heap = measure_heap(
+                  0, [in, opts] { return clipkit::tess::triangulate<K>(in, opts); },
+                  [](const auto&) {});
             v.message += v.ok ? ": ok" : ": MISMATCH";
             return v;
           }};
 }
 
+using AnchorFactory = std::function<std::unique_ptr<TessAnchor>()>;
+
 // `g`: the working tolerance's grid, 2^10 ulp of the largest coordinate.
-Prepared anchor_impl(const ShapeData& d, const char* name, std::shared_ptr<TessAnchor> a) {
+// `make` builds the anchor (input converted, tessellator set up): the timed
+// one, and after the check a fresh one for the measured call (one run(),
+// heap_counter.hpp), so that what the first keeps from the checked run (GLU's
+// index vector) does not hide the call's own allocations.
+Prepared anchor_impl(const ShapeData& d, const char* name, const AnchorFactory& make) {
   const double g = std::ldexp(float_grid(d), 10);
+  const std::shared_ptr<TessAnchor> a = make();
   return {[a] {
             const TessCounts c = a->run();
             return Counts{c.triangles, c.vertices};
           },
-          [&d, a, name, g] {
+          [&d, a, make, name, g] {
             const auto start = std::chrono::steady_clock::now();
             const TessTriangles t = a->triangles();
             const double secs = seconds_since(start);
@@ -345,6 +378,11 @@ Prepared anchor_impl(const ShapeData& d, const char* name, std::shared_ptr<TessA
                 t.vertices, t.triangles, [](double x) { return clipkit::rational_from_double(x); });
             Verdict v = compare(d, name, s, {t.triangles.size(), t.vertices.size()},
                                 Tol::double_constructions, g, secs);
+            if (v.ok) {
+              const std::unique_ptr<TessAnchor> fresh = make();
+              v.heap = measure_heap(
+                  0, [&fresh] { return fresh->run(); }, [](const TessCounts&) {});
+            }
             v.message += v.ok ? ": ok" : ": MISMATCH";
             return v;
           }};
@@ -371,14 +409,14 @@ const std::vector<ImplDef>& impl_defs() {
        }},
       {"glu",
        [](const ShapeData& d) {
-         return anchor_impl(
-             d, "glu", std::shared_ptr<TessAnchor>(make_glu_anchor(d.float_rings, d.shape.rule)));
+         return anchor_impl(d, "glu",
+                            [&d] { return make_glu_anchor(d.float_rings, d.shape.rule); });
        }},
       {"cgal_epick",
        [](const ShapeData& d) {
-         return anchor_impl(d, "cgal_epick",
-                            std::shared_ptr<TessAnchor>(make_cgal_epick_anchor(
-                                d.float_rings, d.shape.rule, !d.shape.simple)));
+         return anchor_impl(d, "cgal_epick", [&d] {
+           return make_cgal_epick_anchor(d.float_rings, d.shape.rule, !d.shape.simple);
+         });
        }},
   };
   return v;
@@ -419,6 +457,8 @@ void run(benchmark::State& bstate, const Bench& b) {
   bstate.counters["steiner"] = static_cast<double>(s.verdict.steiner);
   bstate.counters["area_ratio"] = s.verdict.area_ratio;
   bstate.counters["degenerate"] = static_cast<double>(s.verdict.degenerate);
+  bstate.counters["out_vertices"] = static_cast<double>(s.verdict.out_vertices);
+  set_heap_counters(bstate, s.verdict.heap);
   if (!s.verdict.path.empty()) bstate.SetLabel("path=" + s.verdict.path);
 }
 

@@ -29,9 +29,11 @@ compile() {  # compile <source> <object>
   "$CXX" "${common[@]}" -c "$1" -o "$2"
 }
 
-# The library (the io module is not needed by the harnesses) and the oracle.
+# The library and the oracle. Of the io module only the WKT reader is needed
+# (fuzz_wkt, fuzz_batch); image.cpp would need libpng.
 objects=()
-for src in src/core/*.cpp src/clip/*.cpp src/tess/*.cpp src/raster/*.cpp oracle/src/*.cpp; do
+for src in src/core/*.cpp src/clip/*.cpp src/tess/*.cpp src/raster/*.cpp src/io/wkt.cpp \
+  oracle/src/*.cpp; do
   obj="$WORK/$(echo "$src" | tr '/' '_').o"
   compile "$SRC/$src" "$obj"
   objects+=("$obj")

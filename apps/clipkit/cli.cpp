@@ -8,6 +8,10 @@
 #include <iostream>
 #include <iterator>
 
+#include <sys/stat.h>
+
+#include "clipkit/core/error.hpp"
+
 namespace clipkit::cli {
 
 CliError error_at(std::string where, const std::exception& e) {
@@ -15,6 +19,13 @@ CliError error_at(std::string where, const std::exception& e) {
   const std::string prefix = where + ": ";
   if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
   return CliError{std::move(where), std::move(what)};
+}
+
+CliError image_error(const std::string& path, const std::exception& e) {
+  std::string what = e.what();
+  const std::string prefix = "image '" + path + "': ";
+  if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+  return CliError{path, std::move(what)};
 }
 
 bool ParsedArgs::flag(std::string_view name) const {
@@ -46,7 +57,7 @@ ParsedArgs parse_args(std::string_view verb, const std::vector<std::string>& arg
       out.help = true;
       continue;
     }
-    if (arg.rfind("--", 0) != 0) throw CliError{v, "unknown option '" + arg + "'" + see};
+    if (arg.rfind("--", 0) != 0) throw CliError{v, "unknown option '" + excerpt(arg) + "'" + see};
     std::string name = arg.substr(2), value;
     bool inline_value = false;
     if (const auto eq = name.find('='); eq != std::string::npos) {
@@ -56,9 +67,9 @@ ParsedArgs parse_args(std::string_view verb, const std::vector<std::string>& arg
     }
     const auto it =
         std::find_if(spec.begin(), spec.end(), [&](const OptionSpec& s) { return s.name == name; });
-    if (it == spec.end()) throw CliError{v, "unknown option '--" + name + "'" + see};
+    if (it == spec.end()) throw CliError{v, "unknown option '--" + excerpt(name) + "'" + see};
     if (!it->takes_value) {
-      if (inline_value) throw CliError{v, "option --" + name + " takes no value"};
+      if (inline_value) throw CliError{v, "option --" + excerpt(name) + " takes no value"};
       if (!out.flag(name)) out.flags.push_back(name);
       continue;
     }
@@ -76,25 +87,38 @@ std::string input_path(std::string_view verb, const ParsedArgs& a) {
   if (a.positional.size() > 1)
     throw CliError{std::string(verb), "expected at most one input file, got " +
                                           std::to_string(a.positional.size()) + " ('" +
-                                          a.positional[0] + "', '" + a.positional[1] + "', ...)"};
+                                          excerpt(a.positional[0]) + "', '" +
+                                          excerpt(a.positional[1]) + "', ...)"};
   return a.positional.empty() ? std::string("-") : a.positional[0];
 }
 
 std::string read_input(const std::string& path) {
   std::string text;
   if (path == "-") {
+    errno = 0;
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    if (std::cin.bad()) throw CliError{"stdin", "read failed"};
+    if (std::cin.bad())
+      throw CliError{"stdin", std::string("read failed: ") +
+                                  (errno != 0 ? std::strerror(errno) : "input error")};
     return text;
   }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw CliError{path, std::string("cannot open: ") + std::strerror(errno)};
+  struct stat st {};
+  if (::fstat(::fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    std::fclose(f);
+    throw CliError{path, "cannot read: it is a directory (expected a file of input lines)"};
+  }
   char buf[65536];
   std::size_t n;
+  errno = 0;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  const int read_errno = errno;
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
-  if (failed) throw CliError{path, "read failed"};
+  if (failed)
+    throw CliError{path, std::string("read failed: ") +
+                             (read_errno != 0 ? std::strerror(read_errno) : "input error")};
   return text;
 }
 
@@ -121,7 +145,7 @@ KernelId parse_kernel(std::string_view name) {
   if (name == "fixed") return KernelId::fixed_kernel;
   if (name == "exact") return KernelId::exact_kernel;
   throw CliError{"--kernel",
-                 "unknown kernel '" + std::string(name) + "' (expected float, fixed or exact)"};
+                 "unknown kernel '" + excerpt(name) + "' (expected float, fixed or exact)"};
 }
 
 std::string_view kernel_name(KernelId k) {
@@ -141,8 +165,7 @@ long parse_count(std::string_view option, std::string_view text, long min, long 
   const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
   if (res.ec != std::errc() || res.ptr != text.data() + text.size() || v < min || v > max)
     throw CliError{std::string(option), "expected an integer in [" + std::to_string(min) + ", " +
-                                            std::to_string(max) + "], got '" + std::string(text) +
-                                            "'"};
+                                            std::to_string(max) + "], got '" + excerpt(text) + "'"};
   return v;
 }
 
@@ -153,7 +176,10 @@ int parse_frac_bits(std::string_view text) {
 Settings common_settings(const ParsedArgs& a) {
   Settings s;
   if (a.has("kernel")) s.kernel = parse_kernel(a.get("kernel", ""));
-  if (a.has("frac-bits")) s.frac_bits = parse_frac_bits(a.get("frac-bits", ""));
+  // Only the fixed kernel has a grid: the float and exact kernels ignore
+  // --frac-bits (as documented), whatever its value.
+  if (a.has("frac-bits") && s.kernel == KernelId::fixed_kernel)
+    s.frac_bits = parse_frac_bits(a.get("frac-bits", ""));
   if (a.flag("decimal")) s.style = io::NumberStyle::decimal;
   return s;
 }

@@ -23,6 +23,9 @@ struct CliError {
 // `e` reported at `where`, without repeating a "<where>: " prefix the message
 // already starts with.
 CliError error_at(std::string where, const std::exception& e);
+// An io::write_image error ("image 'PATH': why") for output `path`, as
+// CliError{path, why}: the path is named once.
+CliError image_error(const std::string& path, const std::exception& e);
 
 // One verb's options: `--name value`, `--name=value`, or a flag `--name`.
 struct OptionSpec {

@@ -109,184 +109,65 @@ struct Part {
   std::string label;
 };
 
-enum class Want { polygons, lines };
-
 bool blank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f';
 }
 bool alpha(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 }
-bool delim(char c) {
-  return blank(c) || c == ',' || c == '(' || c == ')';
-}
 
-std::string upper(std::string_view s) {
-  std::string u(s);
-  for (char& c : u)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-  return u;
-}
-
-std::size_t skip_blank(std::string_view s, std::size_t p, std::size_t e) {
-  while (p < e && blank(s[p])) ++p;
-  return p;
-}
-
-// The letters at p (upper case); p moves past them.
-std::string keyword(std::string_view s, std::size_t& p, std::size_t e) {
-  const std::size_t b = p;
-  while (p < e && alpha(s[p])) ++p;
-  return upper(s.substr(b, p - b));
-}
-
-bool is_wkt_keyword(const std::string& w) {
-  return w == "POLYGON" || w == "MULTIPOLYGON" || w == "GEOMETRYCOLLECTION" || w == "LINESTRING" ||
-         w == "MULTILINESTRING" || w == "POINT";
+bool is_wkt_keyword(std::string_view w) {
+  static constexpr std::string_view kKeywords[] = {
+      "POLYGON", "MULTIPOLYGON", "GEOMETRYCOLLECTION", "LINESTRING", "MULTILINESTRING", "POINT"};
+  for (std::string_view k : kKeywords) {
+    if (k.size() != w.size()) continue;
+    bool same = true;
+    for (std::size_t i = 0; i < k.size() && same; ++i)
+      same = (w[i] >= 'a' && w[i] <= 'z' ? static_cast<char>(w[i] - 'a' + 'A') : w[i]) == k[i];
+    if (same) return true;
+  }
+  return false;
 }
 
 // Whether an operand argument is WKT text (else a file name).
 bool looks_like_wkt(std::string_view arg) {
-  std::size_t p = skip_blank(arg, 0, arg.size());
-  const std::string w = keyword(arg, p, arg.size());
-  return is_wkt_keyword(w) && (p == arg.size() || blank(arg[p]) || arg[p] == '(');
+  std::size_t p = 0;
+  while (p < arg.size() && blank(arg[p])) ++p;
+  const std::size_t b = p;
+  while (p < arg.size() && alpha(arg[p])) ++p;
+  return is_wkt_keyword(arg.substr(b, p - b)) &&
+         (p == arg.size() || blank(arg[p]) || arg[p] == '(');
 }
 
-[[noreturn]] void syntax_error(std::string_view s, std::size_t at, std::size_t e,
-                               const std::string& what) {
-  std::string found = " but the text ended";
-  if (at < e) {
-    std::size_t end = at + 1;
-    if (!delim(s[at]))
-      while (end < e && !delim(s[end]) && end - at < 24) ++end;
-    found = " but found '" + std::string(s.substr(at, end - at)) + "'";
-  }
-  throw InvalidInput("column " + std::to_string(at + 1) + ": " + what + found);
+void add_parts(std::vector<io::WktMember>&& members, const std::string& where,
+               const std::string& label, std::vector<Part>& out) {
+  for (auto& m : members) out.push_back({std::move(m.geometry), where, label + m.label});
 }
 
-// The members of a MULTILINESTRING or GEOMETRYCOLLECTION whose keyword ends
-// at p: [begin, end) ranges of s, none for EMPTY. Columns count from the
-// start of s.
-std::vector<std::pair<std::size_t, std::size_t>> members(std::string_view s, std::size_t p,
-                                                         std::size_t e) {
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  p = skip_blank(s, p, e);
-  if (p < e && alpha(s[p])) {
-    std::size_t q = p;
-    if (keyword(s, q, e) == "EMPTY") {
-      q = skip_blank(s, q, e);
-      if (q < e) syntax_error(s, q, e, "unexpected text after the geometry");
-      return out;
-    }
-  }
-  if (p >= e || s[p] != '(') syntax_error(s, p, e, "expected '(' or EMPTY");
-  int depth = 1;
-  std::size_t start = ++p;
-  for (; p < e && depth > 0; ++p) {
-    if (s[p] == '(') {
-      ++depth;
-    } else if (s[p] == ')') {
-      if (--depth == 0) out.emplace_back(start, p);
-    } else if (s[p] == ',' && depth == 1) {
-      out.emplace_back(start, p);
-      start = p + 1;
-    }
-  }
-  if (depth > 0) syntax_error(s, e, e, "expected ')'");
-  p = skip_blank(s, p, e);
-  if (p < e) syntax_error(s, p, e, "unexpected text after the geometry");
-  return out;
-}
-
-// s[b, e) parsed by the WKT reader with columns counted from the start of s
-// (the text before b replaced by blanks); `keyword_before` is written just
-// before b (a member of a MULTILINESTRING read as a LINESTRING).
-io::Geometry parse_at(std::string_view s, std::size_t b, std::size_t e,
-                      std::string_view keyword_before = {}) {
-  std::string padded(b, ' ');
-  if (!keyword_before.empty())
-    padded.replace(b - keyword_before.size(), keyword_before.size(), keyword_before);
-  padded.append(s.substr(b, e - b));
-  return io::parse_wkt(padded);
-}
-
-std::string got(const io::Geometry& g) {
-  return std::string(g.empty() ? "" : "a ") + std::string(io::to_string(g.type)) +
-         (g.empty() ? " EMPTY" : "");
-}
-
-// Appends the geometries of s[b, e) to out. Throws InvalidInput (the
-// message without where or label).
-void parse_operand(std::string_view s, std::size_t b, std::size_t e, Want want,
-                   const std::string& where, const std::string& label, std::vector<Part>& out) {
-  std::size_t p = skip_blank(s, b, e);
-  if (p >= e) syntax_error(s, p, e, "expected a WKT geometry");
-  const std::size_t kw = p;
-  const std::string w = keyword(s, p, e);
-  if (w == "GEOMETRYCOLLECTION") {
-    const auto ms = members(s, p, e);
-    for (std::size_t k = 0; k < ms.size(); ++k) {
-      const std::string sub = label + "member " + std::to_string(k + 1) + ": ";
-      try {
-        parse_operand(s, ms[k].first, ms[k].second, want, where, sub, out);
-      } catch (const InvalidInput& ex) {
-        throw InvalidInput("member " + std::to_string(k + 1) + ": " + ex.what());
-      }
-    }
-    return;
-  }
-  if (w == "MULTILINESTRING") {
-    if (want != Want::lines)
-      throw InvalidInput("expected a POLYGON or a MULTIPOLYGON, got a MULTILINESTRING");
-    const auto ms = members(s, p, e);
-    for (const auto& [mb, me] : ms) {
-      std::size_t q = skip_blank(s, mb, me);
-      const std::size_t at = q;
-      if (keyword(s, q, me) == "EMPTY" && skip_blank(s, q, me) == me) continue;
-      if (at >= me || s[at] != '(') syntax_error(s, at, me, "expected '(' or EMPTY");
-      out.push_back({parse_at(s, mb, me, "LINESTRING"), where, label});
-    }
-    return;
-  }
-  io::Geometry g = parse_at(s, kw, e);
-  const bool poly = g.type == io::GeometryType::polygon || g.type == io::GeometryType::multipolygon;
-  if (want == Want::polygons && !poly)
-    throw InvalidInput("expected a POLYGON or a MULTIPOLYGON, got " + got(g));
-  if (want == Want::lines && g.type != io::GeometryType::linestring)
-    throw InvalidInput("expected a LINESTRING or a MULTILINESTRING, got " + got(g));
-  out.push_back({std::move(g), where, label});
-}
-
-// Parses text s[b, e) as one operand; errors become CliError{where, label + what}.
-void read_text(std::string_view s, std::size_t b, std::size_t e, Want want,
-               const std::string& where, const std::string& label, std::vector<Part>& out) {
+// Parses text as one operand; errors become CliError{where, label + what}.
+void read_text(std::string_view text, io::MemberKinds kinds, const std::string& where,
+               std::vector<Part>& out) {
   try {
-    parse_operand(s, b, e, want, where, label, out);
+    add_parts(io::parse_wkt_members(text, kinds), where, "", out);
   } catch (const InvalidInput& ex) {
-    throw CliError{where, label + ex.what()};
+    throw CliError{where, ex.what()};
   }
 }
 
 // The operand argument `arg` (A or B): WKT text, '-' or a file of lines.
-std::vector<Part> read_operand(const std::string& arg, const std::string& name, Want want) {
+std::vector<Part> read_operand(const std::string& arg, const std::string& name,
+                               io::MemberKinds kinds) {
   std::vector<Part> out;
   if (arg != "-" && looks_like_wkt(arg)) {
-    read_text(arg, 0, arg.size(), want, name, "", out);
+    read_text(arg, kinds, name, out);
     return out;
   }
-  std::string text;
-  std::string prefix;
-  if (arg == "-") {
-    text = read_input("-");
-    prefix = "stdin";
-  } else {
-    text = read_input(arg);
-    prefix = arg;
-  }
+  const std::string text = read_input(arg);
+  const std::string prefix = arg == "-" ? std::string("stdin") : arg;
   const auto lines = split_lines(text);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (skip_line(lines[i])) continue;
-    read_text(lines[i], 0, lines[i].size(), want, prefix + ": " + input_line_where(i + 1), "", out);
+    read_text(lines[i], kinds, prefix + ": " + input_line_where(i + 1), out);
   }
   return out;
 }
@@ -456,7 +337,7 @@ FillRule fill_option(const ParsedArgs& a, std::string_view name) {
   const auto f = parse_fill_rule(v);
   if (!f)
     throw CliError{"--" + std::string(name),
-                   "unknown fill rule '" + v +
+                   "unknown fill rule '" + excerpt(v) +
                        "' (expected evenodd, nonzero, positive, negative or abs-geq-two)"};
   return *f;
 }
@@ -496,13 +377,13 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
     const std::string op = a.get("op", "");
     const auto o = parse_boolean_op(op);
     if (!o)
-      throw CliError{"--op", "unknown operation '" + op +
+      throw CliError{"--op", "unknown operation '" + excerpt(op) +
                                  "' (expected intersection, union, difference or xor)"};
     s.op = *o;
   }
   if (a.has("fill")) s.opts.fill = fill_option(a, "fill");
   if (a.has("clip-fill")) s.opts.clip_fill = fill_option(a, "clip-fill");
-  const Want want_a = s.lines ? Want::lines : Want::polygons;
+  const io::MemberKinds want_a = s.lines ? io::MemberKinds::lines : io::MemberKinds::polygons;
   const bool stats = a.flag("stats");
 
   std::string result, stats_text;
@@ -516,20 +397,21 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
 
   if (a.has("batch")) {
     if (!a.positional.empty())
-      throw CliError{"boolean",
-                     "--batch takes no operands, got '" + a.positional.front() + "'" + see};
+      throw CliError{"boolean", "--batch takes no operands, got '" + excerpt(a.positional.front()) +
+                                    "'" + see};
     const std::string text = read_input(a.get("batch", "-"));
     const auto lines = split_lines(text);
     for (std::size_t i = 0; i < lines.size(); ++i) {
       if (skip_line(lines[i])) continue;
       const std::string where = input_line_where(i + 1);
-      const std::string_view line = lines[i];
-      const auto tab = line.find('\t');
-      if (tab == std::string_view::npos)
-        throw CliError{where, "expected two WKT geometries separated by a tab (A<TAB>B)"};
       std::vector<Part> pa, pb;
-      read_text(line, 0, tab, want_a, where, "A: ", pa);
-      read_text(line, tab + 1, line.size(), Want::polygons, where, "B: ", pb);
+      try {
+        io::WktPair pair = io::parse_wkt_pair(lines[i], want_a);
+        add_parts(std::move(pair.a), where, "A: ", pa);
+        add_parts(std::move(pair.b), where, "B: ", pb);
+      } catch (const InvalidInput& ex) {
+        throw CliError{where, ex.what()};
+      }
       run(pa, pb, where, where + ": ");
     }
   } else {
@@ -539,7 +421,7 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
     if (a.positional[0] == "-" && a.positional[1] == "-")
       throw CliError{"boolean", "only one operand can be '-' (stdin)"};
     const auto pa = read_operand(a.positional[0], "A", want_a);
-    const auto pb = read_operand(a.positional[1], "B", Want::polygons);
+    const auto pb = read_operand(a.positional[1], "B", io::MemberKinds::polygons);
     run(pa, pb, "boolean", "");
   }
   out = std::move(result);

@@ -1,4 +1,6 @@
 // clipkit clip.
+#include <algorithm>
+#include <cctype>
 #include <optional>
 
 #include "cli.hpp"
@@ -63,8 +65,15 @@ struct WindowSpec {
 
 WindowSpec parse_window(const std::string& text) {
   WindowSpec w;
-  const auto first = text.find_first_not_of(" \t");
-  if (first != std::string::npos && std::isalpha(static_cast<unsigned char>(text[first])) != 0) {
+  // A WKT window starts with a geometry keyword; anything else (including a
+  // word such as 'nan' or 'inf') is read as the four numbers of a box.
+  const auto first = std::min(text.find_first_not_of(" \t"), text.size());
+  std::size_t word_end = first;
+  while (word_end < text.size() && std::isalpha(static_cast<unsigned char>(text[word_end])) != 0)
+    ++word_end;
+  std::string word = text.substr(first, word_end - first);
+  for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (word == "POLYGON" || word == "POINT" || word == "LINESTRING" || word == "MULTIPOLYGON") {
     const io::Geometry g = io::parse_wkt(text, "--window");
     if (g.type != io::GeometryType::polygon)
       throw CliError{"--window", "expected xmin,ymin,xmax,ymax or a POLYGON, got a " +

@@ -44,7 +44,10 @@ polygon's plane passes through the eye, are removed: every output vertex has
 w > 0.
 
 Empty lines and '#' lines are skipped. (0, 0, 0, 0) is not a homogeneous
-point and is an error, in segments and polygons.
+point and is an error, in segments and polygons; so it is never written: a
+segment through it (antipodal endpoints) clipped to the part between an
+endpoint and (0, 0, 0, 0) is one projective point, written as that endpoint
+twice with its parameter twice.
 
 options:
   --kernel K        float (default) | fixed | exact
@@ -118,9 +121,29 @@ void clip_segment_line(std::string_view line, const Settings& st, std::string& o
     out += "EMPTY\n";
     return;
   }
-  for (const auto* p : {&r.segment.a, &r.segment.b})
+  // A segment through the 4D origin (antipodal endpoints) can be clipped to
+  // the part from an endpoint a to the origin. Every point of it but the
+  // origin is a positive multiple of a: one projective point, which the
+  // origin (not a homogeneous point, rejected as input) adds nothing to. It
+  // is written as the degenerate segment a a with a's parameter twice, so
+  // that the output is always valid input (docs/CLI.md).
+  auto origin = [](const HPoint<FT>& p) {
+    for (int k = 0; k < 4; ++k)
+      if (K::sign(p[k]) != 0) return false;
+    return true;
+  };
+  HPoint<FT> a = r.segment.a, b = r.segment.b;
+  auto t0 = r.t0, t1 = r.t1;
+  if (origin(b)) {
+    b = a;
+    t1 = t0;
+  } else if (origin(a)) {
+    a = b;
+    t0 = t1;
+  }
+  for (const auto* p : {&a, &b})
     for (int k = 0; k < 4; ++k) out += format_coord<K>((*p)[k], F, st.style) + " ";
-  out += format_param<K>(r.t0, st.style) + " " + format_param<K>(r.t1, st.style) + "\n";
+  out += format_param<K>(t0, st.style) + " " + format_param<K>(t1, st.style) + "\n";
 }
 
 template <Kernel K>

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "cli.hpp"
+#include "clipkit/core/error.hpp"
 #include "commands.hpp"
 #include "report.hpp"
 
@@ -82,8 +83,8 @@ int run_demo(const std::vector<std::string>& args, std::string& out) {
     return 0;
   }
   if (!a.positional.empty())
-    throw CliError{
-        "demo", "unexpected argument '" + a.positional.front() + "' (see 'clipkit demo --help')"};
+    throw CliError{"demo", "unexpected argument '" + excerpt(a.positional.front()) +
+                               "' (see 'clipkit demo --help')"};
   if (!a.has("out")) throw CliError{"demo", "--out DIR is required (see 'clipkit demo --help')"};
   DemoOptions opt;
   opt.out_dir = a.get("out", "");
@@ -103,7 +104,7 @@ int run_demo(const std::vector<std::string>& args, std::string& out) {
       }
     }
     if (!ok || used != s.size())
-      throw CliError{"--seed", "expected an unsigned 64-bit integer, got '" + s + "'"};
+      throw CliError{"--seed", "expected an unsigned 64-bit integer, got '" + excerpt(s) + "'"};
     opt.seed = v;
   }
   const std::filesystem::path dir(opt.out_dir);

@@ -37,7 +37,8 @@ the framebuffer).
 options:
   --size WxH          framebuffer size, 1..65536 each, W*H <= 2^28 (required)
   -o, --output OUT    .png (RGBA), .ppm, .pgm or .pbm (1 = luma < 128) (required)
-  --fill RULE         even-odd | nonzero (default) | positive | negative
+  --fill RULE         even-odd | nonzero (default) | positive | negative |
+                      abs-geq-two (|winding| >= 2)
   --tie RULE          bottom-left (default: Mesa llvmpipe's rule in GL window
                       coordinates: left and bottom edges are inside) | top-left
   --line ALG          dda | bresenham (default) | diamond
@@ -82,7 +83,7 @@ struct RasterSettings {
 
 void parse_size(const std::string& text, RasterSettings& s) {
   const auto x = text.find_first_of("xX");
-  if (x == std::string::npos) throw CliError{"--size", "expected WxH, got '" + text + "'"};
+  if (x == std::string::npos) throw CliError{"--size", "expected WxH, got '" + excerpt(text) + "'"};
   s.width = static_cast<int>(parse_count("--size", text.substr(0, x), 1, 65536));
   s.height = static_cast<int>(parse_count("--size", text.substr(x + 1), 1, 65536));
   if (static_cast<long long>(s.width) * s.height > (1LL << 28))
@@ -117,7 +118,8 @@ raster::LogicOp parse_logic_op(const std::string& text) {
     const auto op = static_cast<raster::LogicOp>(v);
     if (raster::to_string(op) == up) return op;
   }
-  throw CliError{"--logic-op", "unknown logic op '" + text + "' (CLEAR, AND, ..., XOR, ..., SET)"};
+  throw CliError{"--logic-op",
+                 "unknown logic op '" + excerpt(text) + "' (CLEAR, AND, ..., XOR, ..., SET)"};
 }
 
 // The pixel containing a point: (floor x, floor y), as int32.
@@ -145,15 +147,12 @@ std::string point_where(std::size_t i) {
 std::size_t draw_linestring(raster::Framebuffer& fb, const std::vector<Point2<Rational>>& pts,
                             const RasterSettings& s) {
   if (pts.size() < 2) throw InvalidInput("a LINESTRING needs at least 2 points");
-  // Lines are stepped pixel by pixel (not clipped first), so a segment may be
-  // at most 2^24 pixels long along its major axis.
-  auto check_length = [](std::int64_t dx, std::int64_t dy, int bits, std::size_t i) {
-    const std::int64_t m = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy) >> bits;
-    if (m > (std::int64_t(1) << 24))
-      throw InvalidInput("segment " + std::to_string(i + 1) + " is " + std::to_string(m) +
-                         " pixels long; lines are limited to 2^24 pixels per segment");
-  };
-  std::vector<raster::Pixel> frags;
+  // Each segment is clipped to the framebuffer before it is stepped (the
+  // work follows the visible pixels, whatever the segment's length); the
+  // strip keeps every fragment's index, so colours and the stipple count are
+  // those of the whole line.
+  const int w = fb.width(), h = fb.height();
+  raster::ClippedLine strip;
   if (s.line == LineAlgorithm::diamond) {
     const int b = s.fill.subpixel_bits;
     std::vector<Point2<std::int32_t>> g;
@@ -161,30 +160,24 @@ std::size_t draw_linestring(raster::Framebuffer& fb, const std::vector<Point2<Ra
       g.push_back({FixedKernel::from_rational(pts[i].x, b, point_where(i) + " x"),
                    FixedKernel::from_rational(pts[i].y, b, point_where(i) + " y")});
     for (std::size_t i = 0; i + 1 < g.size(); ++i)
-      check_length(std::int64_t(g[i + 1].x) - g[i].x, std::int64_t(g[i + 1].y) - g[i].y, b, i);
-    for (std::size_t i = 0; i + 1 < g.size(); ++i)
-      for (const auto& p : raster::diamond_exit_line(g[i].x, g[i].y, g[i + 1].x, g[i + 1].y, b))
-        frags.push_back(p);
+      raster::append_segment(
+          strip, raster::diamond_exit_line_in(g[i].x, g[i].y, g[i + 1].x, g[i + 1].y, b, w, h),
+          false);
   } else {
     std::vector<raster::Pixel> px;
     for (std::size_t i = 0; i < pts.size(); ++i) px.push_back(pixel_of(pts[i], point_where(i)));
-    for (std::size_t i = 0; i + 1 < px.size(); ++i)
-      check_length(std::int64_t(px[i + 1].x) - px[i].x, std::int64_t(px[i + 1].y) - px[i].y, 0, i);
     for (std::size_t i = 0; i + 1 < px.size(); ++i) {
-      bool first = true;
-      auto emit = [&](raster::Pixel p) {
-        if (!(first && i > 0)) frags.push_back(p);  // the shared vertex: the previous segment's
-        first = false;                              // last pixel
-      };
-      if (s.line == LineAlgorithm::bresenham) {
-        raster::for_each_bresenham_pixel(px[i], px[i + 1], emit);
-      } else {
-        raster::for_each_dda_pixel(px[i].x, px[i].y, px[i + 1].x, px[i + 1].y, emit);
-      }
+      // The shared vertex is the previous segment's last fragment.
+      raster::append_segment(
+          strip,
+          s.line == LineAlgorithm::bresenham
+              ? raster::bresenham_line_in(px[i], px[i + 1], w, h)
+              : raster::dda_line_in(px[i].x, px[i].y, px[i + 1].x, px[i + 1].y, w, h),
+          i > 0);
     }
   }
   std::uint32_t counter = 0;
-  return raster::draw_fragments(fb, frags, s.line_style, counter);
+  return raster::draw_fragments(fb, strip, s.line_style, counter);
 }
 
 template <Kernel K>
@@ -249,15 +242,16 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
   if (a.has("fill")) {
     const auto f = raster::parse_fill_rule(a.get("fill", ""));
     if (!f)
-      throw CliError{"--fill", "unknown fill rule '" + a.get("fill", "") +
-                                   "' (even-odd, nonzero, positive, negative)"};
+      throw CliError{"--fill",
+                     "unknown fill rule '" + excerpt(a.get("fill", "")) +
+                         "' (expected even-odd, nonzero, positive, negative or abs-geq-two)"};
     s.fill.fill = *f;
   }
   if (a.has("tie")) {
     const auto t = raster::parse_tie_rule(a.get("tie", ""));
     if (!t)
-      throw CliError{"--tie",
-                     "unknown tie rule '" + a.get("tie", "") + "' (bottom-left, top-left)"};
+      throw CliError{
+          "--tie", "unknown tie rule '" + excerpt(a.get("tie", "")) + "' (bottom-left, top-left)"};
     s.fill.tie = *t;
   }
   if (a.has("line")) {
@@ -269,7 +263,8 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
     } else if (l == "diamond") {
       s.line = LineAlgorithm::diamond;
     } else {
-      throw CliError{"--line", "unknown line algorithm '" + l + "' (dda, bresenham, diamond)"};
+      throw CliError{"--line",
+                     "unknown line algorithm '" + excerpt(l) + "' (dda, bresenham, diamond)"};
     }
   }
   if (a.has("kernel")) s.kernel = parse_kernel(a.get("kernel", ""));
@@ -298,7 +293,8 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
       used = 0;
     }
     if (digits.empty() || used != digits.size() || v > 0xFFFF)
-      throw CliError{"--stipple", "expected a 16-bit pattern (0x00FF or 255), got '" + t + "'"};
+      throw CliError{"--stipple",
+                     "expected a 16-bit pattern (0x00FF or 255), got '" + excerpt(t) + "'"};
     s.line_style.stipple.pattern = static_cast<std::uint16_t>(v);
   }
   if (a.has("stipple-factor"))
@@ -345,7 +341,7 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
   try {
     io::write_image(s.output, fb);
   } catch (const InvalidInput& e) {
-    throw CliError{s.output, e.what()};
+    throw image_error(s.output, e);
   }
   out = "raster: " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", " +
         std::to_string(geometries) + (geometries == 1 ? " geometry, " : " geometries, ") +

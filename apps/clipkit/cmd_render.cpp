@@ -29,8 +29,10 @@ the 3D pipeline: each face shaded by Lambert's law from one directional
 light, transformed by gluPerspective * gluLookAt, clipped to the frustum,
 culled, rasterized with a depth test, and written to OUT. OBJ subset: v, vn,
 vt (ignored), f with v, v/t, v//n, v/t/n corners and negative indices;
-o, g, s, usemtl, mtllib ignored; faces are drawn as triangle fans (correct
-for convex planar faces).
+mtllib (.mtl files next to the OBJ) and usemtl: a face's base colour is its
+material's diffuse colour Kd (faces without a known material: --color);
+o, g, s ignored; faces are drawn as triangle fans (correct for convex
+planar faces).
 
 options:
   -o, --output OUT    .png (RGBA), .ppm, .pgm or .pbm (required)
@@ -51,10 +53,11 @@ options:
                       painter does not test depth: no effect on its image)
   --shading MODE      gouraud (default: per-vertex colours, OBJ normals or
                       area-weighted face normals) | flat (per-face colours)
-  --light X,Y,Z       direction towards the light (default 0.5,1,0.25)
+  --light X,Y,Z       direction towards the light (default 0.6,1,0.8)
   --ambient A         ambient term, >= 0 (default 0.2)
   --diffuse D         diffuse term, >= 0 (default 0.8)
-  --color R,G,B       base colour of an OBJ mesh, in [0, 1] (default 0.8,0.8,0.8)
+  --color R,G,B       base colour of OBJ faces without a material (usemtl with a
+                      Kd), in [0, 1] (default 0.8,0.8,0.8)
   --background R,G,B[,A]  the clear colour (default 1,1,1,1)
   --stats             print one line of pipeline counts:
                       polygons=P clipped_away=C culled=U degenerate=D triangles=T
@@ -129,7 +132,7 @@ raster::Vec3 parse_vec3(std::string_view option, const std::string& text, const 
 
 void parse_size(const std::string& text, RenderSettings& s) {
   const auto x = text.find_first_of("xX");
-  if (x == std::string::npos) throw CliError{"--size", "expected WxH, got '" + text + "'"};
+  if (x == std::string::npos) throw CliError{"--size", "expected WxH, got '" + excerpt(text) + "'"};
   s.width = static_cast<int>(parse_count("--size", text.substr(0, x), 1, 65536));
   s.height = static_cast<int>(parse_count("--size", text.substr(x + 1), 1, 65536));
   if (static_cast<long long>(s.width) * s.height > (1LL << 28))
@@ -165,7 +168,7 @@ T parse_choice(std::string_view option, const std::string& text,
     if (text == name) return value;
     names += (names.empty() ? "" : ", ") + std::string(name);
   }
-  throw CliError{std::string(option), "unknown value '" + text + "' (" + names + ")"};
+  throw CliError{std::string(option), "unknown value '" + excerpt(text) + "' (" + names + ")"};
 }
 
 RenderSettings parse_settings(const ParsedArgs& a) {
@@ -302,7 +305,7 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
     scene_name = name;
     const std::string text = read_input(path);
     try {
-      mesh = raster::parse_obj(text, name);
+      mesh = raster::parse_obj(text, name, raster::mtl_files_next_to(path));
     } catch (const InvalidInput& e) {
       throw obj_error(name, e);
     }
@@ -376,7 +379,7 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
   try {
     io::write_image(s.output, fb);
   } catch (const InvalidInput& e) {
-    throw CliError{s.output, e.what()};
+    throw image_error(s.output, e);
   }
   if (s.stats)
     out = "polygons=" + std::to_string(st.polygons) +

@@ -189,7 +189,7 @@ int run_tessellate(const std::vector<std::string>& args, std::string& out) {
     const auto f = parse_fill_rule(a.get("fill", ""));
     if (!f)
       throw CliError{"--fill",
-                     "unknown fill rule '" + a.get("fill", "") +
+                     "unknown fill rule '" + excerpt(a.get("fill", "")) +
                          "' (expected evenodd, nonzero, positive, negative or abs-geq-two)"};
     s.opts.fill = *f;
   }
@@ -203,7 +203,7 @@ int run_tessellate(const std::vector<std::string>& args, std::string& out) {
     } else if (f == "indices") {
       s.format = OutputFormat::indices;
     } else {
-      throw CliError{"--format", "unknown format '" + f + "' (expected wkt or indices)"};
+      throw CliError{"--format", "unknown format '" + excerpt(f) + "' (expected wkt or indices)"};
     }
   }
   const std::string text = read_input(input_path("tessellate", a));

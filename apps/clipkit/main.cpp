@@ -4,6 +4,9 @@
 // only if the verb succeeded. Errors go to stderr as
 //   clipkit: error: <where>: <what>
 // with exit status 2, and then stdout stays empty.
+#include <unistd.h>
+
+#include <cstddef>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -12,6 +15,7 @@
 
 #include "cli.hpp"
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/gmp_memory.hpp"
 #include "commands.hpp"
 
 #ifndef CLIPKIT_VERSION
@@ -71,21 +75,56 @@ int dispatch(const std::vector<std::string>& argv, std::string& out) {
     throw CliError{"demo", "this clipkit was built without the oracle (CLIPKIT_BUILD_ORACLE=OFF)"};
 #endif
   }
-  throw CliError{"usage", "unknown verb '" + verb + "' (see 'clipkit --help')"};
+  throw CliError{"usage", "unknown verb '" + clipkit::excerpt(verb) + "' (see 'clipkit --help')"};
+}
+
+// The message as one printable line: a control byte that reached it (a NUL
+// would cut printf's %s short, a newline would start another line) is
+// written as \xNN. Input quoted in messages is escaped already (excerpt).
+std::string printable(const std::string& s) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+// GMP's last resort (core/gmp_memory.hpp): GMP needed more memory after a
+// failure than the emergency reserve holds. Nothing has been written to
+// stdout (main writes it only after the command), so report as for any
+// out of memory and exit.
+void gmp_out_of_memory(std::size_t /*request*/) noexcept {
+  static constexpr char kMsg[] = "clipkit: error: memory: out of memory\n";
+  const ssize_t ignored = ::write(2, kMsg, sizeof kMsg - 1);
+  (void)ignored;
+  ::_exit(2);
 }
 
 int fail(const std::string& where, const std::string& what) {
-  std::fprintf(stderr, "clipkit: error: %s: %s\n", where.c_str(), what.c_str());
+  const std::string line = "clipkit: error: " + printable(where) + ": " + printable(what) + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  clipkit::gmp_memory::set_last_resort(&gmp_out_of_memory);
   std::string out;
   int status = 0;
   try {
     status = dispatch(std::vector<std::string>(argv + 1, argv + argc), out);
+    // GMP reports running out of memory through this flag (its allocation
+    // functions cannot fail): nothing is written after such a failure.
+    clipkit::gmp_memory::check();
   } catch (const clipkit::cli::CliError& e) {
     return fail(e.where, e.what);
   } catch (const clipkit::InvalidInput& e) {

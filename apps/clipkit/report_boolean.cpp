@@ -22,6 +22,7 @@
 #include "clipkit/core/fill_rule.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/oracle/boolean_oracle.hpp"
+#include "clipkit/testing/tess_cases.hpp"
 #include "report.hpp"
 
 namespace clipkit::cli {
@@ -327,9 +328,14 @@ Verdict judge(const Outcome& out, KernelId k, const Reference& reference, int F)
   const Rational u = with_kernel(k, [&]<Kernel K>() { return grid_unit<K>(a, b, F); });
   const Rational bound = snap_area_bound(a, b, u);
   const Rational diff = abs(mp_area(out.result) - ref_area);
-  if (diff > bound)
+  if (diff > bound) {
     v.defect = "area " + to_string(mp_area(out.result)) + " differs from the oracle's " +
                to_string(ref_area) + " by more than the snap bound " + to_string(bound);
+    return v;
+  }
+  std::vector<RRing> input = a;
+  input.insert(input.end(), b.begin(), b.end());
+  if (auto why = testing::vertex_off_arrangement(out.result, input, u / 2)) v.defect = *why;
   return v;
 }
 
@@ -762,7 +768,9 @@ void agreement_section(Report& r, const DemoOptions& opt, const std::string& num
        "<code>clipkit::oracle::reference_boolean</code>'s polygons vertex for vertex (and the "
        "oracle's result must pass <code>ogc_invalidity</code>); <b>snapped, valid</b>: the "
        "rounded kernels' general path must be canonical, OGC-valid by "
-       "<code>ogc_invalidity</code> and within the snap bound of the oracle's area. Every "
+       "<code>ogc_invalidity</code>, within the snap bound of the oracle's area, and every "
+       "vertex within half a grid unit of an input vertex or an exact crossing of two input "
+       "edges (<code>testing::vertex_off_arrangement</code>). Every "
        "kernel's nesting arrays (<code>parent</code>, <code>parent_hole</code>) must be in "
        "range. Here \"status mismatches\" counts the outputs that failed.</p>\n";
   append_agreement_table(r, rows);

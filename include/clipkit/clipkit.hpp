@@ -9,3 +9,4 @@
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"
+#include "clipkit/core/workspace.hpp"

@@ -99,24 +99,27 @@ struct OpFill {
   }
 };
 
-// Per-thread graph (capacity kept between calls, as the tessellator's).
-template <Kernel K>
-Graph<K>& boolean_graph() {
-  thread_local Graph<K> g;
-  return g;
-}
-
 // What the labelling sweep saw at each vertex with edges (in sweep order):
 // the edge below it, the lowest edge ending at it, its out-edges bottom to
 // top. The nesting pass replays it once the cycles are known.
 struct SweepLog {
   std::vector<std::uint32_t> vertex, below, low_in, out_start{0}, outs;
-  void clear() {
+  void trim(std::size_t& budget) {
+    tess::detail::keep_within_all(budget, vertex, below, low_in, out_start, outs);
+  }
+  // Emptied, with room for a sweep over n vertices and m edges (grown once,
+  // not by doubling: the storage may have been trimmed since the last call).
+  void clear(std::size_t n, std::size_t m) {
     vertex.clear();
     below.clear();
     low_in.clear();
     out_start.assign(1, 0);
     outs.clear();
+    vertex.reserve(n);
+    below.reserve(n);
+    low_in.reserve(n);
+    out_start.reserve(n + 1);
+    outs.reserve(m + m / 8);
   }
   static void hook(void* ctx, std::uint32_t v, std::uint32_t below,
                    const std::vector<std::uint32_t>& ins, const std::vector<std::uint32_t>& outs) {
@@ -138,6 +141,9 @@ struct Cycles {
   std::vector<std::uint32_t> cycle_of;  // per graph edge
   std::vector<std::uint8_t> forward;    // per graph edge
   std::size_t count() const { return start.size() - 1; }
+  void trim(std::size_t& budget) {
+    tess::detail::keep_within_all(budget, start, verts, cycle_of, forward);
+  }
 };
 
 // Steps 3 and 4: boundary edges, sector pairing, splitting at repeated
@@ -150,6 +156,31 @@ struct TraceSpace {
   std::vector<Dir> bd;
   std::vector<std::uint32_t> rstart, rays, fill, next, at, stack, below_of, above_of;
   std::vector<std::uint8_t> used, seen;
+  void trim(std::size_t& budget) {
+    tess::detail::keep_within_all(budget, bd, rstart, rays, fill, next, at, stack, below_of,
+                                  above_of, used, seen);
+  }
+};
+
+// The Boolean operations' per-thread storage (capacity kept between calls,
+// trimmed to the engine's budget when a call returns: tess/workspace.hpp).
+template <Kernel K>
+struct BooleanSpace {
+  Graph<K> graph;
+  SweepLog log;
+  TraceSpace trace;
+  Cycles cycles;
+  static BooleanSpace& get() {
+    thread_local BooleanSpace space;
+    return space;
+  }
+  static void trim(std::size_t& budget) {
+    BooleanSpace& s = get();
+    s.graph.trim(budget);
+    s.log.trim(budget);
+    s.trace.trim(budget);
+    s.cycles.trim(budget);
+  }
 };
 
 template <Kernel K, class S>
@@ -161,6 +192,7 @@ void trace_cycles(const std::vector<typename K::Point>& pts, const S& s, const O
   out.forward.assign(s.edges.size(), 0);
   std::vector<Dir>& bd = ws.bd;
   bd.clear();
+  bd.reserve(s.edges.size());
   for (std::uint32_t e = 0; e < s.edges.size(); ++e) {
     if (!s.live[e] || s.edges[e].w == 0) continue;
     const bool above = keep(s.wind[e]), below = keep(s.wind[e] - s.edges[e].w);
@@ -413,6 +445,14 @@ int convex_sign(const Ring<typename K::FT>& r) {
 
 }  // namespace
 
+namespace tess::detail {
+void trim_boolean_workspaces(std::size_t& budget) {
+  BooleanSpace<FloatKernel>::trim(budget);
+  BooleanSpace<FixedKernel>::trim(budget);
+  BooleanSpace<ExactKernel>::trim(budget);
+}
+}  // namespace tess::detail
+
 template <Kernel K>
 BooleanResult<typename K::FT> boolean_op(BooleanOp op,
                                          std::span<const Ring<typename K::FT>> subject,
@@ -457,7 +497,9 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
     }
   }
 
-  Graph<K>& g = boolean_graph<K>();
+  const tess::detail::WorkspaceTrim<K> trim_on_exit(&BooleanSpace<K>::trim);
+  BooleanSpace<K>& space = BooleanSpace<K>::get();
+  Graph<K>& g = space.graph;
   {
     std::vector<P> input;
     input.reserve(na);
@@ -467,10 +509,10 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
   }
   tess::detail::add_ring_edges(g, clip, tess::detail::add_ring_edges(g, subject, 0, 1), kClipUnit);
   BooleanPath path = BooleanPath::simple;
-  thread_local SweepLog log;
+  SweepLog& log = space.log;
   auto finish = [&](Sweep<K, OpFill>& s) {
-    thread_local TraceSpace ws;
-    thread_local Cycles cy;
+    TraceSpace& ws = space.trace;
+    Cycles& cy = space.cycles;
     trace_cycles<K>(g.pts, s, keep, ws, cy);
     auto orient3 = [&s](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
       return s.orient3(a, b, c);
@@ -481,7 +523,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
     return res;
   };
   {
-    log.clear();
+    log.clear(g.pts.size(), g.edges.size());
     Sweep<K, OpFill> s(g.pts, g.edges, keep);
     s.skip_diagonals();
     s.set_hook(&SweepLog::hook, &log);
@@ -492,7 +534,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
   }
   path = BooleanPath::general;
   tess::detail::node(g);
-  log.clear();
+  log.clear(g.pts.size(), g.edges.size());
   Sweep<K, OpFill> s(g.pts, g.edges, keep);
   s.skip_diagonals();
   s.set_hook(&SweepLog::hook, &log);
@@ -521,6 +563,7 @@ PolylineClipResult<typename K::FT> clip_polylines(std::span<const Polyline<typen
   using FT = typename K::FT;
   using E = ExactKernel;
   using Q = E::Point;
+  const tess::detail::WorkspaceTrim<ExactKernel> trim_on_exit;
   const std::size_t nr = check_rings<K>(rings, "clip_polylines: ring ");
   check_rings<K>(lines, "clip_polylines: polyline ", nr);
   auto exact = [](const Point2<FT>& p) {

@@ -1,6 +1,10 @@
 // Out-of-line constructions of the three kernels.
 #include "clipkit/core/kernel.hpp"
 
+#include <utility>
+
+#include "clipkit/core/gmp_memory.hpp"
+
 namespace clipkit {
 namespace {
 
@@ -168,6 +172,15 @@ double FixedKernel::hparam(const HP& p, const HP& q, int plane) {
 
 namespace {
 
+// Every exact construction is a safe point for GMP's failure flag
+// (core/gmp_memory.hpp): a value built while GMP was out of memory becomes
+// std::bad_alloc here.
+template <class T>
+T checked(T v) {
+  gmp_memory::check();
+  return v;
+}
+
 // Common-exponent integer images of dyadic rationals: value_i = out_i / 2^K.
 template <std::size_t N>
 bool dyadic_integers(const Rational* const (&in)[N], mpz_class (&out)[N], mp_bitcnt_t& K) {
@@ -204,28 +217,28 @@ Rational ExactKernel::coord_at(const Rational& u1, const Rational& v1, const Rat
   thread_local mpz_class z[5], d, e, n;
   mp_bitcnt_t K;
   if (!dyadic_integers({&u1, &v1, &u2, &v2, &u}, z, K))
-    return v1 + (u - u1) * (v2 - v1) / (u2 - u1);
+    return checked<Rational>(v1 + (u - u1) * (v2 - v1) / (u2 - u1));
   mpz_sub(d.get_mpz_t(), z[2].get_mpz_t(), z[0].get_mpz_t());  // U2 - U1
   mpz_sub(e.get_mpz_t(), z[3].get_mpz_t(), z[1].get_mpz_t());  // V2 - V1
   mpz_mul(n.get_mpz_t(), z[1].get_mpz_t(), d.get_mpz_t());     // V1 (U2 - U1)
   mpz_sub(z[4].get_mpz_t(), z[4].get_mpz_t(), z[0].get_mpz_t());
   mpz_addmul(n.get_mpz_t(), z[4].get_mpz_t(), e.get_mpz_t());  // + (U - U1)(V2 - V1)
-  return make_ratio(n, d, K);
+  return checked(make_ratio(n, d, K));
 }
 
 Rational ExactKernel::param_at(const Rational& a, const Rational& b, const Rational& x) {
   thread_local mpz_class z[3], num, den;
   mp_bitcnt_t K;
-  if (!dyadic_integers({&a, &b, &x}, z, K)) return (x - a) / (b - a);
+  if (!dyadic_integers({&a, &b, &x}, z, K)) return checked<Rational>((x - a) / (b - a));
   mpz_sub(num.get_mpz_t(), z[2].get_mpz_t(), z[0].get_mpz_t());
   mpz_sub(den.get_mpz_t(), z[1].get_mpz_t(), z[0].get_mpz_t());
-  return make_ratio(num, den, 0);
+  return checked(make_ratio(num, den, 0));
 }
 
 ExactKernel::Point ExactKernel::intersect_lines(const Point& p, const Point& q, const Point& a,
                                                 const Point& b) {
   const Rational t = param_line(p, q, a, b);
-  return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+  return checked(Point{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
 }
 
 Rational ExactKernel::param_line(const Point& p, const Point& q, const Point& a, const Point& b) {
@@ -233,19 +246,19 @@ Rational ExactKernel::param_line(const Point& p, const Point& q, const Point& a,
     return (b.x - a.x) * (r.y - a.y) - (b.y - a.y) * (r.x - a.x);
   };
   const Rational sp = orient_value(p), sq = orient_value(q);
-  return sp / (sp - sq);
+  return checked<Rational>(sp / (sp - sq));
 }
 
 ExactKernel::HP ExactKernel::hpoint(const HP& p, const HP& q, int plane) {
   const Rational t = hparam(p, q, plane);
   HP out;
   for (int m = 0; m < 4; ++m) out[m] = p[m] + t * (q[m] - p[m]);
-  return out;
+  return checked(std::move(out));
 }
 
 Rational ExactKernel::hparam(const HP& p, const HP& q, int plane) {
   const Rational dp = plane_distance(p, plane), dq = plane_distance(q, plane);
-  return dp / (dp - dq);
+  return checked<Rational>(dp / (dp - dq));
 }
 
 }  // namespace clipkit

@@ -7,21 +7,31 @@
 #include <system_error>
 
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/gmp_memory.hpp"
 
 namespace clipkit {
 namespace {
 
-[[noreturn]] void bad_number(std::string_view text, std::string_view where, const char* why) {
+[[noreturn]] void bad_number(std::string_view text, std::string_view where,
+                             const std::string& why) {
   std::string msg;
   if (!where.empty()) {
     msg.append(where);
     msg.append(": ");
   }
   msg.append("invalid number '");
-  msg.append(text);
+  msg.append(excerpt(text));
   msg.append("': ");
   msg.append(why);
   throw InvalidInput(msg);
+}
+
+void check_digit_count(std::string_view text, std::string_view where, std::size_t digits,
+                       const char* what) {
+  if (digits > kMaxNumberDigits)
+    bad_number(text, where,
+               std::string(what) + " has " + std::to_string(digits) + " digits, above the limit " +
+                   std::to_string(kMaxNumberDigits));
 }
 
 bool all_digits(std::string_view s) {
@@ -51,10 +61,13 @@ Rational parse_rational(std::string_view text, std::string_view where) {
     std::string_view p = s.substr(0, slash), q = s.substr(slash + 1);
     if (!all_digits(p) || !all_digits(q))
       bad_number(text, where, "expected p/q with decimal digits");
+    check_digit_count(text, where, p.size(), "the numerator p");
+    check_digit_count(text, where, q.size(), "the denominator q");
     mpz_class num(std::string(p), 10), den(std::string(q), 10);
     if (den == 0) bad_number(text, where, "zero denominator");
     Rational r(num, den);
     r.canonicalize();
+    gmp_memory::check();  // GMP ran out of memory building it: std::bad_alloc
     return negative ? Rational(-r) : r;
   }
   std::string_view mant = s, expo;
@@ -71,6 +84,7 @@ Rational parse_rational(std::string_view text, std::string_view where) {
   if (ip.empty() && fp.empty()) bad_number(text, where, "no digits");
   if ((!ip.empty() && !all_digits(ip)) || (!fp.empty() && !all_digits(fp)))
     bad_number(text, where, "expected a decimal number such as -1.25e3 or a rational p/q");
+  check_digit_count(text, where, ip.size() + fp.size(), "the decimal");
   long exp10 = 0;
   if (!expo.empty()) {
     bool eneg = false;
@@ -80,9 +94,14 @@ Rational parse_rational(std::string_view text, std::string_view where) {
       ed.remove_prefix(1);
     }
     if (!all_digits(ed)) bad_number(text, where, "malformed exponent");
-    if (ed.size() > 6) bad_number(text, where, "exponent magnitude above 999999");
+    while (ed.size() > 1 && ed.front() == '0') ed.remove_prefix(1);
     long v = 0;
-    std::from_chars(ed.data(), ed.data() + ed.size(), v);
+    if (ed.size() <= 6) std::from_chars(ed.data(), ed.data() + ed.size(), v);
+    if (ed.size() > 6 || v > kMaxDecimalExponent)
+      bad_number(text, where,
+                 "exponent " + std::string(eneg ? "-" : "") + excerpt(ed, 12) +
+                     " is outside the limit [-" + std::to_string(kMaxDecimalExponent) + ", " +
+                     std::to_string(kMaxDecimalExponent) + "]");
     exp10 = eneg ? -v : v;
   }
   std::string digits(ip);
@@ -96,6 +115,7 @@ Rational parse_rational(std::string_view text, std::string_view where) {
     r = Rational(num, pow10(static_cast<unsigned long>(-exp10)));
     r.canonicalize();
   }
+  gmp_memory::check();  // GMP ran out of memory building it: std::bad_alloc
   return negative ? Rational(-r) : r;
 }
 

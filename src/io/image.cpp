@@ -11,6 +11,7 @@
 #include <string>
 
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/gmp_memory.hpp"
 
 namespace clipkit::io {
 
@@ -137,17 +138,53 @@ std::string write_png(std::FILE* f, const Framebuffer& fb, bool alpha) {
 
 }  // namespace
 
+namespace {
+
+// Where writing `path` goes: a symbolic link is followed (to its final
+// target, which need not exist yet), so that replacing the image keeps the
+// link. Relative link targets are taken from the link's directory.
+std::string write_target(const std::string& path) {
+  std::string target = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    struct stat st {};
+    if (::lstat(target.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return target;
+    std::vector<char> buf(4096);
+    const ssize_t n = ::readlink(target.c_str(), buf.data(), buf.size());
+    if (n <= 0 || static_cast<std::size_t>(n) >= buf.size()) return target;
+    std::string link(buf.data(), static_cast<std::size_t>(n));
+    if (link.front() != '/') {
+      const std::size_t slash = target.rfind('/');
+      if (slash != std::string::npos) link = target.substr(0, slash + 1) + link;
+    }
+    target = std::move(link);
+  }
+  fail(path, "too many levels of symbolic links");
+}
+
+}  // namespace
+
 void write_image(const std::string& path, const Framebuffer& fb, const ImageOptions& options) {
+  gmp_memory::check();  // no image from a computation that ran out of memory in GMP
   const ImageFormat format = image_format_for_path(path);
-  std::vector<char> tmpl(path.begin(), path.end());
+  // The temporary file goes next to the file that is replaced (the link's
+  // target), and the rename replaces that file: atomic, and a symbolic link
+  // stays a link.
+  const std::string target = write_target(path);
+  // An existing file keeps its permission bits; a new one gets 0644 (not
+  // mkstemp's 0600: images are meant to be shared; umask() is not asked, as
+  // it cannot be read without changing it, which races with other threads).
+  mode_t mode = 0644;
+  if (struct stat st{}; ::stat(target.c_str(), &st) == 0 && S_ISREG(st.st_mode))
+    mode = st.st_mode & 07777;
+  std::vector<char> tmpl(target.begin(), target.end());
   const std::string suffix = ".tmp-XXXXXX";  // mkstemp replaces the six X
   tmpl.insert(tmpl.end(), suffix.begin(), suffix.end());
   tmpl.push_back('\0');
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) fail(path, "cannot create a temporary file next to it: " + errno_text(errno));
   const std::string tmp(tmpl.data());
-  // mkstemp makes 0600; images are meant to be shared. Failure here is harmless.
-  [[maybe_unused]] const int chmod_rc = ::fchmod(fd, 0644);
+  // mkstemp makes 0600. Failure here is harmless (the image is still written).
+  [[maybe_unused]] const int chmod_rc = ::fchmod(fd, mode);
   std::FILE* f = ::fdopen(fd, "wb");
   if (f == nullptr) {
     const int e = errno;
@@ -165,7 +202,7 @@ void write_image(const std::string& path, const Framebuffer& fb, const ImageOpti
   }
   if (error.empty() && std::fflush(f) != 0) error = "write failed: " + errno_text(errno);
   if (std::fclose(f) != 0 && error.empty()) error = "close failed: " + errno_text(errno);
-  if (error.empty() && std::rename(tmp.c_str(), path.c_str()) != 0)
+  if (error.empty() && std::rename(tmp.c_str(), target.c_str()) != 0)
     error = "rename from '" + tmp + "' failed: " + errno_text(errno);
   if (!error.empty()) {
     ::unlink(tmp.c_str());

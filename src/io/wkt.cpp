@@ -1,5 +1,6 @@
 #include "clipkit/io/wkt.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "clipkit/core/error.hpp"
@@ -23,18 +24,170 @@ std::string upper(std::string_view s) {
   return out;
 }
 
-// Recursive-descent reader over one string; `pos_` is a 0-based index.
+constexpr const char* kSimpleTypes = "POINT, LINESTRING, POLYGON or MULTIPOLYGON";
+constexpr const char* kMemberTypes =
+    "POINT, LINESTRING, POLYGON, MULTIPOLYGON, MULTILINESTRING or GEOMETRYCOLLECTION";
+
+std::string got(const Geometry& g) {
+  return std::string(g.empty() ? "" : "a ") + std::string(to_string(g.type)) +
+         (g.empty() ? " EMPTY" : "");
+}
+
+// A reader over s[begin, end) of one string; `pos_` is a 0-based index into
+// the whole string, so columns count from its start. Descent is at most four
+// calls deep (MULTIPOLYGON > POLYGON > ring > coordinate);
+// GEOMETRYCOLLECTION nesting uses `path_`, an explicit stack.
 class Reader {
  public:
-  Reader(std::string_view text, std::string_view where) : s_(text), where_(where) {}
+  Reader(std::string_view text, std::string_view where, std::size_t begin = 0,
+         std::size_t end = std::string_view::npos)
+      : s_(text.substr(0, end)), where_(where), pos_(begin) {}
 
   Geometry geometry() {
     skip_space();
     const std::size_t kw_at = pos_;
     const std::string kw = upper(word());
+    Geometry g = simple(kw, kw_at, kSimpleTypes);
+    finish();
+    return g;
+  }
+
+  std::vector<WktMember> members(MemberKinds kinds) {
+    std::vector<WktMember> out;
+    for (;;) {
+      shown_ = path_.size();
+      skip_space();
+      const std::size_t kw_at = pos_;
+      const std::string kw = upper(word());
+      if (kw == "GEOMETRYCOLLECTION") {
+        if (!empty_form()) {
+          if (path_.size() >= kMaxNestingDepth)
+            fail(kw_at, "GEOMETRYCOLLECTION nested deeper than the nesting depth limit of " +
+                            std::to_string(kMaxNestingDepth) + " levels");
+          expect('(');
+          path_.push_back(1);
+          continue;  // its first member
+        }
+      } else if (kw == "MULTILINESTRING") {
+        if (kinds == MemberKinds::polygons)
+          fail_here("expected a POLYGON or a MULTIPOLYGON, got a MULTILINESTRING");
+        if (!empty_form()) {
+          expect('(');
+          do {
+            skip_space();
+            if (is_alpha(peek())) {
+              const std::size_t at = pos_;
+              const std::string w = upper(word());
+              if (w != "EMPTY") fail(at, "expected '(' or EMPTY but found '" + excerpt(w) + "'");
+              continue;
+            }
+            Geometry line = make_empty<Rational>(GeometryType::linestring);
+            line.points = linestring_points();
+            out.push_back({std::move(line), label()});
+          } while (list_continues());
+        }
+      } else {
+        Geometry g = simple(kw, kw_at, kMemberTypes);
+        const bool poly = g.type == GeometryType::polygon || g.type == GeometryType::multipolygon;
+        if (kinds == MemberKinds::polygons && !poly)
+          fail_here("expected a POLYGON or a MULTIPOLYGON, got " + got(g));
+        if (kinds == MemberKinds::lines && g.type != GeometryType::linestring)
+          fail_here("expected a LINESTRING or a MULTILINESTRING, got " + got(g));
+        out.push_back({std::move(g), label()});
+      }
+      // Close the collections that end with this member.
+      for (;;) {
+        if (path_.empty()) {
+          finish();
+          return out;
+        }
+        shown_ = path_.size() - 1;
+        if (list_continues()) {
+          ++path_.back();
+          break;
+        }
+        path_.pop_back();
+      }
+    }
+  }
+
+ private:
+  std::string_view s_;
+  std::string_view where_;
+  std::size_t pos_ = 0;
+  std::vector<std::size_t> path_;  // member number in each open GEOMETRYCOLLECTION
+  std::size_t shown_ = 0;          // how many levels of path_ messages name
+
+  // "member 2: member 1: " for the first shown_ levels; the middle of a deep
+  // path is abbreviated.
+  std::string label() const {
+    std::string l;
+    const std::size_t n = std::min(shown_, path_.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (n > 6 && i == 3) {
+        l += "[" + std::to_string(n - 6) + " more levels]: ";
+        i = n - 4;
+        continue;
+      }
+      l += "member " + std::to_string(path_[i]) + ": ";
+    }
+    return l;
+  }
+  [[noreturn]] void fail(std::size_t at, const std::string& what) const {
+    throw InvalidInput(prefix(at) + what);
+  }
+  [[noreturn]] void fail_here(const std::string& what) const {
+    std::string p;
+    if (!where_.empty()) {
+      p.append(where_);
+      p.append(": ");
+    }
+    throw InvalidInput(p + label() + what);
+  }
+  std::string prefix(std::size_t at) const {
+    std::string p;
+    if (!where_.empty()) {
+      p.append(where_);
+      p.append(": ");
+    }
+    return p + label() + "column " + std::to_string(at + 1) + ": ";
+  }
+  std::string found() const {
+    if (pos_ >= s_.size()) return " but the text ended";
+    std::size_t end = pos_ + 1;
+    if (!is_delim(s_[pos_]))
+      while (end < s_.size() && !is_delim(s_[end]) && end - pos_ <= 24) ++end;
+    return " but found '" + excerpt(s_.substr(pos_, end - pos_), 24) + "'";
+  }
+  char peek() const { return pos_ < s_.size() ? s_[pos_] : '\0'; }
+  void skip_space() {
+    while (pos_ < s_.size() && is_space(s_[pos_])) ++pos_;
+  }
+  std::string_view word() {
+    const std::size_t b = pos_;
+    while (pos_ < s_.size() && is_alpha(s_[pos_])) ++pos_;
+    return s_.substr(b, pos_ - b);
+  }
+  void finish() {
+    skip_space();
+    if (pos_ < s_.size()) fail(pos_, "unexpected text after the geometry" + found());
+  }
+  // After a keyword: true for EMPTY; false (nothing read) when a '(' or
+  // anything but a word follows.
+  bool empty_form() {
+    skip_space();
+    if (!is_alpha(peek())) return false;
+    const std::size_t at = pos_;
+    const std::string w = upper(word());
+    if (w == "Z" || w == "M" || w == "ZM")
+      fail(at, "only 2D coordinates are supported ('" + w + "' given)");
+    if (w != "EMPTY") fail(at, "expected '(' or EMPTY but found '" + excerpt(w) + "'");
+    return true;
+  }
+  // A POINT, LINESTRING, POLYGON or MULTIPOLYGON whose keyword `kw` was read at kw_at.
+  Geometry simple(const std::string& kw, std::size_t kw_at, const char* expected) {
     if (kw.empty())
-      fail(kw_at,
-           "expected a geometry type (POINT, LINESTRING, POLYGON or MULTIPOLYGON)" + found());
+      fail(kw_at, std::string("expected a geometry type (") + expected + ")" + found());
     Geometry g;
     if (kw == "POINT") {
       g.type = GeometryType::point;
@@ -45,77 +198,28 @@ class Reader {
     } else if (kw == "MULTIPOLYGON") {
       g.type = GeometryType::multipolygon;
     } else {
-      fail(kw_at, "unknown geometry type '" + kw +
-                      "' (expected POINT, LINESTRING, POLYGON or MULTIPOLYGON)");
+      fail(kw_at, "unknown geometry type '" + excerpt(kw) + "' (expected " + expected + ")");
     }
-    skip_space();
-    if (is_alpha(peek())) {
-      const std::size_t at = pos_;
-      const std::string w = upper(word());
-      if (w == "Z" || w == "M" || w == "ZM")
-        fail(at, "only 2D coordinates are supported ('" + w + "' given)");
-      if (w != "EMPTY") fail(at, "expected '(' or EMPTY but found '" + w + "'");
-    } else {
-      switch (g.type) {
-        case GeometryType::point:
-          expect('(');
-          g.points.push_back(coordinate());
-          expect(')');
-          break;
-        case GeometryType::linestring: {
-          const std::size_t at = pos_;
-          g.points = coordinate_list();
-          if (g.points.size() < 2)
-            fail(at, "a LINESTRING needs at least 2 points (" + std::to_string(g.points.size()) +
-                         " given)");
-          break;
-        }
-        case GeometryType::polygon:
-          g.polygons.push_back(polygon());
-          break;
-        case GeometryType::multipolygon:
-          expect('(');
-          g.polygons.push_back(polygon());
-          while (list_continues()) g.polygons.push_back(polygon());
-          break;
-      }
+    if (empty_form()) return g;
+    switch (g.type) {
+      case GeometryType::point:
+        expect('(');
+        g.points.push_back(coordinate());
+        expect(')');
+        break;
+      case GeometryType::linestring:
+        g.points = linestring_points();
+        break;
+      case GeometryType::polygon:
+        g.polygons.push_back(polygon());
+        break;
+      case GeometryType::multipolygon:
+        expect('(');
+        g.polygons.push_back(polygon());
+        while (list_continues()) g.polygons.push_back(polygon());
+        break;
     }
-    skip_space();
-    if (pos_ < s_.size()) fail(pos_, "unexpected text after the geometry" + found());
     return g;
-  }
-
- private:
-  std::string_view s_;
-  std::string_view where_;
-  std::size_t pos_ = 0;
-
-  [[noreturn]] void fail(std::size_t at, const std::string& what) const {
-    throw InvalidInput(prefix(at) + what);
-  }
-  std::string prefix(std::size_t at) const {
-    std::string p;
-    if (!where_.empty()) {
-      p.append(where_);
-      p.append(": ");
-    }
-    return p + "column " + std::to_string(at + 1) + ": ";
-  }
-  std::string found() const {
-    if (pos_ >= s_.size()) return " but the text ended";
-    std::size_t end = pos_ + 1;
-    if (!is_delim(s_[pos_]))
-      while (end < s_.size() && !is_delim(s_[end]) && end - pos_ < 24) ++end;
-    return " but found '" + std::string(s_.substr(pos_, end - pos_)) + "'";
-  }
-  char peek() const { return pos_ < s_.size() ? s_[pos_] : '\0'; }
-  void skip_space() {
-    while (pos_ < s_.size() && is_space(s_[pos_])) ++pos_;
-  }
-  std::string_view word() {
-    const std::size_t b = pos_;
-    while (pos_ < s_.size() && is_alpha(s_[pos_])) ++pos_;
-    return s_.substr(b, pos_ - b);
   }
   void expect(char c) {
     skip_space();
@@ -165,16 +269,27 @@ class Reader {
     while (list_continues()) pts.push_back(coordinate());
     return pts;
   }
+  std::vector<Point2<Rational>> linestring_points() {
+    skip_space();
+    const std::size_t at = pos_;
+    std::vector<Point2<Rational>> pts = coordinate_list();
+    if (pts.size() < 2)
+      fail(at, "a LINESTRING needs at least 2 points (" + std::to_string(pts.size()) + " given)");
+    return pts;
+  }
+  static std::string point_text(const Point2<Rational>& p) {
+    return excerpt(clipkit::to_string(p.x)) + " " + excerpt(clipkit::to_string(p.y));
+  }
   Ring<Rational> ring() {
     skip_space();
     const std::size_t at = pos_;
     Ring<Rational> r = coordinate_list();
-    if (r.size() < 4)
-      fail(at, "a polygon ring needs at least 4 points (" + std::to_string(r.size()) + " given)");
+    if (r.size() < 2)
+      fail(at,
+           "a polygon ring needs at least 2 points, the last one repeating the first (1 given)");
     if (!(r.front() == r.back()))
-      fail(at, "polygon ring is not closed (its first point " + clipkit::to_string(r.front().x) +
-                   " " + clipkit::to_string(r.front().y) + " differs from its last point " +
-                   clipkit::to_string(r.back().x) + " " + clipkit::to_string(r.back().y) + ")");
+      fail(at, "polygon ring is not closed (its first point " + point_text(r.front()) +
+                   " differs from its last point " + point_text(r.back()) + ")");
     return r;
   }
   BasicPolygon<Rational> polygon() {
@@ -246,6 +361,21 @@ std::string_view to_string(GeometryType t) {
 
 Geometry parse_wkt(std::string_view text, std::string_view where) {
   return Reader(text, where).geometry();
+}
+
+std::vector<WktMember> parse_wkt_members(std::string_view text, MemberKinds kinds,
+                                         std::string_view where) {
+  return Reader(text, where).members(kinds);
+}
+
+WktPair parse_wkt_pair(std::string_view line, MemberKinds a_kinds) {
+  const std::size_t tab = line.find('\t');
+  if (tab == std::string_view::npos)
+    throw InvalidInput("expected two WKT geometries separated by a tab (A<TAB>B)");
+  WktPair out;
+  out.a = Reader(line, "A", 0, tab).members(a_kinds);
+  out.b = Reader(line, "B", tab + 1).members(MemberKinds::polygons);
+  return out;
 }
 
 std::string format_number(const Rational& v, NumberStyle style) {

@@ -10,8 +10,11 @@
 #include <cstring>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 #include <utility>
+
+#include <sys/stat.h>
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/kernel.hpp"
@@ -50,48 +53,127 @@ struct Token {
   std::size_t column;  // 1-based
 };
 
-class ObjReader {
- public:
-  ObjReader(std::string_view name) : name_(name) {}
-
-  Mesh read(std::string_view text) {
-    std::size_t line_no = 0;
-    while (!text.empty() || line_no == 0) {
-      ++line_no;
-      const auto nl = text.find('\n');
-      std::string_view line = text.substr(0, nl);
-      text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
-      line_ = line_no;
-      statement(tokenize(line));
-      if (nl == std::string_view::npos) break;
-    }
-    return std::move(mesh_);
+std::vector<Token> tokenize(std::string_view line) {
+  if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  std::vector<Token> out;
+  std::size_t i = 0;
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
+  while (i < line.size()) {
+    while (i < line.size() && blank(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !blank(line[i])) ++i;
+    if (i > start) out.push_back({line.substr(start, i - start), start + 1});
   }
+  return out;
+}
 
- private:
+// Calls statement(tokens, line_number) for each line of text.
+template <class F>
+void for_each_statement(std::string_view text, F&& statement) {
+  std::size_t line_no = 0;
+  while (!text.empty() || line_no == 0) {
+    ++line_no;
+    const auto nl = text.find('\n');
+    std::string_view line = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    statement(tokenize(line), line_no);
+    if (nl == std::string_view::npos) break;
+  }
+}
+
+// Errors "NAME:LINE: column C: why", for the OBJ and MTL readers.
+class LineErrors {
+ public:
+  explicit LineErrors(std::string_view name) : name_(name) {}
+
+ protected:
   [[noreturn]] void fail(std::size_t column, const std::string& why) const {
     throw InvalidInput(std::string(name_) + ":" + std::to_string(line_) +
                        (column ? ": column " + std::to_string(column) : std::string()) + ": " +
                        why);
   }
 
-  static std::vector<Token> tokenize(std::string_view line) {
-    if (const auto hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    std::vector<Token> out;
-    std::size_t i = 0;
-    auto blank = [](char c) {
-      return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-    };
-    while (i < line.size()) {
-      while (i < line.size() && blank(line[i])) ++i;
-      const std::size_t start = i;
-      while (i < line.size() && !blank(line[i])) ++i;
-      if (i > start) out.push_back({line.substr(start, i - start), start + 1});
-    }
-    return out;
+  double number(const Token& tk) const {
+    std::string_view s = tk.text;
+    if (s.size() > 1 && s[0] == '+' && s[1] != '-') s.remove_prefix(1);
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (r.ec == std::errc::result_out_of_range)
+      fail(tk.column, "number '" + excerpt(tk.text) + "' is out of the double range");
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+      fail(tk.column,
+           "invalid number '" + excerpt(tk.text) + "' (expected a decimal number such as -1.25e3)");
+    if (!std::isfinite(v)) fail(tk.column, "number '" + excerpt(tk.text) + "' is not finite");
+    return v;
   }
 
+  std::string_view name_;
+  std::size_t line_ = 0;
+};
+
+class MtlParser : public LineErrors {
+ public:
+  using LineErrors::LineErrors;
+
+  std::vector<std::pair<std::string, Vec3>> read(std::string_view text) {
+    for_each_statement(text, [&](const std::vector<Token>& t, std::size_t line_no) {
+      line_ = line_no;
+      statement(t);
+    });
+    return std::move(out_);
+  }
+
+ private:
+  void statement(const std::vector<Token>& t) {
+    if (t.empty()) return;
+    if (t[0].text == "newmtl") {
+      if (t.size() != 2)
+        fail(t[0].column,
+             "'newmtl' expects one material name, got " + std::to_string(t.size() - 1) + " words");
+      current_ = std::string(t[1].text);
+      return;
+    }
+    if (t[0].text != "Kd") return;  // Ka, Ks, Ns, d, illum, maps, ...: not used
+    if (!current_)
+      fail(t[0].column, "'Kd' before any 'newmtl' (a colour needs a material to belong to)");
+    if (t.size() > 1 && (t[1].text == "spectral" || t[1].text == "xyz"))
+      fail(t[1].column, "'Kd " + std::string(t[1].text) + "' is not supported (expected Kd r g b)");
+    if (t.size() != 2 && t.size() != 4)
+      fail(t[0].column,
+           "'Kd' expects 1 or 3 numbers (r [g b]), got " + std::to_string(t.size() - 1));
+    Vec3 c;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Token& tk = t[t.size() == 2 ? 1 : i + 1];
+      c[i] = number(tk);
+      if (!(c[i] >= 0 && c[i] <= 1))
+        fail(tk.column, "colour component " + excerpt(tk.text) + " is not in [0, 1]");
+    }
+    out_.emplace_back(*current_, c);
+  }
+
+  std::optional<std::string> current_;
+  std::vector<std::pair<std::string, Vec3>> out_;
+};
+
+// ---------------------------------------------------------------------------
+// The OBJ reader: one statement per line, split into tokens with their columns.
+
+class ObjReader : public LineErrors {
+ public:
+  ObjReader(std::string_view name, const MtlReader& read_mtl)
+      : LineErrors(name), read_mtl_(read_mtl) {}
+
+  Mesh read(std::string_view text) {
+    for_each_statement(text, [&](const std::vector<Token>& t, std::size_t line_no) {
+      line_ = line_no;
+      statement(t);
+    });
+    if (mesh_.materials.empty())
+      for (auto& f : mesh_.faces) f.material = 0;
+    return std::move(mesh_);
+  }
+
+ private:
   void statement(const std::vector<Token>& t) {
     if (t.empty()) return;
     const std::string_view kw = t[0].text;
@@ -103,32 +185,52 @@ class ObjReader {
       texcoord(t);
     } else if (kw == "f") {
       face(t);
-    } else if (kw == "o" || kw == "g" || kw == "s" || kw == "usemtl" || kw == "mtllib") {
+    } else if (kw == "mtllib") {
+      mtllib(t);
+    } else if (kw == "usemtl") {
+      usemtl(t);
+    } else if (kw == "o" || kw == "g" || kw == "s") {
       return;
     } else {
-      fail(t[0].column, "unsupported statement '" + std::string(kw) +
-                            "' (supported: v, vn, vt, f; o, g, s, usemtl, mtllib are ignored)");
+      fail(t[0].column, "unsupported statement '" + excerpt(kw) +
+                            "' (supported: v, vn, vt, f, mtllib, usemtl; o, g, s are ignored)");
     }
   }
 
-  double number(const Token& tk) const {
-    std::string_view s = tk.text;
-    if (s.size() > 1 && s[0] == '+' && s[1] != '-') s.remove_prefix(1);
-    double v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (r.ec == std::errc::result_out_of_range)
-      fail(tk.column, "number '" + std::string(tk.text) + "' is out of the double range");
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
-      fail(tk.column, "invalid number '" + std::string(tk.text) + "'");
-    if (!std::isfinite(v)) fail(tk.column, "number '" + std::string(tk.text) + "' is not finite");
-    return v;
+  void mtllib(const std::vector<Token>& t) {
+    if (!read_mtl_) return;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const std::optional<std::string> text = read_mtl_(t[i].text);
+      if (!text) continue;
+      const std::string lib = excerpt(t[i].text);  // the name in messages
+      for (auto& [name, kd] : MtlParser(lib).read(*text)) library_[name] = kd;
+    }
+  }
+
+  void usemtl(const std::vector<Token>& t) {
+    material_ = Mesh::kBaseMaterial;
+    if (t.size() < 2) return;
+    const std::string name(t[1].text);
+    const auto it = library_.find(name);
+    if (it == library_.end()) return;
+    const auto [at, fresh] =
+        index_.try_emplace(name, static_cast<std::uint32_t>(mesh_.materials.size()));
+    if (fresh) {
+      check_room(mesh_.materials.size(), t[0]);
+      mesh_.materials.push_back(it->second);
+    } else if (mesh_.materials[at->second] != it->second) {
+      // Redefined by a later library: a new material.
+      at->second = static_cast<std::uint32_t>(mesh_.materials.size());
+      mesh_.materials.push_back(it->second);
+    }
+    material_ = at->second;
   }
 
   void check_count(const std::vector<Token>& t, std::size_t lo, std::size_t hi,
                    const char* form) const {
     const std::size_t n = t.size() - 1;
     if (n < lo || n > hi)
-      fail(t[0].column, "'" + std::string(t[0].text) + "' expects " + form + ", got " +
+      fail(t[0].column, "'" + excerpt(t[0].text) + "' expects " + form + ", got " +
                             std::to_string(n) + (n == 1 ? " number" : " numbers"));
   }
 
@@ -169,12 +271,13 @@ class ObjReader {
     long long v = 0;
     const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
-      fail(column, "invalid " + std::string(what) + " index '" + std::string(s) + "'");
+      fail(column, "invalid " + std::string(what) + " index '" + excerpt(s) +
+                       "' (expected a nonzero integer)");
     if (v == 0) fail(column, std::string(what) + " index 0 (OBJ indices start at 1)");
     const long long n = static_cast<long long>(count);
     const long long i = v > 0 ? v - 1 : n + v;
     if (i < 0 || i >= n)
-      fail(column, std::string(what) + " index " + std::string(s) + " is out of range (" +
+      fail(column, std::string(what) + " index " + excerpt(s) + " is out of range (" +
                        std::to_string(count) + " " + (count == 1 ? what : plural) + ")");
     return static_cast<std::uint32_t>(i);
   }
@@ -191,8 +294,7 @@ class ObjReader {
       std::size_t parts = 0, start = 0;
       for (std::size_t i = 0; i <= c.size(); ++i) {
         if (i == c.size() || c[i] == '/') {
-          if (parts == 3)
-            fail(t[k].column, "corner '" + std::string(c) + "' has more than 3 parts");
+          if (parts == 3) fail(t[k].column, "corner '" + excerpt(c) + "' has more than 3 parts");
           part[parts] = c.substr(start, i - start);
           col[parts] = t[k].column + start;
           ++parts;
@@ -206,19 +308,22 @@ class ObjReader {
       if (k == 1) {
         first_has_normal = has_normal;
       } else if (has_normal != first_has_normal) {
-        fail(t[k].column, "corner '" + std::string(c) + "' " +
+        fail(t[k].column, "corner '" + excerpt(c) + "' " +
                               (has_normal ? "gives a normal but corner 1 does not"
                                           : "gives no normal but corner 1 does"));
       }
       if (has_normal)
         f.n.push_back(index(part[2], col[2], mesh_.normals.size(), "normal", "normals"));
     }
+    f.material = material_;
     mesh_.faces.push_back(std::move(f));
   }
 
-  std::string_view name_;
-  std::size_t line_ = 0;
+  const MtlReader& read_mtl_;
   std::size_t texcoords_ = 0;
+  std::map<std::string, Vec3> library_;           // material name -> Kd, from mtllib
+  std::map<std::string, std::uint32_t> index_;    // material name -> index in materials
+  std::uint32_t material_ = Mesh::kBaseMaterial;  // of the following faces
   Mesh mesh_;
 };
 
@@ -269,27 +374,72 @@ void validate(const Mesh& m) {
         throw InvalidInput(where + " corner " + std::to_string(i) + ": normal index " +
                            std::to_string(f.n[i]) + " is out of range (" +
                            std::to_string(m.normals.size()) + " normals)");
-    if (!m.materials.empty() && f.material >= m.materials.size())
+    if (!m.materials.empty() && f.material != Mesh::kBaseMaterial &&
+        f.material >= m.materials.size())
       throw InvalidInput(where + ": material " + std::to_string(f.material) + " is out of range (" +
                          std::to_string(m.materials.size()) + " materials)");
   }
 }
 
-Mesh parse_obj(std::string_view text, std::string_view name_for_errors) {
-  return ObjReader(name_for_errors).read(text);
+Mesh parse_obj(std::string_view text, std::string_view name_for_errors, const MtlReader& read_mtl) {
+  return ObjReader(name_for_errors, read_mtl).read(text);
 }
 
-Mesh load_obj(const std::string& path) {
+std::vector<std::pair<std::string, Vec3>> parse_mtl(std::string_view text,
+                                                    std::string_view name_for_errors) {
+  return MtlParser(name_for_errors).read(text);
+}
+
+namespace {
+
+// The whole file, or nullopt with *error set ("cannot open: ...", ...).
+std::optional<std::string> read_file(const std::string& path, std::string* error) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InvalidInput(path + ": cannot open: " + std::strerror(errno));
+  if (!f) {
+    *error = std::string("cannot open: ") + std::strerror(errno);
+    return std::nullopt;
+  }
+  struct stat st {};
+  if (::fstat(::fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    std::fclose(f);
+    *error = "cannot read: it is a directory";
+    return std::nullopt;
+  }
   std::string text;
   char buf[65536];
   std::size_t n;
+  errno = 0;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  const int read_errno = errno;
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
-  if (failed) throw InvalidInput(path + ": read failed");
-  return parse_obj(text, path);
+  if (failed) {
+    *error = std::string("read failed: ") +
+             (read_errno != 0 ? std::strerror(read_errno) : "input error");
+    return std::nullopt;
+  }
+  return text;
+}
+
+}  // namespace
+
+MtlReader mtl_files_next_to(const std::string& obj_path) {
+  const std::size_t slash = obj_path.rfind('/');
+  const std::string dir =
+      slash == std::string::npos || obj_path == "-" ? std::string() : obj_path.substr(0, slash + 1);
+  return [dir](std::string_view name) -> std::optional<std::string> {
+    if (name.empty()) return std::nullopt;
+    const std::string path = name.front() == '/' ? std::string(name) : dir + std::string(name);
+    std::string error;
+    return read_file(path, &error);
+  };
+}
+
+Mesh load_obj(const std::string& path) {
+  std::string error;
+  const std::optional<std::string> text = read_file(path, &error);
+  if (!text) throw InvalidInput(path + ": " + error);
+  return parse_obj(*text, path, mtl_files_next_to(path));
 }
 
 // ---------------------------------------------------------------------------
@@ -500,7 +650,8 @@ ShadedMesh shade(const Mesh& mesh, const ShadeOptions& o) {
     if (!(c >= 0 && c <= 1))
       throw InvalidInput("shade: base colour component " + num(c) + " is not in [0, 1]");
   auto base_of = [&](const Mesh::Face& f) -> const Vec3& {
-    return mesh.materials.empty() ? o.base : mesh.materials[f.material];
+    return mesh.materials.empty() || f.material == Mesh::kBaseMaterial ? o.base
+                                                                       : mesh.materials[f.material];
   };
 
   ShadedMesh out;

@@ -27,6 +27,7 @@
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"
 #include "snap_round.hpp"
+#include "workspace.hpp"
 
 namespace clipkit::tess::detail {
 
@@ -62,6 +63,10 @@ struct Graph {
     std::uint32_t i;
   };
   std::vector<Keyed> keyed;
+  void trim(std::size_t& budget) {
+    pts.clear();  // exact kernel: frees the rationals' limbs
+    keep_within_all(budget, pts, src, edges, order, gid, keyed);
+  }
 };
 
 template <Kernel K>
@@ -179,7 +184,7 @@ template <Kernel K>
 class Orienter {
  public:
   explicit Orienter(const std::vector<typename K::Point>& pts) : pts_(pts) {}
-  int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+  CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     return orient<K>(pts_[a], pts_[b], pts_[c]);
   }
 
@@ -204,8 +209,8 @@ class Orienter<FloatKernel> {
       if (small_[i]) ints_[i] = {static_cast<std::int64_t>(x), static_cast<std::int64_t>(y)};
     }
   }
-  int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    if (small_[a] & small_[b] & small_[c]) {
+  CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    if (small_[a] & small_[b] & small_[c]) [[likely]] {
       const auto &p = ints_[a], &q = ints_[b], &r = ints_[c];
       const std::int64_t v = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
       return (v > 0) - (v < 0);
@@ -265,9 +270,8 @@ class Orienter<ExactKernel> {
 
 // Per-thread working storage of the sweep and the face tracing: reused from
 // call to call (cleared, capacity kept), so a tessellation allocates little
-// beyond its result and does not hand pages back to the system and fault them
-// in again on the next call. It keeps the capacity of the largest input seen
-// on the thread. One sweep at a time per thread (a sweep never starts
+// beyond its result; trimmed to the budget when the call returns
+// (WorkspaceTrim). One sweep at a time per thread (a sweep never starts
 // another one).
 struct SweepSpace {
   std::vector<GraphEdge> edges;
@@ -282,6 +286,10 @@ struct SweepSpace {
   std::vector<std::uint8_t> left, seen;
   std::vector<std::uint32_t> start, list, pos, cyc;
   std::vector<std::pair<std::uint32_t, int>> seq, stack;
+  void trim(std::size_t& budget) {
+    keep_within_all(budget, edges, wind, live, merge, helper, out_start, out_list, fill, ins, outs,
+                    diagonals, extra, pool, und, left, seen, start, list, pos, cyc, seq, stack);
+  }
 };
 
 inline SweepSpace& sweep_space() {
@@ -371,7 +379,9 @@ class Sweep {
     return true;
   }
   bool repaired() const { return repaired_; }
-  int orient3(std::uint32_t a, std::uint32_t b, std::uint32_t c) const { return orient_(a, b, c); }
+  CLIPKIT_ALWAYS_INLINE int orient3(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    return orient_(a, b, c);
+  }
 
   std::vector<GraphEdge>& edges;
   std::vector<std::int64_t>& wind;  // winding number of the face above (left of a -> b)
@@ -392,9 +402,11 @@ class Sweep {
   };
 
   // > 0: vertex v is above edge e (left of a -> b); 0: on its line.
-  int side(std::uint32_t e, std::uint32_t v) const { return orient3(edges[e].a, edges[e].b, v); }
+  CLIPKIT_ALWAYS_INLINE int side(std::uint32_t e, std::uint32_t v) const {
+    return orient3(edges[e].a, edges[e].b, v);
+  }
   // Edge e1 below edge e2 on the sweep line (both active, not crossing).
-  bool below(std::uint32_t e1, std::uint32_t e2) const {
+  CLIPKIT_ALWAYS_INLINE bool below(std::uint32_t e1, std::uint32_t e2) const {
     if (e1 == e2) return false;
     const GraphEdge& x = edges[e1];
     const GraphEdge& y = edges[e2];
@@ -535,9 +547,12 @@ class Sweep {
   std::vector<std::uint8_t>& merge_;
   std::vector<std::uint32_t>&ins_, &outs_;
   // Status nodes come from a monotonic arena over the workspace's buffer
-  // (about 64 bytes per edge; beyond it, from the heap).
+  // (44 bytes per input edge; beyond it, from the heap).
   static std::size_t reserve_pool(SweepSpace& ws, std::size_t edges) {
-    ws.pool.resize(std::max<std::size_t>({4096, ws.pool.size(), edges * 64}));
+    // A status node is a red-black tree node holding one edge id (40 bytes
+    // with libstdc++); every edge enters the status at most once, plus the
+    // pieces of split edges, which take the heap once the buffer is used up.
+    ws.pool.resize(std::max<std::size_t>({4096, ws.pool.size(), edges * 44}));
     return ws.pool.size();
   }
   std::size_t pool_bytes_;
@@ -669,6 +684,8 @@ Graph<K> node_exact(const Graph<K>& g) {
 template <Kernel K>
 struct Grid {
   int exp = 0;  // float: grid unit 2^(exp - 52)
+  // A value v lies at v * 2^shift() grid units.
+  int shift() const { return std::is_same_v<K, FixedKernel> ? 0 : 52 - exp; }
   GridPoint to_grid(const typename K::Point& p) const {
     if constexpr (std::is_same_v<K, FixedKernel>) {
       return {p.x, p.y};
@@ -716,17 +733,51 @@ void node(Graph<K>& g) {
   }
 }
 
-// Snap rounding of g in place on `grid`. The intermediate graphs live in
-// per-thread storage (capacity kept), and g's old arrays become the next
-// call's scratch: repeated calls do not allocate.
+// The intermediate graphs of snap() (per thread; g's old arrays become the
+// next call's scratch).
+template <Kernel K>
+struct SnapSpace {
+  GridGraph in, sn;
+  std::vector<std::uint32_t> remap;
+  std::vector<std::uint8_t> on_grid;
+  std::vector<GraphEdge> off;
+  Graph<K> out;
+  void trim(std::size_t& budget) {
+    keep_within_all(budget, in.pts, in.edges, in.orig, sn.pts, sn.edges, sn.orig, remap, on_grid,
+                    off);
+    out.trim(budget);
+  }
+};
+
+template <Kernel K>
+SnapSpace<K>& snap_space() {
+  thread_local SnapSpace<K> space;
+  return space;
+}
+
+// Snap rounding of g in place on `grid`, in per-thread storage.
 template <Kernel K>
 void snap(Graph<K>& g, const Grid<K>& grid) {
-  thread_local GridGraph in, sn;
-  thread_local std::vector<std::uint32_t> remap;
-  thread_local Graph<K> out;
+  SnapSpace<K>& space = snap_space<K>();
+  GridGraph &in = space.in, &sn = space.sn;
+  std::vector<std::uint32_t>& remap = space.remap;
+  Graph<K>& out = space.out;
   in.pts.clear();
   in.edges.clear();
+  in.orig.clear();
+  in.shift = grid.shift();
   for (const auto& p : g.pts) in.pts.push_back(grid.to_grid(p));
+  // Float kernel: input points with bits finer than the grid keep their
+  // original segments (snap rounding works on those, not on the rounded
+  // ones, so crossings are exact crossings of the input); equal original
+  // segments still merge.
+  std::vector<std::uint8_t>& on_grid = space.on_grid;
+  on_grid.assign(g.pts.size(), 1);
+  bool all_on_grid = true;
+  if constexpr (!std::is_same_v<K, FixedKernel>) {
+    for (std::size_t i = 0; i < g.pts.size(); ++i)
+      if (!(grid.from_grid(in.pts[i]) == g.pts[i])) on_grid[i] = 0, all_on_grid = false;
+  }
   // Rounding keeps the order (weakly); equal neighbours merge.
   remap.resize(g.pts.size());
   {
@@ -737,11 +788,23 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
     }
     in.pts.resize(n);
   }
+  std::vector<GraphEdge>& off = space.off;
+  off.clear();
   for (const GraphEdge& e : g.edges) {
     const std::uint32_t a = remap[e.a], b = remap[e.b];
-    if (a != b) in.edges.push_back({a, b, e.w});
+    if (a == b) continue;  // inside one pixel: it meets no other hot pixel
+    if (all_on_grid || (on_grid[e.a] && on_grid[e.b]))
+      in.edges.push_back({a, b, e.w});
+    else
+      off.push_back(e);
   }
   merge_edges(in.edges);
+  merge_edges(off);  // by original ids: equal original segments
+  for (const GraphEdge& e : off) {
+    const auto &p = g.pts[e.a], &q = g.pts[e.b];
+    in.edges.push_back({remap[e.a], remap[e.b], e.w});
+    in.orig.push_back({double(p.x), double(p.y), double(q.x), double(q.y)});
+  }
   detail::snap_round(in, sn);
   out.pts.clear();
   for (const auto& q : sn.pts) out.pts.push_back(grid.from_grid(q));
@@ -750,6 +813,45 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
   std::swap(g.pts, out.pts);
   std::swap(g.edges, out.edges);
   std::swap(g.src, out.src);
+  // Snap rounding's storage is not needed by the sweep that follows: large
+  // buffers go back now, which lowers the call's peak.
+  std::size_t budget = workspace_budget();
+  trim_snap_round_space(budget);
+  space.trim(budget);
 }
+
+// Trims the engine's per-thread storage to what is left of `budget`: the
+// parts shared by every kernel (the sweep's, snap rounding's), and kernel K's
+// (the tessellator's graph, snap()'s graphs).
+inline void trim_shared_spaces(std::size_t& budget) {
+  sweep_space().trim(budget);
+  trim_snap_round_space(budget);
+}
+template <Kernel K>
+void trim_kernel_spaces(std::size_t& budget) {
+  graph_space<K>().trim(budget);
+  snap_space<K>().trim(budget);
+}
+
+// Scope guard of a top-level call: on exit (return or exception) the
+// per-thread storage is trimmed to the thread's budget; `extra` (if any)
+// trims the caller's own storage first, from the same budget.
+template <Kernel K>
+class WorkspaceTrim {
+ public:
+  using Extra = void (*)(std::size_t& budget);
+  explicit WorkspaceTrim(Extra extra = nullptr) : extra_(extra) {}
+  WorkspaceTrim(const WorkspaceTrim&) = delete;
+  WorkspaceTrim& operator=(const WorkspaceTrim&) = delete;
+  ~WorkspaceTrim() {
+    std::size_t budget = workspace_budget();
+    if (extra_) extra_(budget);
+    trim_shared_spaces(budget);
+    trim_kernel_spaces<K>(budget);
+  }
+
+ private:
+  Extra extra_;
+};
 
 }  // namespace clipkit::tess::detail

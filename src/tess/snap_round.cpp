@@ -1,8 +1,12 @@
 // Snap rounding on an integer grid (src/tess/snap_round.hpp). All decisions
-// are exact: orientations in int128, pixel membership as exact comparisons of
-// fractions in int128, crossing pixels in int128 when the coordinates allow
-// (|v| <= 2^40) and in GMP integers otherwise. Doubles only choose which
-// bucket cells to look in, with a margin that covers their rounding.
+// are exact. Grid segments: orientations by a double filter with an int128
+// fallback, pixel membership as exact comparisons of fractions in int128,
+// crossing pixels from a long double estimate checked and corrected exactly
+// in int128 (|v| <= 2^40) or in 256-bit integers (|v| <= 2^53). Original
+// segments off the grid (GridGraph::orig): orientations by the float
+// kernel's exact predicate, crossing pixels and pixel membership in GMP
+// rationals. Doubles only choose which bucket cells to look in, with a
+// margin that covers their rounding.
 #include "snap_round.hpp"
 
 #include <gmpxx.h>
@@ -13,17 +17,30 @@
 #include <numeric>
 #include <utility>
 
+#include "clipkit/core/expansion.hpp"
 #include "clipkit/core/geometry.hpp"
 #include "clipkit/core/rational.hpp"
+#include "workspace.hpp"
 
 namespace clipkit::tess::detail {
 
 namespace {
 
 using i64 = std::int64_t;
+using u64 = std::uint64_t;
 
-int orient(const GridPoint& a, const GridPoint& b, const GridPoint& c) {
-  const int128 v = int128(b[0] - a[0]) * (c[1] - a[1]) - int128(b[1] - a[1]) * (c[0] - a[0]);
+// Exact orientation of grid points (|v| <= 2^53). The differences are exact
+// int64; as doubles each is off by at most u = 2^-53 relative, each product
+// by 3u (plus u^2 terms) and the final difference by u of itself, so
+// |det - exact| < 2^-50 (|t1| + |t2|) and a larger |det| has the exact sign.
+CLIPKIT_ALWAYS_INLINE int orient(const GridPoint& a, const GridPoint& b, const GridPoint& c) {
+  const i64 d1 = b[0] - a[0], d2 = c[1] - a[1], d3 = b[1] - a[1], d4 = c[0] - a[0];
+  const double t1 = double(d1) * double(d2), t2 = double(d3) * double(d4);
+  const double det = t1 - t2;
+  const double bound = 0x1p-50 * (std::fabs(t1) + std::fabs(t2));
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  const int128 v = int128(d1) * d2 - int128(d3) * d4;
   return (v > 0) - (v < 0);
 }
 
@@ -31,72 +48,151 @@ bool lex_less(const GridPoint& a, const GridPoint& b) {
   return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
 }
 
+using OrigPoint = std::array<double, 2>;  // an original point off the grid, value units
+int orient(const OrigPoint& a, const OrigPoint& b, const OrigPoint& c);  // below
+
 // The interiors cross at one point (four strict, alternating orientations).
-bool properly_cross(const GridPoint& p, const GridPoint& q, const GridPoint& a,
-                    const GridPoint& b) {
+template <class Pt>
+bool properly_cross(const Pt& p, const Pt& q, const Pt& a, const Pt& b) {
   const int o1 = orient(p, q, a), o2 = orient(p, q, b);
   if (o1 == 0 || o2 == 0 || o1 == o2) return false;
   const int o3 = orient(a, b, p), o4 = orient(a, b, q);
   return o3 != 0 && o4 != 0 && o3 != o4;
 }
 
+// Signed 256-bit integers (two's complement, little-endian limbs): just what
+// the exact check of a crossing pixel needs for coordinates up to 2^53.
+struct W256 {
+  u64 w[4] = {0, 0, 0, 0};
+};
+
+W256 negate(W256 a) {
+  W256 r;
+  unsigned carry = 1;
+  for (int i = 0; i < 4; ++i) {
+    const u64 v = ~a.w[i];
+    r.w[i] = v + carry;
+    carry = carry && r.w[i] == 0;
+  }
+  return r;
+}
+
+W256 add(const W256& a, const W256& b) {
+  W256 r;
+  unsigned carry = 0;
+  for (int i = 0; i < 4; ++i) {
+    const u64 s = a.w[i] + b.w[i];
+    const unsigned c1 = s < a.w[i];
+    r.w[i] = s + carry;
+    const unsigned c2 = r.w[i] < s;
+    carry = c1 | c2;
+  }
+  return r;
+}
+
+// a * b exactly (|a| < 2^127, |b| < 2^63: |ab| < 2^190).
+W256 mul(int128 a, i64 b) {
+  const bool neg = (a < 0) != (b < 0);
+  const uint128 ua = a < 0 ? uint128(-a) : uint128(a);
+  const u64 ub = b < 0 ? u64(-(b + 1)) + 1 : u64(b);
+  const uint128 lo = uint128(u64(ua)) * ub, hi = uint128(u64(ua >> 64)) * ub;
+  W256 r;
+  r.w[0] = u64(lo);
+  const uint128 mid = uint128(u64(lo >> 64)) + u64(hi);
+  r.w[1] = u64(mid);
+  r.w[2] = u64(hi >> 64) + u64(mid >> 64);
+  return neg ? negate(r) : r;
+}
+
+W256 widen(int128 a) {
+  W256 r;
+  r.w[0] = u64(uint128(a));
+  r.w[1] = u64(uint128(a) >> 64);
+  r.w[2] = r.w[3] = a < 0 ? ~u64(0) : 0;
+  return r;
+}
+
+int compare(const W256& a, const W256& b) {
+  if (a.w[3] != b.w[3]) return i64(a.w[3]) < i64(b.w[3]) ? -1 : 1;
+  for (int i = 2; i >= 0; --i)
+    if (a.w[i] != b.w[i]) return a.w[i] < b.w[i] ? -1 : 1;
+  return 0;
+}
+
+// floor((2 p d + 2 n e + d) / 2d) for d > 0, starting from the estimate X:
+// the exact quotient is found by comparing 2d X with the numerator.
+i64 fix_quotient_128(int128 p, int128 d, int128 n, int128 e, i64 X) {
+  const int128 num = 2 * p * d + 2 * n * e + d, d2 = 2 * d;
+  while (d2 * X > num) --X;
+  while (d2 * (X + 1) <= num) ++X;
+  return X;
+}
+i64 fix_quotient_256(i64 p, int128 d, int128 n, i64 e, i64 X) {
+  const W256 num = add(add(mul(d, 2 * p), mul(n, 2 * e)), widen(d));
+  const int128 d2 = 2 * d;
+  while (compare(mul(d2, X), num) > 0) --X;
+  while (compare(mul(d2, X + 1), num) <= 0) ++X;
+  return X;
+}
+
 // The hot pixel of the crossing of pq and ab (which cross properly): the
 // grid point nearest to it, halves rounded up (floor(v + 1/2)). With
 // t = N / D, v = p + t (q - p): X = floor((2 p.x D + 2 N dx + D) / 2D), D > 0.
+// A long double estimate (off by well under one unit), then the exact
+// comparison.
 GridPoint crossing_pixel(const GridPoint& p, const GridPoint& q, const GridPoint& a,
                          const GridPoint& b, bool small) {
   const i64 dx = q[0] - p[0], dy = q[1] - p[1];
   const i64 ex = b[0] - a[0], ey = b[1] - a[1];
-  if (small) {  // |coordinates| <= 2^40: every term below is < 2^126
-    int128 d = int128(dx) * ey - int128(dy) * ex;
-    int128 n = int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex;
-    if (d < 0) d = -d, n = -n;
-    const int128 x = floor_div<int128>(2 * int128(p[0]) * d + 2 * n * dx + d, 2 * d);
-    const int128 y = floor_div<int128>(2 * int128(p[1]) * d + 2 * n * dy + d, 2 * d);
-    return {static_cast<i64>(x), static_cast<i64>(y)};
+  int128 d = int128(dx) * ey - int128(dy) * ex;
+  int128 n = int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex;
+  if (d < 0) d = -d, n = -n;
+  if (small) {  // |coordinates| <= 2^40: every term is < 2^126; the double
+                // estimate is off by far less than a unit (|t dx| < 2^41)
+    const double t = double(n) / double(d);
+    const i64 X0 = static_cast<i64>(std::floor(double(p[0]) + t * double(dx) + 0.5));
+    const i64 Y0 = static_cast<i64>(std::floor(double(p[1]) + t * double(dy) + 0.5));
+    return {fix_quotient_128(p[0], d, n, dx, X0), fix_quotient_128(p[1], d, n, dy, Y0)};
   }
-  mpz_class d = mpz_from_int128(int128(dx) * ey - int128(dy) * ex);
-  mpz_class n = mpz_from_int128(int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex);
-  if (sgn(d) < 0) d = -d, n = -n;
-  const mpz_class d2 = 2 * d;
-  mpz_class x = 2 * mpz_from_int128(p[0]) * d + 2 * n * mpz_from_int128(dx) + d;
-  mpz_class y = 2 * mpz_from_int128(p[1]) * d + 2 * n * mpz_from_int128(dy) + d;
-  mpz_fdiv_q(x.get_mpz_t(), x.get_mpz_t(), d2.get_mpz_t());
-  mpz_fdiv_q(y.get_mpz_t(), y.get_mpz_t(), d2.get_mpz_t());
-  return {static_cast<i64>(x.get_si()), static_cast<i64>(y.get_si())};
+  // Up to 2^53: a long double estimate (64-bit significand: off by about
+  // 2^-8 units), then the exact comparison in 256 bits.
+  const long double t = static_cast<long double>(n) / static_cast<long double>(d);
+  const i64 X0 = static_cast<i64>(std::floor(p[0] + t * dx + 0.5L));
+  const i64 Y0 = static_cast<i64>(std::floor(p[1] + t * dy + 0.5L));
+  return {fix_quotient_256(p[0], d, n, dx, X0), fix_quotient_256(p[1], d, n, dy, Y0)};
 }
 
-struct ActiveEdge {
-  i64 xmax, ymin, ymax;
-  std::uint32_t edge;
-};
-
 // A bound on the segment parameter s: num / den (den > 0), closed or open.
+template <class T>
 struct Bound {
-  int128 num, den;
+  T num, den;
   bool closed;
 };
 
-int compare(const Bound& a, const Bound& b) {
-  const int128 l = a.num * b.den, r = b.num * a.den;
+template <class T>
+int compare(const Bound<T>& a, const Bound<T>& b) {
+  const T l = a.num * b.den, r = b.num * a.den;
   return (l > r) - (l < r);
 }
 
-// Does segment pq (grid points) meet the half-open pixel centred at c?
-// Doubled coordinates keep the pixel's sides integral: x in [2cx - 1, 2cx + 1).
-bool meets_pixel(const GridPoint& p, const GridPoint& q, const GridPoint& c) {
-  Bound lo{0, 1, true}, hi{1, 1, true};
-  auto tighten_lo = [&](Bound b) {
+// Does segment pq meet the half-open pixel centred at c? Doubled
+// coordinates keep the pixel's sides integral: x in [2cx - 1, 2cx + 1).
+// T: int128 for grid points (|v| <= 2^53: every product < 2^112), mpq_class
+// for original points off the grid (in grid units).
+template <class T, class Pt>
+bool meets_pixel(const Pt& p, const Pt& q, const GridPoint& c) {
+  Bound<T> lo{T(0), T(1), true}, hi{T(1), T(1), true};
+  auto tighten_lo = [&](Bound<T> b) {
     const int s = compare(b, lo);
     if (s > 0 || (s == 0 && !b.closed)) lo = b;
   };
-  auto tighten_hi = [&](Bound b) {
+  auto tighten_hi = [&](Bound<T> b) {
     const int s = compare(b, hi);
     if (s < 0 || (s == 0 && !b.closed)) hi = b;
   };
   for (int k = 0; k < 2; ++k) {
-    const int128 P = 2 * int128(p[k]), D = 2 * (int128(q[k]) - p[k]);
-    const int128 L = 2 * int128(c[k]) - 1, H = 2 * int128(c[k]) + 1;
+    const T P = 2 * T(p[k]), D = 2 * (T(q[k]) - T(p[k]));
+    const T L = 2 * T(static_cast<long>(c[k])) - 1, H = 2 * T(static_cast<long>(c[k])) + 1;
     if (D == 0) {
       if (P < L || P >= H) return false;
     } else if (D > 0) {
@@ -111,26 +207,99 @@ bool meets_pixel(const GridPoint& p, const GridPoint& q, const GridPoint& c) {
   return s < 0 || (s == 0 && lo.closed && hi.closed);
 }
 
+// ---------------------------------------------------------------------------
+// Original segments off the grid (GridGraph::orig).
+// ---------------------------------------------------------------------------
+
+// Orientation of original points: the float kernel's exact predicate.
+int orient(const OrigPoint& a, const OrigPoint& b, const OrigPoint& c) {
+  return fp::diff_det_sign(b[0], a[0], c[1], a[1], b[1], a[1], c[0], a[0]);
+}
+
+// v * 2^shift exactly (a double's value in grid units).
+mpq_class in_grid_units(double v, int shift) {
+  mpq_class r(v);  // exact
+  if (shift > 0)
+    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(shift));
+  else if (shift < 0)
+    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-shift));
+  return r;
+}
+
+std::array<mpq_class, 2> in_grid_units(const OrigPoint& p, int shift) {
+  return {in_grid_units(p[0], shift), in_grid_units(p[1], shift)};
+}
+
+i64 floor_half_up(const mpq_class& v) {  // floor(v + 1/2)
+  const mpq_class h = v + mpq_class(1, 2);
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
+  return f.get_si();
+}
+
+// The hot pixel of the crossing of original segments pq and ab (crossing
+// properly), exactly.
+GridPoint crossing_pixel(const OrigPoint& p0, const OrigPoint& q0, const OrigPoint& a0,
+                         const OrigPoint& b0, int shift) {
+  const auto p = in_grid_units(p0, shift), q = in_grid_units(q0, shift);
+  const auto a = in_grid_units(a0, shift), b = in_grid_units(b0, shift);
+  const mpq_class dx = q[0] - p[0], dy = q[1] - p[1], ex = b[0] - a[0], ey = b[1] - a[1];
+  const mpq_class t = ((a[0] - p[0]) * ey - (a[1] - p[1]) * ex) / (dx * ey - dy * ex);
+  return {floor_half_up(p[0] + t * dx), floor_half_up(p[1] + t * dy)};
+}
+
+struct ActiveEdge {
+  i64 xmax, ymin, ymax;  // widened by one unit for an edge off the grid
+  std::uint32_t edge;
+};
+
+// Working storage kept per thread between calls (capacity only; trimmed by
+// trim_snap_round_space).
+struct SnapRoundSpace {
+  std::vector<GridPoint> hot, cell_pts;
+  std::vector<std::uint32_t> order, cell_start, cell_items, fill, frag_start;
+  std::vector<ActiveEdge> active_edges;
+  std::vector<GraphEdge> frags, sorted;
+  std::vector<std::pair<int128, std::uint32_t>> hits;
+  std::array<mpq_class, 2> op, oq;
+};
+
+SnapRoundSpace& snap_round_space() {
+  thread_local SnapRoundSpace space;
+  return space;
+}
+
 }  // namespace
+
+void trim_snap_round_space(std::size_t& budget) {
+  SnapRoundSpace& ws = snap_round_space();
+  keep_within_all(budget, ws.hot, ws.cell_pts, ws.order, ws.cell_start, ws.cell_items, ws.fill,
+                  ws.frag_start, ws.active_edges, ws.frags, ws.sorted, ws.hits);
+}
 
 void snap_round(const GridGraph& in, GridGraph& out) {
   const auto& P = in.pts;
   const auto& E = in.edges;
+  const std::size_t first_off = E.size() - in.orig.size();  // edges off the grid from here
+  const bool any_off = !in.orig.empty();
+  auto off = [&](std::uint32_t e) { return e >= first_off; };
+  auto orig_a = [&](std::uint32_t e) -> OrigPoint {
+    if (off(e)) return {in.orig[e - first_off][0], in.orig[e - first_off][1]};
+    return {std::ldexp(double(P[E[e].a][0]), -in.shift),
+            std::ldexp(double(P[E[e].a][1]), -in.shift)};
+  };
+  auto orig_b = [&](std::uint32_t e) -> OrigPoint {
+    if (off(e)) return {in.orig[e - first_off][2], in.orig[e - first_off][3]};
+    return {std::ldexp(double(P[E[e].b][0]), -in.shift),
+            std::ldexp(double(P[E[e].b][1]), -in.shift)};
+  };
   i64 mag = 0;
   for (const auto& p : P) mag = std::max<i64>({mag, std::llabs(p[0]), std::llabs(p[1])});
   const bool small = mag <= (i64(1) << 40);
 
   // 1. Hot pixels: every vertex, every proper crossing (candidate pairs by a
   //    sweep over the edges' x-intervals; vertices are sorted by x already).
-  // Working storage kept per thread between calls (capacity only): large
-  // buffers are not handed back to the system and faulted in again.
-  thread_local struct {
-    std::vector<GridPoint> hot, cell_pts;
-    std::vector<std::uint32_t> order, cell_start, cell_items, fill;
-    std::vector<ActiveEdge> active_edges;
-    std::vector<GraphEdge> frags;
-    std::vector<std::pair<int128, std::uint32_t>> hits;
-  } ws;
+  SnapRoundSpace& ws = snap_round_space();
   std::vector<GridPoint>& hot = ws.hot;
   hot.assign(P.begin(), P.end());
   {
@@ -141,43 +310,58 @@ void snap_round(const GridGraph& in, GridGraph& out) {
       return E[i].a < E[j].a;  // a's x is the edge's x minimum
     });
     // Active edges with their extents inline (no indirection in the scan).
+    // An original segment off the grid lies within half a unit of its grid
+    // end points' box: its extents are widened by one unit, and an edge is
+    // dropped only once no later edge (whose original may start a unit to
+    // the left) can reach it.
+    const i64 reach = any_off ? 1 : 0;
     std::vector<ActiveEdge>& active = ws.active_edges;
     active.clear();
     for (std::uint32_t i : order) {
       const GridPoint& p = P[E[i].a];
       const GridPoint& q = P[E[i].b];
-      const i64 ylo = std::min(p[1], q[1]), yhi = std::max(p[1], q[1]);
+      const i64 w = off(i) ? 1 : 0;
+      const i64 ylo = std::min(p[1], q[1]) - w, yhi = std::max(p[1], q[1]) + w;
       std::size_t keep = 0;
       for (std::size_t k = 0; k < active.size(); ++k) {
-        const ActiveEdge& ae = active[k];
-        if (ae.xmax < p[0]) continue;  // ended left of this edge: drop
+        const ActiveEdge ae = active[k];
+        if (ae.xmax < p[0] - reach) continue;  // ended left of every later edge: drop
         active[keep++] = ae;
         if (ae.ymax < ylo || ae.ymin > yhi) continue;
-        const GridPoint& a = P[E[ae.edge].a];
-        const GridPoint& b = P[E[ae.edge].b];
+        const std::uint32_t j = ae.edge;
+        if (off(i) || off(j)) {
+          const OrigPoint op = orig_a(i), oq = orig_b(i), oa = orig_a(j), ob = orig_b(j);
+          if (properly_cross(op, oq, oa, ob))
+            hot.push_back(crossing_pixel(op, oq, oa, ob, in.shift));
+          continue;
+        }
+        const GridPoint& a = P[E[j].a];
+        const GridPoint& b = P[E[j].b];
         if (properly_cross(p, q, a, b)) hot.push_back(crossing_pixel(p, q, a, b, small));
       }
       active.resize(keep);
-      active.push_back({q[0], ylo, yhi, i});
+      active.push_back({q[0] + w, ylo, yhi, i});
     }
   }
   std::sort(hot.begin(), hot.end(),
             [](const GridPoint& a, const GridPoint& b) { return lex_less(a, b); });
   hot.erase(std::unique(hot.begin(), hot.end()), hot.end());
 
-  // 2. Buckets: about one hot pixel per cell of an S x S grid.
+  // 2. Buckets: one to four cells per hot pixel on average, square cells
+  //    whose side is a power of two (cell indices by shifts).
   const i64 minx = hot.front()[0], maxx = hot.back()[0];
   i64 miny = hot.front()[1], maxy = miny;
   for (const auto& h : hot) miny = std::min(miny, h[1]), maxy = std::max(maxy, h[1]);
   const i64 extent = std::max(maxx - minx, maxy - miny) + 1;
   const i64 cells_per_side =
       std::max<i64>(1, static_cast<i64>(std::ceil(std::sqrt(static_cast<double>(hot.size())))));
-  const i64 S = std::max<i64>(1, (extent + cells_per_side - 1) / cells_per_side);
-  const i64 ncx = (maxx - minx) / S + 1, ncy = (maxy - miny) / S + 1;
+  int sh = 0;  // cell side 2^sh: the largest power of two <= extent / cells_per_side
+  while (sh < 62 && (i64(2) << sh) * cells_per_side <= extent) ++sh;
+  const i64 ncx = ((maxx - minx) >> sh) + 1, ncy = ((maxy - miny) >> sh) + 1;
   std::vector<std::uint32_t>& cell_start = ws.cell_start;
   cell_start.assign(static_cast<std::size_t>(ncx * ncy) + 1, 0);
   auto cell_of = [&](const GridPoint& h) {
-    return static_cast<std::size_t>(((h[0] - minx) / S) * ncy + (h[1] - miny) / S);
+    return static_cast<std::size_t>(((h[0] - minx) >> sh) * ncy + ((h[1] - miny) >> sh));
   };
   for (const auto& h : hot) ++cell_start[cell_of(h) + 1];
   std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
@@ -194,22 +378,35 @@ void snap_round(const GridGraph& in, GridGraph& out) {
   cell_pts.resize(hot.size());
   for (std::size_t k = 0; k < hot.size(); ++k) cell_pts[k] = hot[cell_items[k]];
 
-  // 3. Each edge through the hot pixels it meets, in order along it.
+  // 3. Each edge through the hot pixels it meets, in order along it (the
+  //    order of the pixel centres' projections on the grid direction q - p,
+  //    which is the order along the original segment too: rounding keeps
+  //    each coordinate's order weakly).
   std::vector<GraphEdge>& frags = ws.frags;
   frags.clear();
-  frags.reserve(E.size() * 2);
+  frags.reserve(E.size() + 2 * (hot.size() - P.size()) + E.size() / 8);  // a crossing: two
   std::vector<std::pair<int128, std::uint32_t>>& hits = ws.hits;
-  for (const GraphEdge& e : E) {
+  const int shift = in.shift;
+  std::array<mpq_class, 2>&op = ws.op, &oq = ws.oq;  // an original off the grid, in grid units
+  for (std::uint32_t ei = 0; ei < E.size(); ++ei) {
+    const GraphEdge& e = E[ei];
     const GridPoint& p = P[e.a];
     const GridPoint& q = P[e.b];
+    const bool is_off = off(ei);
+    const i64 w = is_off ? 1 : 0;  // an original off the grid: one more unit around
+    if (is_off) op = in_grid_units(orig_a(ei), shift), oq = in_grid_units(orig_b(ei), shift);
     const i64 dx = q[0] - p[0], dy = q[1] - p[1];  // dx >= 0 (a < b)
+    const i64 l1 = dx + (dy < 0 ? -dy : dy), ylo = std::min(p[1], q[1]), yhi = std::max(p[1], q[1]);
     const double ddx = double(dx), ddy = double(dy);
     const double half_l1 = (std::fabs(ddx) + std::fabs(ddy)) * (0.5 + 0x1p-50);
     hits.clear();
     const double margin =
-        2.0 + 1e-12 * (std::fabs(double(p[1])) + std::fabs(double(q[1])) + std::fabs(double(dy)));
-    for (i64 cx = (p[0] - minx) / S; cx <= (q[0] - minx) / S; ++cx) {
-      const i64 x0 = std::max(p[0], minx + cx * S), x1 = std::min(q[0], minx + (cx + 1) * S - 1);
+        2.0 + double(w) +
+        1e-12 * (std::fabs(double(p[1])) + std::fabs(double(q[1])) + std::fabs(double(dy)));
+    const i64 xa = std::max(p[0] - w, minx), xb = std::min(q[0] + w, maxx);
+    for (i64 cx = (xa - minx) >> sh; xa <= xb && cx <= (xb - minx) >> sh; ++cx) {
+      const i64 x0 = std::max(xa, minx + (cx << sh)),
+                x1 = std::min(xb, minx + ((cx + 1) << sh) - 1);
       double ya, yb;
       if (dx == 0) {
         ya = double(std::min(p[1], q[1]));
@@ -224,26 +421,40 @@ void snap_round(const GridGraph& in, GridGraph& out) {
       const double lo = std::max(double(miny), std::floor(ya - margin));
       const double hi = std::min(double(maxy), std::ceil(yb + margin));
       if (lo > hi) continue;
-      const i64 cy0 = (static_cast<i64>(lo) - miny) / S, cy1 = (static_cast<i64>(hi) - miny) / S;
-      for (i64 cy = cy0; cy <= cy1; ++cy) {
-        const std::size_t c = static_cast<std::size_t>(cx * ncy + cy);
-        for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-          const GridPoint& h = cell_pts[k];
-          if (h[0] < x0 || h[0] > x1) continue;
-          // Distance filter: the pixel meets the segment's line only if
-          // |cross(q - p, h - p)| <= (|dx| + |dy|) / 2 (half the pixel's
-          // width projected on the normal); in doubles the cross product is
-          // off by at most 2^-50 of its terms' magnitude.
-          {
-            const double hx = double(h[0] - p[0]), hy = double(h[1] - p[1]);
-            const double t1 = ddx * hy, t2 = ddy * hx;
-            const double cr = std::fabs(t1 - t2);
-            if (cr > half_l1 + 0x1p-50 * (std::fabs(t1) + std::fabs(t2)) + 1) continue;
-          }
-          if (!meets_pixel(p, q, h)) continue;
-          const int128 key = int128(h[0] - p[0]) * dx + int128(h[1] - p[1]) * dy;
-          hits.emplace_back(key, cell_items[k]);
+      const i64 cy0 = (static_cast<i64>(lo) - miny) >> sh,
+                cy1 = (static_cast<i64>(hi) - miny) >> sh;
+      const std::size_t c0 = static_cast<std::size_t>(cx * ncy + cy0);
+      const std::size_t c1 = static_cast<std::size_t>(cx * ncy + cy1);
+      for (std::uint32_t k = cell_start[c0]; k < cell_start[c1 + 1]; ++k) {
+        const GridPoint& h = cell_pts[k];
+        if (h[0] < x0 || h[0] > x1) continue;
+        // Distance filter: the pixel meets the segment's line only if
+        // |cross(q - p, h - p)| <= (|dx| + |dy|) / 2 (half the pixel's
+        // width projected on the normal); in doubles the cross product is
+        // off by at most 2^-50 of its terms' magnitude. An original off the
+        // grid is within half a unit of the grid segment's end points: the
+        // slack grows by (|dx| + |dy|) + 1.
+        {
+          const double hx = double(h[0] - p[0]), hy = double(h[1] - p[1]);
+          const double t1 = ddx * hy, t2 = ddy * hx;
+          const double cr = std::fabs(t1 - t2);
+          const double slack = is_off ? 2 * half_l1 + 2 : 0;
+          if (cr > half_l1 + slack + 0x1p-50 * (std::fabs(t1) + std::fabs(t2)) + 1) continue;
         }
+        // Fast accept (most of an edge's hits: its own crossings): the
+        // pixel lies strictly inside the segment's bounding box (by a unit
+        // in each axis) and the line passes through the pixel's interior,
+        // 2 |cross| < |dx| + |dy|, exactly; then the segment meets the open
+        // pixel. Otherwise the exact test decides.
+        bool met = h == p || h == q;
+        if (!met && !is_off && h[0] > p[0] && h[0] < q[0] && h[1] > ylo && h[1] < yhi) {
+          const int128 cr = int128(dx) * (h[1] - p[1]) - int128(dy) * (h[0] - p[0]);
+          met = 2 * (cr < 0 ? -cr : cr) < int128(l1);
+        }
+        if (!met && (is_off ? !meets_pixel<mpq_class>(op, oq, h) : !meets_pixel<int128>(p, q, h)))
+          continue;
+        const int128 key = int128(h[0] - p[0]) * dx + int128(h[1] - p[1]) * dy;
+        hits.emplace_back(key, cell_items[k]);
       }
     }
     std::sort(hits.begin(), hits.end());
@@ -258,17 +469,34 @@ void snap_round(const GridGraph& in, GridGraph& out) {
     }
   }
 
-  // 4. Merge coincident fragments.
-  std::sort(frags.begin(), frags.end(), [](const GraphEdge& x, const GraphEdge& y) {
-    return x.a < y.a || (x.a == y.a && x.b < y.b);
-  });
+  // 4. Merge coincident fragments: counting sort by a, then by b within
+  //    each a (short runs), summing multiplicities, dropping zeros.
+  std::vector<std::uint32_t>& fs = ws.frag_start;
+  fs.assign(hot.size() + 1, 0);
+  for (const GraphEdge& f : frags) ++fs[f.a + 1];
+  std::partial_sum(fs.begin(), fs.end(), fs.begin());
+  std::vector<GraphEdge>& sorted = ws.sorted;
+  sorted.resize(frags.size());
+  {
+    std::vector<std::uint32_t>& fill = ws.fill;
+    fill.assign(fs.begin(), fs.end() - 1);
+    for (const GraphEdge& f : frags) sorted[fill[f.a]++] = f;
+  }
   out.pts = hot;
   out.edges.clear();
-  for (const GraphEdge& f : frags) {
-    if (!out.edges.empty() && out.edges.back().a == f.a && out.edges.back().b == f.b)
-      out.edges.back().w += f.w;
-    else
-      out.edges.push_back(f);
+  out.orig.clear();
+  out.shift = 0;
+  for (std::size_t v = 0; v < hot.size(); ++v) {
+    const auto b = sorted.begin() + fs[v], e = sorted.begin() + fs[v + 1];
+    if (e - b > 1)
+      std::sort(b, e, [](const GraphEdge& x, const GraphEdge& y) { return x.b < y.b; });
+    const std::size_t first = out.edges.size();
+    for (auto it = b; it != e; ++it) {
+      if (out.edges.size() > first && out.edges.back().b == it->b)
+        out.edges.back().w += it->w;
+      else
+        out.edges.push_back(*it);
+    }
   }
   std::erase_if(out.edges, [](const GraphEdge& g) { return g.w == 0; });
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +22,14 @@ struct GraphEdge {
 struct GridGraph {
   std::vector<GridPoint> pts;  // sorted (x, then y), unique
   std::vector<GraphEdge> edges;
+  // Optional (the float kernel, whose input may have bits finer than the
+  // grid): the last orig.size() edges are original segments whose end points
+  // are not on the grid. orig[i] = (ax, ay, bx, by) holds the original end
+  // points of edges[edges.size() - orig.size() + i] in value units, a first;
+  // a value v lies at v * 2^shift grid units. Their grid end points are
+  // those originals rounded to the nearest grid point.
+  std::vector<std::array<double, 4>> orig;
+  int shift = 0;
 };
 
 // Coordinates must satisfy |v| <= 2^53. Every vertex and every crossing of
@@ -28,13 +37,20 @@ struct GridGraph {
 // [X - 1/2, X + 1/2) x [Y - 1/2, Y + 1/2) centred at the grid point (X, Y)
 // nearest to it (halves rounded up); every edge is replaced by the path
 // through the centres of the hot pixels it meets, in order along it, with
-// its multiplicity. The result's points are the centres used (a superset of
-// the input points that have edges), its edges merged (multiplicities
+// its multiplicity. For the edges of `orig`, "vertex", "crossing" and
+// "meets" are those of the original segments (Hobby's snap rounding of the
+// original arrangement): every output vertex lies in the hot pixel of an
+// original vertex or of an exact crossing of two original segments. The result's points are the
+// centres used (a superset of the input points that have edges), its edges merged (multiplicities
 // summed, zero dropped); edges of the result meet only at shared points or
 // overlap along collinear pieces or touch a vertex (the tessellation sweep
 // splits those), and never cross.
 GridGraph snap_round(const GridGraph& in);
-// The same into `out` (its capacity reused).
+// The same into `out` (its capacity reused). Working storage is kept per
+// thread between calls.
 void snap_round(const GridGraph& in, GridGraph& out);
+// Releases the calling thread's snap-rounding storage beyond what fits into
+// `budget` bytes (and charges what is kept).
+void trim_snap_round_space(std::size_t& budget);
 
 }  // namespace clipkit::tess::detail

@@ -488,6 +488,7 @@ std::optional<Triangulation<Rational>> exact_via_doubles(std::span<const Ring<Ra
           !ExactKernel::as_double(rings[r][j].y, d[r][j].y))
         return std::nullopt;
   }
+  const WorkspaceTrim<FloatKernel> trim_on_exit;
   Swept<FloatKernel> sw = tessellate<FloatKernel>(std::span<const Ring<double>>(d), opts, true);
   if (sw.path == TessPath::general) return std::nullopt;
   if (opts.delaunay) delaunay_flips<FloatKernel>(sw.graph.pts, sw.tris, sw.constrained);
@@ -510,6 +511,7 @@ Triangulation<typename K::FT> triangulate(std::span<const Ring<typename K::FT>> 
   if constexpr (std::is_same_v<K, ExactKernel>) {
     if (auto t = exact_via_doubles(rings, opts)) return std::move(*t);
   }
+  const WorkspaceTrim<K> trim_on_exit;  // after the result is built
   Swept<K> sw = tessellate<K>(rings, opts);
   if (opts.delaunay) delaunay_flips<K>(sw.graph.pts, sw.tris, sw.constrained);
   Triangulation<typename K::FT> out;

@@ -2,7 +2,7 @@
 # checks exact stdout, stderr prefixes and exit statuses.
 find_program(CLIPKIT_BASH bash REQUIRED)
 foreach(name clip_textbook clip_formats clip_polygon clip_polygons clip_homogeneous raster errors help
-             render demo tessellate boolean)
+             render demo tessellate boolean hardening hardening_resources)
   add_test(NAME cli.${name}
            COMMAND ${CLIPKIT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.sh
                    $<TARGET_FILE:clipkit_cli>)

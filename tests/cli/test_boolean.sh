@@ -167,8 +167,8 @@ expect_error "batch: bad line names it, nothing printed" \
 expect_error "batch: a line without a tab" "$(printf '%s\t%s\n\n%s %s\n' "$A" "$B" "$A" "$B")" \
   'clipkit: error: line 3: expected two WKT geometries separated by a tab' boolean --op xor \
   --batch -
-expect_error "batch: bad A" "$(printf 'POLYGON((0 0, 1 0, 0 0))\t%s\n' "$B")" \
-  'clipkit: error: line 1: A: column 9: a polygon ring needs at least 4 points' boolean --op xor \
+expect_error "batch: bad A" "$(printf 'POLYGON((0 0, 1 0, 0 1))\t%s\n' "$B")" \
+  'clipkit: error: line 1: A: column 9: polygon ring is not closed' boolean --op xor \
   --batch -
 expect_error "batch: a LINESTRING" "$(printf '%s\tLINESTRING(0 0, 1 1)\n' "$A")" \
   'clipkit: error: line 1: B: expected a POLYGON or a MULTIPOLYGON, got a LINESTRING' boolean \
@@ -256,7 +256,7 @@ expect_error "not a polygon" '' \
 expect_error "collection member" '' \
   'clipkit: error: A: member 2: expected a POLYGON or a MULTIPOLYGON, got a POINT' boolean \
   --op union "GEOMETRYCOLLECTION($A, POINT(1 2))" "$B"
-expect_error "unbalanced collection" '' "clipkit: error: A: column 54: expected ')' but the text ended" boolean \
+expect_error "unbalanced collection" '' "clipkit: error: A: column 54: expected ',' or ')' but the text ended" boolean \
   --op union "GEOMETRYCOLLECTION($A" "$B"
 expect_error "float range" '' \
   'clipkit: error: A: ring 1 point 2: coordinate 1e+300 exceeds the float kernel limit' boolean \

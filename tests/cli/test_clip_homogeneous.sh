@@ -14,7 +14,7 @@ exact='-1 0 0 1 1 0 0 1 1/4 3/4
 EMPTY
 0 0 0 1 1/2 0 0 1 0 1
 0 0 0 1 1 0 0 1 0 1/3
-1 1 1 1 0 0 0 0 0 1/2
+1 1 1 1 1 1 1 1 0 0
 1/2 1/4 0 1 6/5 1/4 -3/5 6/5 0 1/5'
 expect_ok "homogeneous exact" "$input" "$exact" clip-homogeneous --kernel exact
 expect_ok "homogeneous exact decimal" '0.5 0.25 0 1 4 0.25 -3 2' '0.5 0.25 0 1 1.2 0.25 -0.6 1.2 0 0.2' \

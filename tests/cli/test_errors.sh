@@ -56,7 +56,7 @@ expect_error "unknown algorithm" '' "clipkit: error: --algorithm: unknown algori
 expect_error "unknown kernel" '' "clipkit: error: --kernel: unknown kernel 'double'" \
   clip --window 0,0,1,1 --kernel double
 expect_error "frac-bits range" '' "clipkit: error: --frac-bits: expected an integer in [0, 24], got '25'" \
-  clip --window 0,0,1,1 --frac-bits 25
+  clip --window 0,0,1,1 --kernel fixed --frac-bits 25
 expect_error "unknown option" '' "clipkit: error: clip: unknown option '--bogus'" clip --window 0,0,1,1 --bogus
 expect_error "missing value" '' 'clipkit: error: clip: option --kernel needs a value' clip --window 0,0,1,1 --kernel
 expect_error "repeated option" '' 'clipkit: error: clip: option --kernel given more than once' \

@@ -91,8 +91,13 @@ expect_error "conflicting bits" "$square" "clipkit: error: --frac-bits" raster -
   --subpixel-bits 4 --frac-bits 5 -o "$WORK/x.pbm"
 expect_error "bad WKT names the line" "$square
 POLYGON((0 0, 1 0))" "clipkit: error: line 2:" raster --size 8x8 -o "$WORK/x.pbm"
-expect_error "too long a line" 'LINESTRING(0 0, 100000000 0)' "clipkit: error: line 1: segment 1" \
-  raster --size 8x8 -o "$WORK/x.pbm"
+# Lines are clipped before they are stepped: any length is drawn (there used
+# to be a 2^24-pixel limit); the DDA keeps its exact range |v| < 2^25.
+expect_ok "a line of 10^8 pixels" 'LINESTRING(0 0, 100000000 0)' \
+  "raster: 8x8, 1 geometry, 8 fragments, wrote $WORK/long.pbm" raster --size 8x8 -o "$WORK/long.pbm"
+expect_error "DDA outside its range" 'LINESTRING(0 0, 100000000 0)' \
+  "clipkit: error: line 1: dda_line: endpoint coordinate x1 = 1e+08 is not an integer pixel position with |v| < 2^25" \
+  raster --size 8x8 --line dda -o "$WORK/x.pbm"
 checks=$((checks + 1))
 [[ ! -e "$WORK/x.pbm" ]] || fail "an image was written despite an error"
 

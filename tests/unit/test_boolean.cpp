@@ -3,14 +3,23 @@
 // kernel (integer inputs: the three kernels must give the same vertices).
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/allocator_interface.h>
+#endif
+
+#include <cmath>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "clipkit/clip/boolean.hpp"
+#include "clipkit/core/workspace.hpp"
 #include "clipkit/oracle/boolean_oracle.hpp"
+#include "clipkit/testing/boolean_cases.hpp"
 #include "clipkit/testing/polygon_contracts.hpp"
 
 namespace {
@@ -354,6 +363,144 @@ TEST(BooleanFixedRange, FullInt32RangeCrossings) {
     EXPECT_LE(diff, Rational(11 * 4) * Rational(mpz_class(1) << 33)) << to_string(op);
     EXPECT_GT(exact, 0);
   }
+}
+
+// Issue 14: a country border clipped to a 10-degree tile. The float grid is
+// 2^-44 (largest magnitude 130), and the input's coordinates have finer bits.
+// Snapping used to compute the steep edge's crossing with x = -130 from end
+// points already rounded, 3.6 grid units from the exact crossing
+// (55.739161267098346...); every output vertex must lie within half a grid
+// unit of an input vertex or an exact crossing.
+TEST(BooleanFloatGrid, CrossingsOfInputWithFinerBitsStayWithinHalfAUnit) {
+  using FR = ck::Ring<double>;
+  const std::vector<FR> a{
+      {{-129.98, 55.285000000000004}, {-130.00778000000003, 55.915830000000085}, {-129, 56}}};
+  const std::vector<FR> b{{{-130, 50}, {-120, 50}, {-120, 60}, {-130, 60}}};
+  const auto r = ck::boolean_op<ck::FloatKernel>(BooleanOp::intersection, std::span<const FR>(a),
+                                                 std::span<const FR>(b));
+  ASSERT_EQ(r.path, ck::BooleanPath::general);
+  const auto got = as_exact<ck::FloatKernel>(r.polygons);
+  EXPECT_EQ(ck::oracle::ogc_invalidity(got), "");
+  std::vector<RRing> input;
+  for (const auto* in : {&a, &b})
+    for (const auto& ring : *in) {
+      RRing q;
+      for (const auto& v : ring) q.push_back({Rational(v.x), Rational(v.y)});
+      input.push_back(std::move(q));
+    }
+  const Rational half(std::ldexp(1.0, -45));
+  EXPECT_EQ(ck::testing::vertex_off_arrangement(got, input, half), std::nullopt);
+  // The crossing with x = -130 itself.
+  const auto& p = input[0][0];
+  const auto& q = input[0][1];
+  const Rational t = (Rational(-130) - p.x) / (q.x - p.x);
+  const Rational y = p.y + t * (q.y - p.y);
+  bool found = false;
+  for (const auto& poly : got)
+    for (const auto& v : poly.outer())
+      if (v.x == -130 && abs(v.y - y) <= half) found = true;
+  EXPECT_TRUE(found) << "no output vertex within half a unit of the crossing at y = " << y.get_d();
+}
+
+// Input vertices off the float grid (coordinates near 2^53 with odd low
+// bits, grid unit 2 there) and edges crossing at shallow angles, where
+// crossings of the rounded edges would move far: valid, within the area
+// bound, and every vertex within half a unit of the exact arrangement.
+TEST(BooleanFloatGrid, FineBitsEverywhere) {
+  using FR = ck::Ring<double>;
+  const double s = 0x1p42;  // 2000 s is just below 2^53
+  const std::vector<FR> a{{{1, 1}, {2000 * s + 1, 3}, {1000 * s + 3, 40 * s + 1}},
+                          {{100 * s + 5, 900 * s + 7},
+                           {1900 * s + 1, 100 * s + 1},
+                           {1900 * s + 9, 1200 * s + 3},
+                           {300 * s + 1, 100 * s + 13}}};
+  const std::vector<FR> b{
+      {{3, 20 * s + 1}, {2000 * s - 1, 1}, {1999 * s + 1, 50 * s + 3}},
+      {{500 * s + 1, -100 * s + 3}, {1500 * s + 7, -100 * s + 1}, {1000 * s + 1, 2000 * s + 5}}};
+  for (BooleanOp op :
+       {BooleanOp::intersection, BooleanOp::union_, BooleanOp::difference, BooleanOp::xor_}) {
+    ck::testing::BooleanCase c;
+    for (const auto* in : {&a, &b})
+      for (const auto& ring : *in) {
+        RRing q;
+        for (const auto& v : ring) q.push_back({Rational(v.x), Rational(v.y)});
+        (in == &a ? c.a : c.b).push_back(std::move(q));
+      }
+    c.op = op;
+    EXPECT_EQ(ck::testing::check_boolean<ck::FloatKernel>(c), std::nullopt) << to_string(op);
+  }
+}
+
+// Bytes the process has allocated and not freed (heap and mmap'ed blocks).
+std::size_t allocated_bytes() {
+#if defined(__SANITIZE_ADDRESS__)
+  return __sanitizer_get_current_allocated_bytes();
+#else
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+#endif
+}
+
+// Issue 14: the default call keeps at most a small, fixed amount of working
+// storage per thread (the budget of src/tess/workspace.hpp, 960 KiB), however
+// large the input was. Measured on a fresh thread: the input and the result
+// are freed before the second reading (and without the trim, this input
+// leaves about 60 MiB behind).
+std::vector<ck::Ring<std::int32_t>> random_ring(std::uint64_t x, int n) {
+  std::vector<ck::Ring<std::int32_t>> a(1);
+  for (int i = 0; i < n; ++i) {  // xorshift
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    const auto u = static_cast<std::int32_t>(x % 1000000);
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    a[0].push_back({u, static_cast<std::int32_t>(x % 1000000)});
+  }
+  return a;
+}
+
+TEST(BooleanMemory, KeepsLittleAfterTheCall) {
+  std::size_t kept = 0;
+  std::thread t([&] {
+    const std::size_t before = allocated_bytes();
+    {
+      // 300 random vertices per ring: many crossings, a few MiB of buffers.
+      const auto a = random_ring(88172645463325252ull, 300), b = random_ring(12345, 300);
+      const auto r = ck::boolean_op<ck::FixedKernel>(BooleanOp::intersection,
+                                                     std::span<const ck::Ring<std::int32_t>>(a),
+                                                     std::span<const ck::Ring<std::int32_t>>(b));
+      EXPECT_GT(r.polygons.size(), 100u);
+    }
+    const std::size_t after = allocated_bytes();
+    kept = after > before ? after - before : 0;
+  });
+  t.join();
+  EXPECT_LE(kept, std::size_t(1) << 20);
+}
+
+// KeepWorkspace: while it lives the thread keeps its buffers (the next call
+// reuses them); when it ends they are trimmed back to the default budget.
+TEST(BooleanMemory, KeepWorkspaceKeepsThenTrims) {
+  std::size_t kept_inside = 0, kept_after = 0;
+  std::thread t([&] {
+    const auto a = random_ring(88172645463325252ull, 300), b = random_ring(12345, 300);
+    const std::size_t before = allocated_bytes();
+    {
+      ck::KeepWorkspace keep;
+      EXPECT_EQ(ck::workspace_budget(), static_cast<std::size_t>(-1));
+      {
+        const auto r = ck::boolean_op<ck::FixedKernel>(BooleanOp::intersection,
+                                                       std::span<const ck::Ring<std::int32_t>>(a),
+                                                       std::span<const ck::Ring<std::int32_t>>(b));
+        EXPECT_GT(r.polygons.size(), 100u);
+      }
+      kept_inside = allocated_bytes() - before;
+    }
+    EXPECT_EQ(ck::workspace_budget(), ck::kDefaultWorkspaceBytes);
+    const std::size_t now = allocated_bytes();
+    kept_after = now > before ? now - before : 0;
+  });
+  t.join();
+  EXPECT_GT(kept_inside, std::size_t(4) << 20);
+  EXPECT_LE(kept_after, std::size_t(1) << 20);
 }
 
 }  // namespace

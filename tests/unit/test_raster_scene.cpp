@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -99,6 +101,94 @@ raster::PipelineOptions corner_view(int size, raster::CullMode cull) {
   o.viewport = {0, 0, size, size, 0, 1};
   o.cull = cull;
   return o;
+}
+
+// Issue 17: usemtl takes the diffuse colour (Kd) of the material libraries
+// (mtllib) as the face's base colour; unknown names and faces before any
+// usemtl take ShadeOptions::base.
+TEST(SceneObj, UsemtlTakesTheMaterialsDiffuseColour) {
+  const raster::MtlReader libs = [](std::string_view name) -> std::optional<std::string> {
+    if (name == "a.mtl")
+      return std::string(
+          "# colours\nnewmtl red\nKa 0 0 0\nKd 1 0 0\n"
+          "newmtl grey\nKd 0.5\nnewmtl bare\nNs 10\n");
+    return std::nullopt;
+  };
+  const Mesh m = raster::parse_obj(
+      "mtllib missing.mtl a.mtl\n"
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+      "f 1 2 3\n"
+      "usemtl red\nf 1 2 3\n"
+      "usemtl grey\nf 1 2 3\n"
+      "usemtl bare\nf 1 2 3\n"
+      "usemtl red\nf 1 2 3\n",
+      "scene.obj", libs);
+  ASSERT_EQ(m.materials.size(), 2u);
+  EXPECT_EQ(m.materials[0], (Vec3{1, 0, 0}));
+  EXPECT_EQ(m.materials[1], (Vec3{0.5, 0.5, 0.5}));
+  ASSERT_EQ(m.faces.size(), 5u);
+  EXPECT_EQ(m.faces[0].material, Mesh::kBaseMaterial);
+  EXPECT_EQ(m.faces[1].material, 0u);
+  EXPECT_EQ(m.faces[2].material, 1u);
+  EXPECT_EQ(m.faces[3].material, Mesh::kBaseMaterial);
+  EXPECT_EQ(m.faces[4].material, 0u);
+  EXPECT_NO_THROW(raster::validate(m));
+  raster::ShadeOptions o;
+  o.shading = raster::Shading::flat;
+  o.base = {0, 0, 1};
+  o.light.ambient = 1;
+  o.light.diffuse = 0;
+  const auto shaded = raster::shade(m, o);
+  ASSERT_EQ(shaded.colors.size(), 15u);
+  EXPECT_EQ(shaded.colors[0][2], 1.0f);  // base
+  EXPECT_EQ(shaded.colors[3][0], 1.0f);  // red
+  EXPECT_EQ(shaded.colors[3][2], 0.0f);
+  EXPECT_EQ(shaded.colors[9][2], 1.0f);  // bare: no Kd, base
+}
+
+TEST(SceneObj, MtlErrorsNameTheLibrary) {
+  auto mtl_error = [](const std::string& text) {
+    try {
+      raster::parse_mtl(text, "a.mtl");
+    } catch (const ck::InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(mtl_error("Kd 1 0 0\n"),
+            "a.mtl:1: column 1: 'Kd' before any 'newmtl' (a colour needs a material to belong to)");
+  EXPECT_EQ(mtl_error("newmtl x\nKd 1 2 0\n"),
+            "a.mtl:2: column 6: colour component 2 is not in [0, 1]");
+  EXPECT_EQ(mtl_error("newmtl x\nKd 1 0\n"),
+            "a.mtl:2: column 1: 'Kd' expects 1 or 3 numbers (r [g b]), got 2");
+  EXPECT_EQ(mtl_error("newmtl x\nKd spectral a.spd\n"),
+            "a.mtl:2: column 4: 'Kd spectral' is not supported (expected Kd r g b)");
+  EXPECT_EQ(mtl_error("newmtl\n"),
+            "a.mtl:1: column 1: 'newmtl' expects one material name, got 0 words");
+  // Without a reader mtllib defines nothing: every face takes the base colour.
+  EXPECT_TRUE(raster::parse_obj("mtllib a.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+                                "scene.obj")
+                  .materials.empty());
+}
+
+// Issue 17: a bad token is quoted by a short prefix, control bytes escaped.
+TEST(SceneObj, ErrorsQuoteAShortPrefix) {
+  std::string error;
+  try {
+    raster::parse_obj("v 0 0 0\nf 1 1 " + std::string(100000, '(') + "\n", "scene.obj");
+  } catch (const ck::InvalidInput& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, "scene.obj:2: column 7: invalid vertex index '" + std::string(40, '(') +
+                       "...' (expected a nonzero integer)");
+  try {
+    raster::parse_obj(std::string("v 1 2 a\0b\n", 10), "scene.obj");
+  } catch (const ck::InvalidInput& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error,
+            "scene.obj:1: column 7: invalid number 'a\\x00b' (expected a decimal number such as "
+            "-1.25e3)");
 }
 
 }  // namespace
@@ -193,9 +283,9 @@ TEST(SceneObj, ErrorsNameTheFileLineAndColumn) {
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/1/1/1\n"),
             "scene.obj:4: column 7: corner '3/1/1/1' has more than 3 parts");
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"),
-            "scene.obj:4: column 7: invalid vertex index 'x'");
+            "scene.obj:4: column 7: invalid vertex index 'x' (expected a nonzero integer)");
   EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 /1\n"),
-            "scene.obj:4: column 7: invalid vertex index ''");
+            "scene.obj:4: column 7: invalid vertex index '' (expected a nonzero integer)");
   EXPECT_EQ(obj_error("v 1 2\n"),
             "scene.obj:1: column 1: 'v' expects 3 or 4 numbers (x y z [w]), got 2 numbers");
   EXPECT_EQ(obj_error("v 1 2 3 1 0.5 0.5\n"),
@@ -204,11 +294,13 @@ TEST(SceneObj, ErrorsNameTheFileLineAndColumn) {
             "scene.obj:1: column 1: 'vn' expects 3 numbers (x y z), got 2 numbers");
   EXPECT_EQ(obj_error("vt\n"),
             "scene.obj:1: column 1: 'vt' expects 1 to 3 numbers (u [v [w]]), got 0 numbers");
-  EXPECT_EQ(obj_error("v 1 2,5 3\n"), "scene.obj:1: column 5: invalid number '2,5'");
+  EXPECT_EQ(obj_error("v 1 2,5 3\n"),
+            "scene.obj:1: column 5: invalid number '2,5' (expected a decimal number such as "
+            "-1.25e3)");
   EXPECT_EQ(obj_error("v 1 2 3 0\n"), "scene.obj:1: column 9: vertex weight w is 0");
   EXPECT_EQ(obj_error("\n\n  l 1 2\n"),
-            "scene.obj:3: column 3: unsupported statement 'l' (supported: v, vn, vt, f; o, g, s, "
-            "usemtl, mtllib are ignored)");
+            "scene.obj:3: column 3: unsupported statement 'l' (supported: v, vn, vt, f, mtllib, "
+            "usemtl; o, g, s are ignored)");
   EXPECT_EQ(obj_error("V 1 2 3\n").rfind("scene.obj:1: column 1: unsupported statement 'V'", 0),
             0u);
 }

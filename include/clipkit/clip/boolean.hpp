@@ -50,11 +50,12 @@
 // the result is the same.
 //
 // THREADS AND MEMORY. Calls on different threads are independent. Each
-// thread keeps its working storage (the graph, the sweep's arrays, the snap
-// rounding's buffers, the ring tracing's) between calls, so that repeated
-// operations do not allocate and fault pages in again: it holds the capacity
-// of the largest operation run on that thread (docs/BENCHMARKS.md, "boolean",
-// measures it: about 40x the input + output size for the rounded kernels).
+// thread keeps working storage (the graph, the sweep's arrays, the snap
+// rounding's buffers, the ring tracing's) between calls, trimmed when the call
+// returns to the thread's budget: 960 KiB by default, so small operations do
+// not allocate again and large ones leave nothing large behind
+// (clipkit/core/workspace.hpp; KeepWorkspace keeps everything for a run of
+// calls).
 //
 // NESTING. BooleanResult::parent[i] is the polygon one of whose holes
 // directly contains polygon i (an island in a hole), or -1 at top level;

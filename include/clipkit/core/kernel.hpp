@@ -59,13 +59,33 @@ bool hlex_less(const H& a, const H& b) {
   msg += "coordinate " + value + " " + limit;
   throw InvalidInput(msg);
 }
-// A value for an error message: exact when short, else its nearest double.
+// A value for an error message: exact when short, else its nearest double,
+// or (beyond the double range, where that is 0 or inf) 6 significant digits
+// and a decimal exponent, e.g. "~1e-400".
 inline std::string describe_value(const Rational& v) {
-  std::string s = to_string(v);
-  if (s.size() <= 40) return s;
+  if (mpz_sizeinbase(v.get_num_mpz_t(), 10) + mpz_sizeinbase(v.get_den_mpz_t(), 10) <= 41) {
+    std::string s = to_string(v);
+    if (s.size() <= 40) return s;
+  }
+  const double d = round_to_double(v);
   std::string approx(1, '~');
-  approx += format_double(round_to_double(v));
-  return approx;
+  if (std::isfinite(d) && (d != 0 || sgn(v) == 0)) return approx + format_double(d);
+  mpf_class f(0, 64);
+  f = v;
+  mp_exp_t exp = 0;
+  char* digits = mpf_get_str(nullptr, &exp, 10, 6, f.get_mpf_t());
+  std::string m(digits);
+  void (*free_fn)(void*, std::size_t) = nullptr;
+  mp_get_memory_functions(nullptr, nullptr, &free_fn);
+  free_fn(digits, m.size() + 1);
+  if (!m.empty() && m[0] == '-') {
+    approx += '-';
+    m.erase(0, 1);
+  }
+  approx += m.substr(0, 1);
+  if (m.size() > 1) approx += "." + m.substr(1);
+  const long e10 = static_cast<long>(exp) - 1;
+  return approx + (e10 < 0 ? "e-" : "e+") + std::to_string(e10 < 0 ? -e10 : e10);
 }
 }  // namespace detail
 
@@ -101,6 +121,15 @@ struct FloatKernel {
   static double from_rational(const Rational& v, int /*frac_bits*/, std::string_view where = {},
                               bool require_exact = false) {
     const double d = round_to_double(v);
+    // Beyond the double range the nearest double is 0 or inf: report the
+    // value, not what it rounds to.
+    if (std::isinf(d))
+      detail::out_of_domain(where, detail::describe_value(v),
+                            "exceeds the float kernel limit 2^200 (it is out of the double range)");
+    if (d == 0 && sgn(v) != 0)
+      detail::out_of_domain(where, detail::describe_value(v),
+                            "is nonzero but below the float kernel limit 2^-200 (it is below the "
+                            "double range)");
     if (require_exact && Rational(d) != v)
       detail::out_of_domain(where, detail::describe_value(v),
                             "is not exactly representable as a double");

@@ -20,7 +20,22 @@ using Rational = mpq_class;
 
 // Parses an exact decimal ("-12", "0.125", "1e-3", "2.5E+4") or a rational
 // token "p/q" (the WKT extension clipkit writes). Throws InvalidInput naming
-// the text and what is wrong with it. `where` prefixes the message.
+// the text (at most its first 40 bytes, see excerpt()) and what is wrong
+// with it. `where` prefixes the message.
+//
+// The work per number is bounded before GMP sees it: a decimal has at most
+// kMaxNumberDigits digits (integer and fraction part together) and an
+// exponent of magnitude at most kMaxDecimalExponent; p and q have at most
+// kMaxNumberDigits digits each. So a parsed value's numerator and
+// denominator have at most 11,000 decimal digits (under 5 KB each), and a
+// number costs time and memory in proportion to its text plus a constant
+// (an exponent such as 1e999999 is rejected after reading 9 bytes, not
+// after building a 415 KB integer). The limits are far beyond every kernel's
+// range (float: 2^-200 .. 2^200; fixed: 2^-24 .. 2^31) and beyond the
+// double range (4.9e-324 .. 1.8e308), so any double written in decimal, and
+// every p/q clipkit writes for realistic input, reads back.
+inline constexpr std::size_t kMaxNumberDigits = 10000;
+inline constexpr long kMaxDecimalExponent = 1000;
 Rational parse_rational(std::string_view text, std::string_view where = {});
 
 // "p/q" for non-integers, "p" for integers (canonical, lowest terms).

@@ -12,7 +12,9 @@
 // directory (path + ".tmp-" + six random characters, made by mkstemp), which
 // is flushed, closed and then renamed over `path`; on any failure the
 // temporary file is removed and the previous content of `path`, if any, is
-// untouched.
+// untouched. Replacing an existing file keeps its permission bits (a new
+// file gets 0644); if `path` is a symbolic link, the file it points to is
+// replaced (temporary file next to it) and the link is kept.
 //
 // Errors: clipkit::InvalidInput whose message names the path and the reason
 // (an unsupported extension, a directory that cannot be written, a write
@@ -47,6 +49,8 @@ std::uint8_t luma(raster::Rgba8 c);
 std::vector<std::uint8_t> encode_netpbm(const raster::Framebuffer& fb, ImageFormat format);
 
 // Writes fb to path in the format its extension names (atomically, see above).
+// Throws std::bad_alloc, writing nothing, if GMP ran out of memory on this
+// thread since the last check (core/gmp_memory.hpp).
 void write_image(const std::string& path, const raster::Framebuffer& fb,
                  const ImageOptions& options = {});
 

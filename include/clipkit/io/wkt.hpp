@@ -7,8 +7,16 @@
 // the two numbers of a coordinate need some between them. Malformed text
 // throws clipkit::InvalidInput naming the 1-based column and what was
 // expected there, e.g. "line 3: column 17: expected ',' or ')' but found 'x'".
-// OGC rules enforced: a LINESTRING has >= 2 points; a polygon ring has >= 4
-// points and is closed (first point == last point).
+// Messages quote at most 40 bytes of the input, control bytes escaped
+// (clipkit::excerpt). A LINESTRING has >= 2 points; a polygon ring is closed
+// (first point == last point) and has >= 2 points. OGC asks for >= 4, but
+// real data (earcut's and Boost.Geometry's test sets) has rings of 2 or 3
+// points, and the library takes them: such a ring has zero area and
+// contributes nothing to a region (docs/ROBUSTNESS.md).
+//
+// Reading is linear in the text, and needs stack space independent of it:
+// no input can overflow the stack (GEOMETRYCOLLECTION nesting is read with
+// an explicit stack, and limited to kMaxNestingDepth levels).
 //
 // Writing: "LINESTRING(0 1/2, 1 1/2)", "POINT(1 2)", "POLYGON((0 0, 1 0, 0 1, 0 0))",
 // "MULTIPOLYGON(((...)), ((...)))", "LINESTRING EMPTY". Rational coordinates
@@ -77,6 +85,42 @@ BasicGeometry<T> make_empty(GeometryType t) {
 // Parses exactly one geometry (surrounding whitespace allowed). `where`, if
 // not empty, prefixes error messages ("<where>: column N: ...").
 Geometry parse_wkt(std::string_view text, std::string_view where = {});
+
+// Operands of `clipkit boolean` and friends: a POINT, LINESTRING, POLYGON,
+// MULTIPOLYGON, MULTILINESTRING, or a GEOMETRYCOLLECTION of any of these
+// (nested up to kMaxNestingDepth levels), flattened into its simple members
+// in order. A MULTILINESTRING's members are LINESTRINGs (its EMPTY members
+// are skipped); a GEOMETRYCOLLECTION EMPTY or MULTILINESTRING EMPTY gives no
+// member; POLYGON EMPTY and the other EMPTY forms give one empty member.
+inline constexpr std::size_t kMaxNestingDepth = 1000;
+
+enum class MemberKinds {
+  any,
+  polygons,  // POLYGON, MULTIPOLYGON (else "expected a POLYGON or a MULTIPOLYGON, got ...")
+  lines,     // LINESTRING, MULTILINESTRING (else "expected a LINESTRING or a MULTILINESTRING, ...")
+};
+
+struct WktMember {
+  Geometry geometry;
+  // The member's place in its collections for messages, "member 2: member 1: "
+  // (empty at the top level; deep paths are abbreviated, so it stays short).
+  std::string label;
+};
+
+// Errors: InvalidInput "<where>: [member K: ...]column N: ...", columns
+// counted from the start of `text`.
+std::vector<WktMember> parse_wkt_members(std::string_view text,
+                                         MemberKinds kinds = MemberKinds::any,
+                                         std::string_view where = {});
+
+// One line of `clipkit boolean --batch`: "A<TAB>B", split at the first tab,
+// each side read by parse_wkt_members (A with `a_kinds`, B as polygons).
+// Errors: InvalidInput "A: ..." or "B: ...", or, without a tab, "expected two
+// WKT geometries separated by a tab (A<TAB>B)".
+struct WktPair {
+  std::vector<WktMember> a, b;
+};
+WktPair parse_wkt_pair(std::string_view line, MemberKinds a_kinds = MemberKinds::polygons);
 
 enum class NumberStyle {
   exact,    // "p/q" or an integer: clipkit::to_string

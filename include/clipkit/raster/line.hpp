@@ -155,9 +155,62 @@ struct LineStyle {
 std::size_t draw_fragments(Framebuffer& fb, const std::vector<Pixel>& fragments,
                            const LineStyle& style, std::uint32_t& stipple_counter);
 
+// ---- lines clipped to the framebuffer before stepping ----------------------
+//
+// The fragments of a line that lie inside a width x height framebuffer
+// ([0, width) x [0, height) in pixel indices), found without stepping the
+// rest: the work and memory follow the visible pixels (O(width + height) per
+// segment), not the line's length. The result is exactly the full line's
+// fragments (bresenham_line, dda_line, diamond_exit_line on the same input)
+// that lie inside, in the same order, each with its index among all of the
+// line's fragments, and the count of all of them, so that colour
+// interpolation and the stipple count come out as if every fragment had been
+// stepped. How (docs/ALGORITHMS.md §11-14): the segment is clipped to the
+// framebuffer's closed rectangle with liang_barsky<ExactKernel> (exact
+// parameters t0 <= t1); every visible fragment belongs to a major-axis step
+// of the clipped part (Bresenham, DDA: the step's ideal point is in the
+// rectangle; diamond: the segment meets the pixel's closed square), so only
+// those steps are evaluated, each with its exact state: Bresenham's
+// decision variable at the first visible step from integer arithmetic, the
+// DDA's offset (stateless per step), the diamond rule's predicate per column.
+// The skipped steps are counted: one fragment each for Bresenham and DDA;
+// for the diamond rule, one per skipped column or row, since every column
+// (x-major) at least three columns away from both endpoints produces exactly
+// one fragment, and only such columns are skipped.
+struct ClippedLine {
+  std::vector<Pixel> pixels;         // the fragments inside, in drawing order
+  std::vector<std::uint64_t> index;  // index[i]: pixels[i]'s number among all fragments
+  std::uint64_t count = 0;           // all fragments of the line, inside or not
+};
+// Same preconditions and InvalidInput as bresenham_line / dda_line /
+// diamond_exit_line; width, height >= 1.
+ClippedLine bresenham_line_in(Pixel p0, Pixel p1, int width, int height);
+ClippedLine dda_line_in(double x0, double y0, double x1, double y1, int width, int height);
+ClippedLine diamond_exit_line_in(std::int32_t xa, std::int32_t ya, std::int32_t xb, std::int32_t yb,
+                                 int frac_bits, int width, int height);
+// Appends a segment's clipped fragments to a strip's (a polyline drawn as one
+// line): indices move by the strip's count. With drop_first, the segment's
+// fragment 0 (the vertex it shares with the previous segment, already the
+// previous one's last fragment) is not part of the strip.
+void append_segment(ClippedLine& strip, const ClippedLine& segment, bool drop_first);
+// draw_fragments for a clipped strip: fragment index k of count gets the
+// colour and the stipple bit of fragment k of the whole strip, and the
+// stipple counter advances by count (mod 2^32, as when every fragment is
+// stepped). Returns the number of fragments written.
+std::size_t draw_fragments(Framebuffer& fb, const ClippedLine& strip, const LineStyle& style,
+                           std::uint32_t& stipple_counter);
+
 namespace detail {
 // Validates one DDA endpoint coordinate; returns it as an integer.
 std::int32_t dda_coordinate(double v, const char* which);
+// The DDA's minor-axis offset at major step k of a line of `steps` steps
+// with minor delta `minor`: t_k = fl(k * minor / steps) rounded half up.
+inline std::int32_t dda_minor_offset(std::int64_t k, double minor, double steps) {
+  if (steps == 0) return 0;
+  const double t = (static_cast<double>(k) * minor) / steps;  // the only rounding
+  const double fl = std::floor(t);
+  return static_cast<std::int32_t>(fl) + ((t - fl) >= 0.5 ? 1 : 0);
+}
 }  // namespace detail
 
 template <class Emit>
@@ -172,12 +225,7 @@ void for_each_dda_pixel(double x0d, double y0d, double x1d, double y1d, Emit&& e
   const std::int32_t smajor = major < 0 ? -1 : 1;
   const std::int32_t n = static_cast<std::int32_t>(steps);
   for (std::int32_t k = 0; k <= n; ++k) {
-    std::int32_t offset = 0;
-    if (n > 0) {
-      const double t = (static_cast<double>(k) * minor) / steps;  // the only rounding
-      const double fl = std::floor(t);
-      offset = static_cast<std::int32_t>(fl) + ((t - fl) >= 0.5 ? 1 : 0);
-    }
+    const std::int32_t offset = detail::dda_minor_offset(k, minor, steps);
     const std::int32_t a = (x_major ? x0 : y0) + k * smajor, b = (x_major ? y0 : x0) + offset;
     emit(x_major ? Pixel{a, b} : Pixel{b, a});
   }

@@ -12,7 +12,15 @@
 //                   indices 1-based, or negative: relative to the elements
 //                   defined so far (-1 = the last one); every corner of a
 //                   face gives a normal or none does
-//   o g s usemtl mtllib   ignored (with their arguments)
+//   mtllib F1 [F2 ...]  material libraries (.mtl, see parse_mtl), read through
+//                   the MtlReader given to parse_obj (load_obj and the CLI:
+//                   the files next to the .obj); a library that cannot be
+//                   read defines no material
+//   usemtl NAME     the following faces get material NAME's diffuse colour
+//                   (Kd) as their base colour; a name that no library read
+//                   so far defines with a Kd, and faces before any usemtl,
+//                   get ShadeOptions::base (Mesh::kBaseMaterial)
+//   o g s           ignored (with their arguments)
 // Anything else (l, p, curves, a v with 6 numbers, ...) and every malformed
 // statement is an InvalidInput "NAME:LINE: column C: why". Numbers are
 // decimal (C locale, optional sign and exponent) and must be finite.
@@ -38,9 +46,12 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace clipkit::raster {
@@ -53,6 +64,8 @@ struct Mesh {
     std::vector<std::uint32_t> n;  // indices into normals: empty or v.size()
     std::uint32_t material = 0;    // index into materials (ignored when it is empty)
   };
+  // Face::material of a face that takes ShadeOptions::base.
+  static constexpr std::uint32_t kBaseMaterial = 0xFFFFFFFFu;
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
   std::vector<Face> faces;
@@ -64,10 +77,30 @@ struct Mesh {
 // number is finite and every material component is in [0, 1].
 void validate(const Mesh& mesh);
 
-// The OBJ subset above. name_for_errors prefixes every message.
-Mesh parse_obj(std::string_view text, std::string_view name_for_errors);
-// Reads the file (InvalidInput "PATH: cannot open: ..." on failure) and parses it.
+// The text of the material library named `name` (as written after mtllib),
+// or nullopt when there is none.
+using MtlReader = std::function<std::optional<std::string>(std::string_view name)>;
+
+// The OBJ subset above. name_for_errors prefixes every message. Without a
+// reader, mtllib defines no materials (every face takes the base colour).
+Mesh parse_obj(std::string_view text, std::string_view name_for_errors,
+               const MtlReader& read_mtl = {});
+// Reads the file (InvalidInput "PATH: cannot open: ..." on failure) and
+// parses it, its material libraries read from the directory of `path`.
 Mesh load_obj(const std::string& path);
+// The MtlReader of load_obj: libraries are files relative to the directory
+// of `obj_path` (the current directory for a bare name or "-").
+MtlReader mtl_files_next_to(const std::string& obj_path);
+
+// A material library (.mtl), the subset clipkit uses: `newmtl NAME` starts a
+// material, `Kd r g b` (or `Kd r`, grey) sets its diffuse colour, each
+// component a decimal in [0, 1]; '#' starts a comment; every other
+// statement (Ka, Ks, Ns, d, Tr, illum, map_Kd, ...) is ignored. The
+// materials that have a Kd, in order (a name defined again replaces the
+// earlier one when looked up). InvalidInput "NAME:LINE: column C: why" for
+// a malformed newmtl or Kd (a Kd before any newmtl, Kd spectral / xyz).
+std::vector<std::pair<std::string, Vec3>> parse_mtl(std::string_view text,
+                                                    std::string_view name_for_errors);
 
 // Generators: closed, every face counter-clockwise seen from outside, with
 // outward unit normals per vertex (Face::n == Face::v), material 0.

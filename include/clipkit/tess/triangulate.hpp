@@ -39,14 +39,19 @@
 //             power of two >= the largest input magnitude (so every grid
 //             value is a double), which moves input vertices that have finer
 //             bits by at most half a grid unit per coordinate (their entries
-//             in `vertices` hold the moved position). Winding numbers are
+//             in `vertices` hold the moved position). Hot pixels and the
+//             pixels an edge meets are those of the input's own edges (not
+//             of edges between moved vertices), so every output vertex lies
+//             within half a grid unit, per coordinate, of an input vertex or
+//             an exact crossing of two input edges. Winding numbers are
 //             taken on the snapped edges: the region is that of the snapped
 //             rings, within half a grid unit of the exact one (faces thinner
 //             than that may collapse).
 // THREADS AND MEMORY. Calls on different threads are independent. Each thread
-// keeps its working storage (the sweep's arrays and its graph) between calls
-// so that repeated tessellations do not allocate: it holds the capacity of
-// the largest input tessellated on that thread.
+// keeps working storage (the sweep's arrays and its graph) between calls,
+// trimmed when the call returns to the thread's budget (960 KiB by default;
+// clipkit/core/workspace.hpp): small inputs do not allocate again, large ones
+// leave nothing large behind.
 //
 // Edges whose net multiplicity is zero (a spike and its return, the shared
 // edge of two holes running opposite ways) are dropped. Every other input

@@ -24,8 +24,10 @@
 //   - exact kernel: equal, vertex for vertex, to oracle::reference_boolean;
 //   - fixed and float, no crossings in the input (path simple or touching):
 //     equal to the exact kernel's result (no rounding happened);
-//   - fixed and float, general path: every vertex on the snap grid, and the
-//     area within the snapping bound of the exact area:
+//   - fixed and float, general path: every vertex on the snap grid and
+//     within g/2 (each coordinate) of an input vertex or an exact crossing
+//     of two input edges (vertex_off_arrangement), and the area within the
+//     snapping bound of the exact area:
 //     |area - exact| <= sum over input edges of (2 sqrt2 len + 2 pi) g^2.
 #pragma once
 
@@ -283,6 +285,17 @@ std::optional<std::string> check_boolean(const BooleanCase& c,
     int e = 0;
     if (mag > 0) std::frexp(mag, &e);
     const double g = std::is_same_v<K, FixedKernel> ? 1.0 : std::ldexp(1.0, e - 52);
+    {
+      std::vector<Ring<Rational>> input;  // the kernel's input, exactly
+      for (const auto* rings : {&a, &b})
+        for (const auto& ring : *rings) {
+          Ring<Rational> q;
+          for (const auto& v : ring) q.push_back({K::to_rational(v.x, 0), K::to_rational(v.y, 0)});
+          input.push_back(std::move(q));
+        }
+      if (auto why = vertex_off_arrangement(got, input, Rational(g / 2)))
+        return tag + "general path: " + *why;
+    }
     if constexpr (std::is_same_v<K, FloatKernel>) {
       for (const auto& p : r.polygons)
         for (std::size_t k = 0; k < p.num_rings(); ++k)

@@ -30,7 +30,9 @@
 //     n + 2h - 2 triangles (the oracle's count);
 //   - general path, exact kernel: valid for the oracle's region (exact area);
 //   - general path, fixed and float (snap rounding): valid as a
-//     triangulation of its own union, vertices on the snap grid, and the area
+//     triangulation of its own union, vertices on the snap grid and each
+//     within g/2 of an input vertex or an exact crossing of two input edges
+//     (vertex_off_arrangement), and the area
 //     within the snapping bound of the exact region (docs/ALGORITHMS.md):
 //     |area - exact| <= sum over input edges of (2 sqrt2 len + 2 pi) g^2
 //     (a tube of radius sqrt2 g around every edge, g the grid unit);
@@ -291,6 +293,108 @@ inline std::string text_of(const TessCase& c) {
   return os.str();
 }
 
+// Snap rounding's vertex promise, checked directly: every point of `got`
+// lies within `half` (in each coordinate: the closed square of side 2 half
+// around it) of a vertex of `input` or of a proper crossing of two of its
+// edges (rings closed). nullopt when it holds, else the first vertex that is
+// farther and its distance to the nearest input vertex. Exact; O(V E) exact
+// box tests plus the crossings of the few edges near each vertex.
+inline std::optional<std::string> vertex_off_arrangement(const std::vector<Point2<Rational>>& got,
+                                                         const std::vector<Ring<Rational>>& input,
+                                                         const Rational& half) {
+  struct Edge {
+    Point2<Rational> p, q;
+    double x0, x1, y0, y1;  // bounding box, outward-rounded by a relative 2^-40
+  };
+  std::vector<Edge> edges;
+  struct Vert {
+    const Point2<Rational>* p;
+    double x, y;
+  };
+  std::vector<Vert> verts;
+  auto widen = [](double lo, double hi, double& a, double& b) {
+    const double m = (std::fabs(lo) + std::fabs(hi)) * 0x1p-40 + 0x1p-1000;
+    a = lo - m;
+    b = hi + m;
+  };
+  for (const auto& r : input)
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      verts.push_back({&r[i], r[i].x.get_d(), r[i].y.get_d()});
+      const auto& p = r[i];
+      const auto& q = r[(i + 1) % r.size()];
+      if (p == q) continue;
+      Edge e{p, q, 0, 0, 0, 0};
+      widen(std::min(p.x, q.x).get_d(), std::max(p.x, q.x).get_d(), e.x0, e.x1);
+      widen(std::min(p.y, q.y).get_d(), std::max(p.y, q.y).get_d(), e.y0, e.y1);
+      edges.push_back(std::move(e));
+    }
+  auto orient = [](const Point2<Rational>& a, const Point2<Rational>& b,
+                   const Point2<Rational>& c) {
+    return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  };
+  const double hd = half.get_d();
+  std::vector<std::size_t> near;
+  for (const auto& v : got) {
+    const Rational x0 = v.x - half, x1 = v.x + half, y0 = v.y - half, y1 = v.y + half;
+    auto in_box = [&](const Point2<Rational>& p) {
+      return x0 <= p.x && p.x <= x1 && y0 <= p.y && p.y <= y1;
+    };
+    const double vx = v.x.get_d(), vy = v.y.get_d();
+    const double m = (std::fabs(vx) + std::fabs(vy)) * 0x1p-40 + 2 * hd;  // filter margin
+    bool ok = false;
+    for (const Vert& p : verts)
+      if (std::fabs(p.x - vx) <= m && std::fabs(p.y - vy) <= m && in_box(*p.p)) {
+        ok = true;
+        break;
+      }
+    if (ok) continue;
+    // The edges that meet the box: bounding boxes overlap and the box's
+    // corners are not all strictly on one side of the edge's line.
+    near.clear();
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const Edge& e = edges[i];
+      if (e.x1 < vx - m || e.x0 > vx + m || e.y1 < vy - m || e.y0 > vy + m) continue;
+      const Point2<Rational> c[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+      int pos = 0, neg = 0;
+      for (const auto& corner : c) {
+        const int o = orient(e.p, e.q, corner);
+        pos += o > 0;
+        neg += o < 0;
+      }
+      if (pos == 4 || neg == 4) continue;
+      near.push_back(i);
+    }
+    for (std::size_t i = 0; i < near.size() && !ok; ++i)
+      for (std::size_t j = i + 1; j < near.size() && !ok; ++j) {
+        const Edge& e = edges[near[i]];
+        const Edge& f = edges[near[j]];
+        const int o1 = orient(e.p, e.q, f.p), o2 = orient(e.p, e.q, f.q);
+        const int o3 = orient(f.p, f.q, e.p), o4 = orient(f.p, f.q, e.q);
+        if (o1 == 0 || o2 == 0 || o1 == o2 || o3 == 0 || o4 == 0 || o3 == o4) continue;
+        const Rational dx = e.q.x - e.p.x, dy = e.q.y - e.p.y;
+        const Rational fx = f.q.x - f.p.x, fy = f.q.y - f.p.y;
+        const Rational t = ((f.p.x - e.p.x) * fy - (f.p.y - e.p.y) * fx) / (dx * fy - dy * fx);
+        ok = in_box({e.p.x + t * dx, e.p.y + t * dy});
+      }
+    if (ok) continue;
+    std::ostringstream os;
+    os << "vertex (" << to_string(v.x) << ", " << to_string(v.y)
+       << ") is farther than half a grid unit from every vertex and crossing of the input"
+       << " (" << near.size() << " input edges pass within half a unit)";
+    return os.str();
+  }
+  return std::nullopt;
+}
+inline std::optional<std::string> vertex_off_arrangement(const MultiPolygon<Rational>& got,
+                                                         const std::vector<Ring<Rational>>& input,
+                                                         const Rational& half) {
+  std::vector<Point2<Rational>> pts;
+  for (const auto& poly : got)
+    for (std::size_t k = 0; k < poly.num_rings(); ++k)
+      pts.insert(pts.end(), poly.ring(k).begin(), poly.ring(k).end());
+  return vertex_off_arrangement(pts, input, half);
+}
+
 namespace tesscase_detail {
 
 using Seg = std::array<Point2<Rational>, 2>;
@@ -419,6 +523,12 @@ std::optional<std::string> check_tess(const TessCase& c, const tess::TessOptions
     if (diff > Rational(bound * 1.000001))
       return tag + "area " + area.get_str() + " differs from the exact " + ref.area.get_str() +
              " by more than the snapping bound " + std::to_string(bound);
+    std::vector<Ring<Rational>> input;  // the kernel's input, exactly
+    for (const auto& r : rings) input.push_back(to_rational<K>(r));
+    std::vector<RP> used;
+    for (const auto& tr : t.triangles)
+      for (std::uint32_t i : tr) used.push_back(v[i]);
+    if (auto why = vertex_off_arrangement(used, input, Rational(g / 2))) return tag + *why;
   }
   if (auto r = oracle::check_triangulation(v, t.triangles, boundary, area))
     return tag + "triangulation: " + *r;
