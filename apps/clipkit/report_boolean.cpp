@@ -156,7 +156,7 @@ std::string area_text(const Rational& a) {
 
 // The snapping grid unit of a rounded kernel's general path, in input units
 // (clip/boolean.hpp): fixed 2^-F; float 2^(E - 52), 2^E the smallest power of
-// two >= the largest input magnitude.
+// two above the largest input magnitude.
 template <Kernel K>
 Rational grid_unit(const std::vector<RRing>& a, const std::vector<RRing>& b, int F) {
   if constexpr (std::is_same_v<K, FixedKernel>) {
@@ -168,9 +168,8 @@ Rational grid_unit(const std::vector<RRing>& a, const std::vector<RRing>& b, int
         for (const auto& p : r)
           m = std::max({m, std::fabs(round_to_double(p.x)), std::fabs(round_to_double(p.y))});
     if (m == 0) return Rational(0);
-    int e = 0;
-    const double frac = std::frexp(m, &e);
-    if (frac == 0.5) --e;
+    int e = 0;  // the engine's grid: m in [2^(e - 1), 2^e)
+    std::frexp(m, &e);
     return rational_from_double(std::ldexp(1.0, e - 52));
   }
 }

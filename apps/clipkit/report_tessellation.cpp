@@ -138,7 +138,7 @@ std::optional<Rational> region_area(const std::vector<RRing>& rings, FillRule ru
 
 // The snapping grid unit of a rounded kernel's general path, in input units
 // (tess/triangulate.hpp): fixed 2^-F; float 2^(E - 52), 2^E the smallest power
-// of two >= the largest input magnitude.
+// of two above the largest input magnitude.
 template <Kernel K>
 Rational grid_unit(const std::vector<RRing>& exact, int F) {
   if constexpr (std::is_same_v<K, FixedKernel>) {
@@ -149,9 +149,8 @@ Rational grid_unit(const std::vector<RRing>& exact, int F) {
       for (const auto& p : r)
         m = std::max({m, std::fabs(round_to_double(p.x)), std::fabs(round_to_double(p.y))});
     if (m == 0) return Rational(0);
-    int e = 0;
-    const double frac = std::frexp(m, &e);  // m = frac 2^e, frac in [1/2, 1)
-    if (frac == 0.5) --e;                   // m is a power of two: 2^E = m
+    int e = 0;  // the engine's grid: m in [2^(e - 1), 2^e)
+    std::frexp(m, &e);
     return rational_from_double(std::ldexp(1.0, e - 52));
   }
 }

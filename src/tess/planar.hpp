@@ -711,7 +711,8 @@ struct Grid {
 };
 
 // The rounded kernels' grid for points `pts`: fixed, the integer unit; float,
-// 2^(E - 52) with 2^E the smallest power of two >= the largest magnitude.
+// 2^(E - 52) with 2^E the smallest power of two > the largest magnitude
+// (frexp: the magnitude lies in [2^(E - 1), 2^E)).
 template <Kernel K>
 Grid<K> grid_for(const std::vector<typename K::Point>& pts) {
   Grid<K> grid;

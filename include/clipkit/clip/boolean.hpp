@@ -37,7 +37,7 @@
 //          thinner than about a grid unit may collapse. Full int32 range,
 //          exact int64/int128 intermediate arithmetic.
 //   float  exact predicates on the input; when edges cross, the same snap
-//          rounding on the grid 2^(E - 52), 2^E the smallest power of two >=
+//          rounding on the grid 2^(E - 52), 2^E the smallest power of two >
 //          the largest input magnitude (every grid value is a double; input
 //          vertices with finer bits move to the grid).
 //   Inputs whose edges do not cross (they may touch and overlap) are never

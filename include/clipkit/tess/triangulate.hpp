@@ -36,7 +36,7 @@
 //             grid, each edge becomes the path through the centres of the hot
 //             pixels it meets, so the output is valid on the grid. Grid: the
 //             fixed kernel's unit; for float 2^(E - 52) with 2^E the smallest
-//             power of two >= the largest input magnitude (so every grid
+//             power of two > the largest input magnitude (so every grid
 //             value is a double), which moves input vertices that have finer
 //             bits by at most half a grid unit per coordinate (their entries
 //             in `vertices` hold the moved position). Hot pixels and the
