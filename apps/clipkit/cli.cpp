@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -186,6 +188,12 @@ Settings common_settings(const ParsedArgs& a) {
 
 std::string input_line_where(std::size_t n) {
   return "line " + std::to_string(n);
+}
+
+std::string peak_memory_field() {
+  struct rusage u {};
+  getrusage(RUSAGE_SELF, &u);  // ru_maxrss: KiB on Linux
+  return " peak_rss_kib=" + std::to_string(u.ru_maxrss);
 }
 
 }  // namespace clipkit::cli

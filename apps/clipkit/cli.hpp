@@ -75,6 +75,10 @@ Settings common_settings(const ParsedArgs& a);
 // "line N" (1-based), the <where> of an error in input line N.
 std::string input_line_where(std::size_t n);
 
+// " peak_rss_kib=N": the process's peak resident set so far (getrusage), the
+// last field of the --stats lines of boolean and tessellate.
+std::string peak_memory_field();
+
 template <class F>
 decltype(auto) with_kernel(KernelId k, F&& f) {
   switch (k) {

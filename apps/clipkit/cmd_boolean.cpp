@@ -76,7 +76,8 @@ options:
                      exact p/q tokens
   --stats            after a successful run, one line per case on stderr:
                      'boolean: [line N: ]path=P polygons=N holes=H vertices=V
-                     area=A' (--lines: 'parts=N vertices=V')
+                     area=A' (--lines: 'parts=N vertices=V'), then
+                     'peak_rss_kib=K' (the process's peak resident set so far)
   -h, --help         this text
 
 Path: simple, touching, general (edges cross: exact crossings in the exact
@@ -392,7 +393,7 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
     std::string line_stats;
     result += with_kernel(s.common.kernel,
                           [&]<Kernel K>() { return run_case<K>(pa, pb, s, where, line_stats); });
-    if (stats) stats_text += "boolean: " + stats_prefix + line_stats + "\n";
+    if (stats) stats_text += "boolean: " + stats_prefix + line_stats + peak_memory_field() + "\n";
   };
 
   if (a.has("batch")) {

@@ -59,7 +59,8 @@ options:
                    exact p/q tokens
   --stats          after a successful run, one line per input geometry on
                    stderr: 'tessellate: line N: path=P vertices=V steiner=S
-                   triangles=T' (with --convex also 'pieces=C')
+                   triangles=T' (with --convex also 'pieces=C'), then
+                   'peak_rss_kib=K' (the process's peak resident set so far)
   -h, --help       this text
 
 examples:
@@ -221,7 +222,7 @@ int run_tessellate(const std::vector<std::string>& args, std::string& out) {
       std::string line_stats;
       result += with_kernel(s.common.kernel,
                             [&]<Kernel K>() { return tessellate_geometry<K>(g, s, line_stats); });
-      if (s.stats) stats += "tessellate: " + where + ": " + line_stats + "\n";
+      if (s.stats) stats += "tessellate: " + where + ": " + line_stats + peak_memory_field() + "\n";
     } catch (const InvalidInput& e) {
       throw CliError{where, e.what()};
     }

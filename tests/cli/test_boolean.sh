@@ -121,12 +121,15 @@ expect_ok "exact rationals in and out" '' 'MULTIPOLYGON(((1/3 1/3, 1 1/3, 1 1, 1
 # --stats: one line on stderr per case, nothing else changes.
 checks=$((checks + 1))
 run '' boolean --op xor --stats "$A" "$B"
+# (the last field, peak_rss_kib=K, is the process's peak resident set: a
+# positive number that varies from run to run)
+nopeak() { sed -E 's/ peak_rss_kib=[1-9][0-9]*$//' "$WORK/err"; }
 [[ $rc -eq 0 && $(cat "$WORK/out") == "$xor" &&
-  $(cat "$WORK/err") == 'boolean: path=general polygons=2 holes=0 vertices=12 area=6' ]] ||
+  $(nopeak) == 'boolean: path=general polygons=2 holes=0 vertices=12 area=6' ]] ||
   fail "--stats: rc $rc, out $(cat "$WORK/out"), err $(cat "$WORK/err")"
 checks=$((checks + 1))
 run '' boolean --op union --kernel exact --stats "$cross" 'POLYGON EMPTY'
-[[ $(cat "$WORK/err") == 'boolean: path=general polygons=2 holes=0 vertices=6 area=7/5' ]] ||
+[[ $(nopeak) == 'boolean: path=general polygons=2 holes=0 vertices=6 area=7/5' ]] ||
   fail "--stats exact area: $(cat "$WORK/err")"
 
 # Operands from files, stdin and GEOMETRYCOLLECTION.
@@ -157,7 +160,7 @@ MULTIPOLYGON(((0 0, 1 1, 0 1, 0 0)), ((1 1, 2 0, 2 1, 1 1)))" boolean --op inter
   --batch "$WORK/batch.txt"
 checks=$((checks + 1))
 run "$batch" boolean --op xor --batch - --stats
-[[ $rc -eq 0 && $(sed -n '1p;4p' "$WORK/err" | tr '\n' '|') == \
+[[ $rc -eq 0 && $(nopeak | sed -n '1p;4p' | tr '\n' '|') == \
   'boolean: line 1: path=general polygons=2 holes=0 vertices=12 area=6|boolean: line 6: path=general polygons=3 holes=0 vertices=9 area=2|' ]] ||
   fail "batch --stats: $(cat "$WORK/err")"
 expect_ok "batch: only comments" $'# nothing\n\n' '' boolean --op union --batch -

@@ -154,7 +154,7 @@ checks=$((checks + 1))
 run "$nested" tessellate --fill nonzero --stats
 # Every input edge is a triangle edge, also between winding 1 and 2: 8 + 2 = 10.
 [[ $(members) == 10 ]] || fail "nested, nonzero: $(members) triangles, expected 10"
-grep -q '^tessellate: line 1: path=simple vertices=8 steiner=0 triangles=10$' "$WORK/err" ||
+grep -q '^tessellate: line 1: path=simple vertices=8 steiner=0 triangles=10 peak_rss_kib=[1-9][0-9]*$' "$WORK/err" ||
   fail "nested, nonzero stats: $(cat "$WORK/err")"
 
 # The seed's concave comb: 16 vertices, 14 triangles, 4 convex pieces (the
@@ -167,7 +167,7 @@ for k in float fixed exact; do
 done
 checks=$((checks + 1))
 run "$comb" tessellate --convex --stats
-grep -q '^tessellate: line 1: path=simple vertices=16 steiner=0 triangles=14 pieces=4$' "$WORK/err" ||
+grep -q '^tessellate: line 1: path=simple vertices=16 steiner=0 triangles=14 pieces=4 peak_rss_kib=[1-9][0-9]*$' "$WORK/err" ||
   fail "comb convex stats: $(cat "$WORK/err")"
 
 # The star: general path, five Steiner points; 5 tips (even-odd) or 8
@@ -176,7 +176,7 @@ for k in float fixed exact; do
   checks=$((checks + 1))
   run "$star" tessellate --kernel $k --stats
   [[ $(members) == 5 ]] || fail "star even-odd ($k): $(members) triangles"
-  grep -q '^tessellate: line 1: path=general vertices=10 steiner=5 triangles=5$' "$WORK/err" ||
+  grep -q '^tessellate: line 1: path=general vertices=10 steiner=5 triangles=5 peak_rss_kib=[1-9][0-9]*$' "$WORK/err" ||
     fail "star even-odd stats ($k): $(cat "$WORK/err")"
   expect_members "star nonzero ($k)" "$star" 8 --kernel $k --fill nonzero
 done
@@ -256,7 +256,7 @@ checks=$((checks + 1))
 run "$square
 $star" tessellate --stats
 [[ $(wc -l <"$WORK/err") -eq 2 ]] || fail "--stats: expected 2 lines on stderr: $(cat "$WORK/err")"
-grep -q '^tessellate: line 2: path=general vertices=10 steiner=5 triangles=5$' "$WORK/err" ||
+grep -q '^tessellate: line 2: path=general vertices=10 steiner=5 triangles=5 peak_rss_kib=[1-9][0-9]*$' "$WORK/err" ||
   fail "--stats line 2: $(cat "$WORK/err")"
 [[ $(wc -l <"$WORK/out") -eq 2 ]] || fail "--stats: stdout changed"
 

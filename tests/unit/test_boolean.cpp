@@ -3,11 +3,6 @@
 // kernel (integer inputs: the three kernels must give the same vertices).
 #include <gtest/gtest.h>
 
-#include <malloc.h>
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
-#endif
-
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -21,6 +16,7 @@
 #include "clipkit/oracle/boolean_oracle.hpp"
 #include "clipkit/testing/boolean_cases.hpp"
 #include "clipkit/testing/polygon_contracts.hpp"
+#include "heap_bytes.hpp"
 
 namespace {
 
@@ -431,21 +427,8 @@ TEST(BooleanFloatGrid, FineBitsEverywhere) {
   }
 }
 
-// Bytes the process has allocated and not freed (heap and mmap'ed blocks).
-std::size_t allocated_bytes() {
-#if defined(__SANITIZE_ADDRESS__)
-  return __sanitizer_get_current_allocated_bytes();
-#else
-  const struct mallinfo2 m = mallinfo2();
-  return m.uordblks + m.hblkhd;
-#endif
-}
+using clipkit_test::allocated_bytes;
 
-// Issue 14: the default call keeps at most a small, fixed amount of working
-// storage per thread (the budget of src/tess/workspace.hpp, 960 KiB), however
-// large the input was. Measured on a fresh thread: the input and the result
-// are freed before the second reading (and without the trim, this input
-// leaves about 60 MiB behind).
 std::vector<ck::Ring<std::int32_t>> random_ring(std::uint64_t x, int n) {
   std::vector<ck::Ring<std::int32_t>> a(1);
   for (int i = 0; i < n; ++i) {  // xorshift

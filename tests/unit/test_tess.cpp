@@ -8,10 +8,12 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "clipkit/testing/seed_cases.hpp"
 #include "clipkit/testing/tess_cases.hpp"
+#include "heap_bytes.hpp"
 
 namespace {
 
@@ -323,6 +325,46 @@ TEST(Tess, MultiPolygonOverloadTakesRingsAsWritten) {
   const auto t = ck::tess::triangulate<ck::ExactKernel>(mp);
   EXPECT_EQ(t.triangles.size(), 8u);
   EXPECT_EQ(ck::tess::to_multipolygon(t).size(), 8u);
+}
+
+// Issue 14: a call keeps at most the default workspace budget (960 KiB)
+// after it returns, however large the input (a 50,000-vertex star needs
+// several MiB of sweep and tracing buffers), in every kernel.
+TEST(TessMemory, KeepsLittleAfterTheCall) {
+  const std::size_t n = 50000;
+  std::vector<ck::Ring<int>> a(1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * double(i) / double(n);
+    const double r = 400000 + 100000 * (i % 2);
+    a[0].push_back({int(std::lround(r * std::cos(t))), int(std::lround(r * std::sin(t)))});
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::size_t kept = 0, triangles = 0;
+    std::thread th([&] {
+      const std::size_t before = clipkit_test::allocated_bytes();
+      if (k == 0) {
+        triangles = ck::tess::triangulate<ck::FixedKernel>(std::span<const ck::Ring<int>>(a))
+                        .triangles.size();
+      } else {
+        std::vector<ck::Ring<double>> d(1);
+        for (const auto& p : a[0]) d[0].push_back({double(p.x), double(p.y)});
+        if (k == 1) {
+          triangles = ck::tess::triangulate<ck::FloatKernel>(std::span<const ck::Ring<double>>(d))
+                          .triangles.size();
+        } else {
+          std::vector<ck::Ring<Rational>> q(1);
+          for (const auto& p : a[0]) q[0].push_back({Rational(p.x), Rational(p.y)});
+          triangles = ck::tess::triangulate<ck::ExactKernel>(std::span<const ck::Ring<Rational>>(q))
+                          .triangles.size();
+        }
+      }
+      const std::size_t after = clipkit_test::allocated_bytes();
+      kept = after > before ? after - before : 0;
+    });
+    th.join();
+    EXPECT_EQ(triangles, n - 2) << "kernel " << k;
+    EXPECT_LE(kept, std::size_t(1) << 20) << "kernel " << k;
+  }
 }
 
 }  // namespace
