@@ -5,8 +5,11 @@
 #include <malloc.h>
 
 #include <cstddef>
+
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// From the AddressSanitizer runtime (declared here: GCC does not install
+// <sanitizer/allocator_interface.h>).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 namespace clipkit_test {
