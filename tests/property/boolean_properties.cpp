@@ -87,36 +87,15 @@ FillRule mirrored(FillRule f) {
 RC_GTEST_PROP(BooleanFloat, valid, ()) {
   valid<ck::FloatKernel>();
 }
-// The float kernel on input with bits finer than its snap grid: every
-// case's integers v become v 2^k + h(v), with 2^k the power of two that
-// brings the largest |v| into [2^52, 2^53) and h a hash of v below 2^k (equal
-// values stay equal, so shared edges stay shared). The grid unit is then 2
-// (2^(E - 52), E = 53) and every odd coordinate lies off it. Snap rounding
+// The float kernel on input with bits finer than its snap grid
+// (testing::with_bits_finer_than_the_float_grid: coordinates near 2^53, odd
+// ones off the grid of unit 2). Snap rounding
 // must work on the original segments: check_boolean checks, among the rest,
 // that every output vertex lies within half a grid unit of an input vertex
 // or an exact crossing of two input edges.
 RC_GTEST_PROP(BooleanFloat, valid_with_bits_finer_than_the_grid, ()) {
   ckt::BooleanCase c = gen_case();
-  const std::uint64_t seed = *rc::gen::arbitrary<std::uint64_t>();
-  long mag = 1;
-  for (auto* rings : {&c.a, &c.b})
-    for (auto& r : *rings)
-      for (auto& p : r)
-        mag = std::max({mag, std::labs(p.x.get_num().get_si()), std::labs(p.y.get_num().get_si())});
-  int k = 52;
-  for (long m = mag; m > 1; m >>= 1) --k;  // mag 2^k in [2^52, 2^53)
-  auto h = [&](const Rational& v, std::uint64_t salt) {
-    const std::uint64_t x =
-        (static_cast<std::uint64_t>(v.get_num().get_si()) + salt) * 0x9e3779b97f4a7c15ull + seed;
-    return Rational(static_cast<long>((x >> 11) & ((std::uint64_t(1) << k) - 1)));
-  };
-  const Rational scale(static_cast<long>(std::uint64_t(1) << k));
-  for (auto* rings : {&c.a, &c.b})
-    for (auto& r : *rings)
-      for (auto& p : r) {
-        p.x = p.x * scale + h(p.x, 0);
-        p.y = p.y * scale + h(p.y, 12345);
-      }
+  ckt::with_bits_finer_than_the_float_grid({&c.a, &c.b}, *rc::gen::arbitrary<std::uint64_t>());
   RC_TAG(c.kind);
   expect_ok(ckt::check_boolean<ck::FloatKernel>(c), ckt::text_of(c));
 }

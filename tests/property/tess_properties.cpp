@@ -70,6 +70,18 @@ RC_GTEST_PROP(TessFixed, valid, ()) {
 RC_GTEST_PROP(TessExact, valid, ()) {
   valid<ck::ExactKernel>(false);
 }
+// The float kernel on input with bits finer than its snap grid
+// (testing::with_bits_finer_than_the_float_grid): snap rounding must work on
+// the input's own segments; check_tess checks every triangle vertex against
+// the exact arrangement (within half a grid unit of an input vertex or an
+// exact crossing).
+RC_GTEST_PROP(TessFloat, valid_with_bits_finer_than_the_grid, ()) {
+  ckt::TessCase c = gen_tess_case();
+  ckt::with_bits_finer_than_the_float_grid({&c.rings}, *rc::gen::arbitrary<std::uint64_t>());
+  c.simple_expected = false;  // incidences may be lost
+  RC_TAG(c.kind);
+  expect_ok(ckt::check_tess<ck::FloatKernel>(c), ckt::text_of(c));
+}
 RC_GTEST_PROP(TessFloat, valid_delaunay, ()) {
   valid<ck::FloatKernel>(true);
 }

@@ -46,6 +46,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <span>
@@ -291,6 +293,36 @@ inline std::string text_of(const TessCase& c) {
     os << ")";
   }
   return os.str();
+}
+
+// Moves a case's integer coordinates (|v| < 2^31) to where the float
+// kernel's snap grid is coarser than the input: every v becomes v 2^k + h(v),
+// with 2^k the power of two that brings the largest |v| into [2^52, 2^53) and
+// h(v) a hash of v (and `seed`) below 2^k. Equal values stay equal (shared
+// edges stay shared); the grid unit is 2 (2^(E - 52), E = 53), so every odd
+// coordinate lies off it. The values stay exact doubles. Incidences (a vertex
+// on another edge) may be lost, so a simple input need not stay simple.
+inline void with_bits_finer_than_the_float_grid(
+    std::initializer_list<std::vector<Ring<Rational>>*> operands, std::uint64_t seed) {
+  long mag = 1;
+  for (auto* rings : operands)
+    for (const auto& r : *rings)
+      for (const auto& p : r)
+        mag = std::max({mag, std::labs(p.x.get_num().get_si()), std::labs(p.y.get_num().get_si())});
+  int k = 52;
+  for (long m = mag; m > 1; m >>= 1) --k;  // mag 2^k in [2^52, 2^53)
+  auto h = [&](const Rational& v, std::uint64_t salt) {
+    const std::uint64_t x =
+        (static_cast<std::uint64_t>(v.get_num().get_si()) + salt) * 0x9e3779b97f4a7c15ull + seed;
+    return Rational(static_cast<long>((x >> 11) & ((std::uint64_t(1) << k) - 1)));
+  };
+  const Rational scale(static_cast<long>(std::uint64_t(1) << k));
+  for (auto* rings : operands)
+    for (auto& r : *rings)
+      for (auto& p : r) {
+        p.x = p.x * scale + h(p.x, 0);
+        p.y = p.y * scale + h(p.y, 12345);
+      }
 }
 
 // Snap rounding's vertex promise, checked directly: every point of `got`
