@@ -7,16 +7,20 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory_resource>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -63,9 +67,14 @@ struct Graph {
     std::uint32_t i;
   };
   std::vector<Keyed> keyed;
+  struct RadixItem {
+    std::uint64_t key[2];  // x's key (and y's for the float kernel; fixed: x, y in one)
+    std::uint32_t i;
+  };
+  std::vector<RadixItem> radix, radix_tmp;
   void trim(std::size_t& budget) {
     pts.clear();  // exact kernel: frees the rationals' limbs
-    keep_within_all(budget, pts, src, edges, order, gid, keyed);
+    keep_within_all(budget, pts, src, edges, order, gid, keyed, radix, radix_tmp);
   }
 };
 
@@ -110,6 +119,68 @@ std::size_t check_rings(std::span<const std::vector<typename K::Point>> rings,
   return total;
 }
 
+// Order-preserving unsigned keys of coordinates: equal values get equal
+// keys (the float kernel's -0 and +0 are one value; NaN never gets here).
+inline std::uint64_t radix_key(double v) {
+  if (v == 0) v = 0;  // -0 -> +0
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  return bits >> 63 ? ~bits : bits | (std::uint64_t(1) << 63);
+}
+
+// g.order = the input indices sorted by (x, y, index): a least significant
+// digit radix sort (stable, so equal points keep their index order) over
+// the keys' bytes, y's first, skipping the bytes on which every key agrees.
+// Integer coordinates (the fixed kernel's, and float data whose values are
+// all integers in the int32 range) make one 64-bit key per point.
+template <Kernel K>
+void radix_order(Graph<K>& g, const std::vector<typename K::Point>& input) {
+  const std::size_t N = input.size();
+  auto &items = g.radix, &tmp = g.radix_tmp;
+  items.resize(N);
+  tmp.resize(N);
+  auto pack = [](std::int32_t x, std::int32_t y) {
+    const auto ux = static_cast<std::uint32_t>(x) ^ 0x80000000u;
+    const auto uy = static_cast<std::uint32_t>(y) ^ 0x80000000u;
+    return (std::uint64_t(ux) << 32) | uy;
+  };
+  int words = 1;
+  if constexpr (std::is_same_v<K, FixedKernel>) {
+    for (std::uint32_t i = 0; i < N; ++i) items[i] = {{pack(input[i].x, input[i].y), 0}, i};
+  } else {
+    auto int32 = [](double v) { return v == std::trunc(v) && std::fabs(v) < 0x1p31; };
+    bool ints = true;
+    for (std::uint32_t i = 0; i < N && ints; ++i) ints = int32(input[i].x) && int32(input[i].y);
+    if (ints) {
+      for (std::uint32_t i = 0; i < N; ++i)
+        items[i] = {
+            {pack(static_cast<std::int32_t>(input[i].x), static_cast<std::int32_t>(input[i].y)), 0},
+            i};
+    } else {
+      words = 2;
+      for (std::uint32_t i = 0; i < N; ++i)
+        items[i] = {{radix_key(input[i].x), radix_key(input[i].y)}, i};
+    }
+  }
+  for (int w = words - 1; w >= 0; --w) {
+    std::array<std::array<std::uint32_t, 256>, 8> count{};
+    for (const auto& it : items)
+      for (int b = 0; b < 8; ++b) ++count[b][(it.key[w] >> (8 * b)) & 0xff];
+    for (int b = 0; b < 8; ++b) {
+      auto& c = count[b];
+      if (*std::max_element(c.begin(), c.end()) == N) continue;  // one digit everywhere
+      std::uint32_t sum = 0;
+      for (auto& v : c) {
+        const std::uint32_t t = v;
+        v = sum;
+        sum += t;
+      }
+      for (const auto& it : items) tmp[c[(it.key[w] >> (8 * b)) & 0xff]++] = it;
+      items.swap(tmp);
+    }
+  }
+  for (std::size_t i = 0; i < N; ++i) g.order[i] = items[i].i;
+}
+
 // Fills g.pts (the distinct input points, lexicographically sorted), g.src
 // (the smallest input index at each) and g.gid (input index -> point id);
 // clears g.edges.
@@ -130,7 +201,7 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
       if (lex_less(input[j], input[i])) return false;
       return i < j;
     });
-  } else {  // sort the coordinates themselves (no indirection)
+  } else if (N < 1024) {  // sort the coordinates themselves (no indirection)
     auto& keyed = g.keyed;
     keyed.resize(N);
     for (std::uint32_t i = 0; i < N; ++i) keyed[i] = {input[i].x, input[i].y, i};
@@ -138,6 +209,8 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
       return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.i < q.i)));
     });
     for (std::uint32_t i = 0; i < N; ++i) order[i] = keyed[i].i;
+  } else {
+    radix_order(g, input);
   }
   for (std::uint32_t i : order) {
     if (g.pts.empty() || !(g.pts.back() == input[i])) {
@@ -192,27 +265,67 @@ class Orienter {
   const std::vector<typename K::Point>& pts_;
 };
 
-// Float kernel: vertices whose coordinates are integers below 2^26 in
-// magnitude (integer data, pixel and map grids) are decided in int64 (exact:
-// differences < 2^27, products < 2^54), which settles collinear triples
-// without the filter's exact fallback; anything else goes to the kernel.
+// Float kernel: vertices on a common power-of-two grid are held as int64
+// multiples of its unit: the unit 1 when every vertex is an integer below
+// 2^52 (integer data), else one unit in the last place of the largest
+// magnitude, 2^(E - 52) with the magnitudes below 2^E (every vertex snap
+// rounding makes is on it); |v| < 2^52 units, so differences are exact.
+// Three vertices below 2^26 units: the determinant in int64 (products <
+// 2^54). Otherwise the products in doubles (each difference exact as a
+// double, each product off by at most 2^-53 of itself, their difference by
+// 2^-53 of the result: |det - exact| < 2^-50 (|t1| + |t2|)); a determinant
+// within that bound is decided in int128. Vertices off the grid go to the
+// kernel's predicate.
 template <>
 class Orienter<FloatKernel> {
  public:
   explicit Orienter(const std::vector<FloatKernel::Point>& pts) : pts_(pts) {
+    double mag = 0;
+    bool ints = true;
+    for (const auto& p : pts) {
+      mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
+      ints = ints && p.x == std::trunc(p.x) && p.y == std::trunc(p.y);
+    }
+    int e = 52;  // unit 2^(e - 52)
+    if (!ints || mag >= 0x1p52) {
+      e = 0;
+      if (mag > 0) std::frexp(mag, &e);
+    }
     ints_.resize(pts.size());
-    small_.resize(pts.size());
+    flags_.resize(pts.size());
+    // Scaling by a power of two is exact unless it leaves the normal range;
+    // the way back checks it.
+    const bool by_factor = e - 52 >= -1000 && e - 52 <= 1000;
+    const double up = by_factor ? std::ldexp(1.0, 52 - e) : 0,
+                 down = by_factor ? std::ldexp(1.0, e - 52) : 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const double x = pts[i].x, y = pts[i].y;
-      small_[i] = std::fabs(x) < 0x1p26 && std::fabs(y) < 0x1p26 && x == std::trunc(x) &&
-                  y == std::trunc(y);
-      if (small_[i]) ints_[i] = {static_cast<std::int64_t>(x), static_cast<std::int64_t>(y)};
+      const double px = pts[i].x, py = pts[i].y;
+      const double x = by_factor ? px * up : std::ldexp(px, 52 - e);
+      const double y = by_factor ? py * up : std::ldexp(py, 52 - e);
+      const bool exact = by_factor ? x * down == px && y * down == py
+                                   : std::ldexp(x, e - 52) == px && std::ldexp(y, e - 52) == py;
+      if (!(x == std::trunc(x) && y == std::trunc(y) && exact)) {
+        flags_[i] = 0;
+        continue;
+      }
+      ints_[i] = {static_cast<std::int64_t>(x), static_cast<std::int64_t>(y)};
+      flags_[i] = std::fabs(x) < 0x1p26 && std::fabs(y) < 0x1p26 ? 3 : 1;
     }
   }
   CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    if (small_[a] & small_[b] & small_[c]) [[likely]] {
+    const unsigned f = flags_[a] & flags_[b] & flags_[c];
+    if (f != 0) [[likely]] {
       const auto &p = ints_[a], &q = ints_[b], &r = ints_[c];
-      const std::int64_t v = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+      const std::int64_t d1 = q.x - p.x, d2 = r.y - p.y, d3 = q.y - p.y, d4 = r.x - p.x;
+      if (f & 2) {
+        const std::int64_t v = d1 * d2 - d3 * d4;
+        return (v > 0) - (v < 0);
+      }
+      const double t1 = double(d1) * double(d2), t2 = double(d3) * double(d4);
+      const double det = t1 - t2, bound = 0x1p-50 * (std::fabs(t1) + std::fabs(t2));
+      if (det > bound) return 1;
+      if (-det > bound) return -1;
+      const int128 v = int128(d1) * d2 - int128(d3) * d4;
       return (v > 0) - (v < 0);
     }
     return orient<FloatKernel>(pts_[a], pts_[b], pts_[c]);
@@ -221,6 +334,34 @@ class Orienter<FloatKernel> {
  private:
   const std::vector<FloatKernel::Point>& pts_;
   std::vector<Point2<std::int64_t>> ints_;
+  std::vector<std::uint8_t> flags_;  // bit 0: on the grid; bit 1: below 2^26 units too
+};
+
+// Fixed kernel: vertices below 2^30 in magnitude (differences < 2^31,
+// products < 2^62) in int64; others in int128.
+template <>
+class Orienter<FixedKernel> {
+ public:
+  explicit Orienter(const std::vector<FixedKernel::Point>& pts) : pts_(pts) {
+    small_.resize(pts.size());
+    constexpr std::int32_t L = 1 << 30;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      small_[i] = pts[i].x > -L && pts[i].x < L && pts[i].y > -L && pts[i].y < L;
+  }
+  CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const auto &p = pts_[a], &q = pts_[b], &r = pts_[c];
+    const std::int64_t d1 = std::int64_t(q.x) - p.x, d2 = std::int64_t(r.y) - p.y,
+                       d3 = std::int64_t(q.y) - p.y, d4 = std::int64_t(r.x) - p.x;
+    if (small_[a] & small_[b] & small_[c]) [[likely]] {
+      const std::int64_t v = d1 * d2 - d3 * d4;
+      return (v > 0) - (v < 0);
+    }
+    const int128 v = int128(d1) * d2 - int128(d3) * d4;
+    return (v > 0) - (v < 0);
+  }
+
+ private:
+  const std::vector<FixedKernel::Point>& pts_;
   std::vector<std::uint8_t> small_;
 };
 
@@ -277,7 +418,7 @@ struct SweepSpace {
   std::vector<GraphEdge> edges;
   std::vector<std::int64_t> wind;
   std::vector<std::uint8_t> live, merge;
-  std::vector<std::uint32_t> helper, out_start, out_list, fill, ins, outs;
+  std::vector<std::uint32_t> helper, out_start, out_list, fill, ins, outs, flat;
   std::vector<std::array<std::uint32_t, 2>> diagonals;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> extra;  // a min-heap
   std::vector<std::byte> pool;
@@ -288,7 +429,8 @@ struct SweepSpace {
   std::vector<std::pair<std::uint32_t, int>> seq, stack;
   void trim(std::size_t& budget) {
     keep_within_all(budget, edges, wind, live, merge, helper, out_start, out_list, fill, ins, outs,
-                    diagonals, extra, pool, und, left, seen, start, list, pos, cyc, seq, stack);
+                    flat, diagonals, extra, pool, und, left, seen, start, list, pos, cyc, seq,
+                    stack);
   }
 };
 
@@ -332,9 +474,8 @@ class Sweep {
         merge_(ws.merge),
         ins_(ws.ins),
         outs_(ws.outs),
-        pool_bytes_(reserve_pool(ws, in.size())),
-        pool_(ws.pool.data(), pool_bytes_, std::pmr::new_delete_resource()),
-        status_(Cmp{this}, &pool_) {
+        flat_(ws.flat) {
+    flat_.clear();
     edges.assign(in.begin(), in.end());
     diagonals.clear();
     extra_.clear();
@@ -476,26 +617,56 @@ class Sweep {
     outs_.resize(n);
   }
 
+  // The edges at v (those whose line passes through v), ins_ from them.
+  CLIPKIT_ALWAYS_INLINE void take_in(std::uint32_t v, std::uint32_t e) {
+    if (edges[e].b != v) {  // v lies inside e: split it there
+      repaired_ = true;
+      const std::uint32_t f = add_edge(v, edges[e].b, edges[e].w);
+      edges[e].b = v;
+      outs_.push_back(f);
+    }
+    ins_.push_back(e);
+  }
+
+  // The status: a sorted vector while it is short (binary search, a
+  // memmove per event), a balanced tree once it holds more than
+  // kFlatLimit edges (it stays a tree from then on).
+  static constexpr std::size_t kFlatLimit = 512;
+  void to_tree() {
+    std::byte* const buffer = reserve_pool(ws_, edges.size());
+    pool_.emplace(buffer, ws_.pool.size(), std::pmr::new_delete_resource());
+    status_.emplace(Cmp{this}, &*pool_);
+    for (std::uint32_t e : flat_) status_->emplace_hint(status_->end(), e);
+    flat_.clear();
+  }
+
   bool event(std::uint32_t v) {
     outs_.clear();
     ins_.clear();
-    auto [lo, hi] = status_.equal_range(Key{v});
-    for (auto it = lo; it != hi; ++it) {
-      const std::uint32_t e = *it;
-      if (edges[e].b != v) {  // v lies inside e: split it there
-        repaired_ = true;
-        const std::uint32_t f = add_edge(v, edges[e].b, edges[e].w);
-        edges[e].b = v;
-        outs_.push_back(f);
-      }
-      ins_.push_back(e);
+    std::uint32_t B, A;
+    std::size_t flo = 0, fhi = 0;
+    typename std::pmr::set<std::uint32_t, Cmp>::iterator lo, hi;
+    if (!status_) [[likely]] {
+      const auto first = flat_.begin();
+      const auto l =
+          std::partition_point(first, flat_.end(), [&](std::uint32_t e) { return side(e, v) > 0; });
+      const auto h =
+          std::partition_point(l, flat_.end(), [&](std::uint32_t e) { return side(e, v) == 0; });
+      flo = static_cast<std::size_t>(l - first);
+      fhi = static_cast<std::size_t>(h - first);
+      for (std::size_t i = flo; i < fhi; ++i) take_in(v, flat_[i]);
+      B = flo == 0 ? kNone : flat_[flo - 1];
+      A = fhi == flat_.size() ? kNone : flat_[fhi];
+    } else {
+      std::tie(lo, hi) = status_->equal_range(Key{v});
+      for (auto it = lo; it != hi; ++it) take_in(v, *it);
+      B = lo == status_->begin() ? kNone : *std::prev(lo);
+      A = hi == status_->end() ? kNone : *hi;
     }
     collect_out(v);
     std::erase_if(outs_, [&](std::uint32_t e) { return edges[e].w == 0; });
     const std::size_t k = ins_.size(), m = outs_.size();
     if (k == 0 && m == 0) return true;  // a point without edges
-    const std::uint32_t B = lo == status_.begin() ? kNone : *std::prev(lo);
-    const std::uint32_t A = hi == status_.end() ? kNone : *hi;
     if (hook_) hook_(hook_ctx_, v, B, ins_, outs_);
     const std::int64_t wb = B == kNone ? 0 : wind[B];
     const bool filled_b = filled_(wb);
@@ -515,7 +686,6 @@ class Sweep {
       merge_[B] = static_cast<std::uint8_t>(m == 0 && filled_b);
     }
 
-    const auto hint = status_.erase(lo, hi);
     std::int64_t w = wb;
     for (std::uint32_t e : outs_) {
       w += edges[e].w;
@@ -523,7 +693,18 @@ class Sweep {
       helper_[e] = v;
       merge_[e] = 0;
       live[e] = 1;
-      status_.emplace_hint(hint, e);
+    }
+    if (!status_) [[likely]] {  // flat_[flo, fhi) becomes outs_
+      if (m > k)
+        flat_.insert(flat_.begin() + static_cast<std::ptrdiff_t>(fhi), m - k, 0);
+      else if (m < k)
+        flat_.erase(flat_.begin() + static_cast<std::ptrdiff_t>(flo + m),
+                    flat_.begin() + static_cast<std::ptrdiff_t>(fhi));
+      std::copy(outs_.begin(), outs_.end(), flat_.begin() + static_cast<std::ptrdiff_t>(flo));
+      if (flat_.size() > kFlatLimit) to_tree();
+    } else {
+      const auto hint = status_->erase(lo, hi);
+      for (std::uint32_t e : outs_) status_->emplace_hint(hint, e);
     }
     if (m == 0) {
       if (B != kNone && A != kNone && crossing(B, A)) return false;
@@ -546,18 +727,19 @@ class Sweep {
   std::vector<std::uint32_t>& helper_;
   std::vector<std::uint8_t>& merge_;
   std::vector<std::uint32_t>&ins_, &outs_;
-  // Status nodes come from a monotonic arena over the workspace's buffer
-  // (44 bytes per input edge; beyond it, from the heap).
-  static std::size_t reserve_pool(SweepSpace& ws, std::size_t edges) {
+  std::vector<std::uint32_t>& flat_;  // the status while it is short
+  // Tree nodes come from a monotonic arena over the workspace's buffer (44
+  // bytes per edge; beyond it, from the heap), set up when the status
+  // outgrows the vector.
+  static std::byte* reserve_pool(SweepSpace& ws, std::size_t edges) {
     // A status node is a red-black tree node holding one edge id (40 bytes
     // with libstdc++); every edge enters the status at most once, plus the
     // pieces of split edges, which take the heap once the buffer is used up.
     ws.pool.resize(std::max<std::size_t>({4096, ws.pool.size(), edges * 44}));
-    return ws.pool.size();
+    return ws.pool.data();
   }
-  std::size_t pool_bytes_;
-  std::pmr::monotonic_buffer_resource pool_;
-  std::pmr::set<std::uint32_t, Cmp> status_;
+  std::optional<std::pmr::monotonic_buffer_resource> pool_;
+  std::optional<std::pmr::set<std::uint32_t, Cmp>> status_;
   bool repaired_ = false;
 };
 

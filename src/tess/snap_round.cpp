@@ -51,13 +51,36 @@ bool lex_less(const GridPoint& a, const GridPoint& b) {
 using OrigPoint = std::array<double, 2>;  // an original point off the grid, value units
 int orient(const OrigPoint& a, const OrigPoint& b, const OrigPoint& c);  // below
 
+// Grid points below 2^30 in magnitude: the orientation in int64 (products
+// below 2^62).
+struct SmallOrient {
+  CLIPKIT_ALWAYS_INLINE int operator()(const GridPoint& a, const GridPoint& b,
+                                       const GridPoint& c) const {
+    const i64 v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return (v > 0) - (v < 0);
+  }
+};
+struct AnyOrient {
+  template <class Pt>
+  CLIPKIT_ALWAYS_INLINE int operator()(const Pt& a, const Pt& b, const Pt& c) const {
+    return orient(a, b, c);
+  }
+};
+
 // The interiors cross at one point (four strict, alternating orientations).
-template <class Pt>
-bool properly_cross(const Pt& p, const Pt& q, const Pt& a, const Pt& b) {
-  const int o1 = orient(p, q, a), o2 = orient(p, q, b);
+template <class Pt, class Orient = AnyOrient>
+CLIPKIT_ALWAYS_INLINE bool properly_cross(const Pt& p, const Pt& q, const Pt& a, const Pt& b,
+                                          Orient o = {}) {
+  const int o1 = o(p, q, a), o2 = o(p, q, b);
   if (o1 == 0 || o2 == 0 || o1 == o2) return false;
-  const int o3 = orient(a, b, p), o4 = orient(a, b, q);
+  const int o3 = o(a, b, p), o4 = o(a, b, q);
   return o3 != 0 && o4 != 0 && o3 != o4;
+}
+
+// floor(v) for |v| < 2^62.
+CLIPKIT_ALWAYS_INLINE i64 floor_i64(double v) {
+  const i64 t = static_cast<i64>(v);  // truncates toward zero
+  return t - (static_cast<double>(t) > v);
 }
 
 // Signed 256-bit integers (two's complement, little-endian limbs): just what
@@ -295,7 +318,7 @@ void snap_round(const GridGraph& in, GridGraph& out) {
   };
   i64 mag = 0;
   for (const auto& p : P) mag = std::max<i64>({mag, std::llabs(p[0]), std::llabs(p[1])});
-  const bool small = mag <= (i64(1) << 40);
+  const bool small = mag <= (i64(1) << 40), tiny = mag < (i64(1) << 30);
 
   // 1. Hot pixels: every vertex, every proper crossing (candidate pairs by a
   //    sweep over the edges' x-intervals; vertices are sorted by x already).
@@ -337,7 +360,8 @@ void snap_round(const GridGraph& in, GridGraph& out) {
         }
         const GridPoint& a = P[E[j].a];
         const GridPoint& b = P[E[j].b];
-        if (properly_cross(p, q, a, b)) hot.push_back(crossing_pixel(p, q, a, b, small));
+        if (tiny ? properly_cross(p, q, a, b, SmallOrient{}) : properly_cross(p, q, a, b))
+          hot.push_back(crossing_pixel(p, q, a, b, small));
       }
       active.resize(keep);
       active.push_back({q[0] + w, ylo, yhi, i});
@@ -418,11 +442,10 @@ void snap_round(const GridGraph& in, GridGraph& out) {
         ya = std::max(std::min(y0, y1), double(std::min(p[1], q[1])));
         yb = std::min(std::max(y0, y1), double(std::max(p[1], q[1])));
       }
-      const double lo = std::max(double(miny), std::floor(ya - margin));
-      const double hi = std::min(double(maxy), std::ceil(yb + margin));
+      const i64 lo = std::max(miny, floor_i64(ya - margin));
+      const i64 hi = std::min(maxy, -floor_i64(-(yb + margin)));  // the ceiling
       if (lo > hi) continue;
-      const i64 cy0 = (static_cast<i64>(lo) - miny) >> sh,
-                cy1 = (static_cast<i64>(hi) - miny) >> sh;
+      const i64 cy0 = (lo - miny) >> sh, cy1 = (hi - miny) >> sh;
       const std::size_t c0 = static_cast<std::size_t>(cx * ncy + cy0);
       const std::size_t c1 = static_cast<std::size_t>(cx * ncy + cy1);
       for (std::uint32_t k = cell_start[c0]; k < cell_start[c1 + 1]; ++k) {

@@ -179,7 +179,7 @@ std::vector<Triangle> triangulate_faces(const std::vector<typename K::Point>& pt
   }
   for (std::uint32_t v = 0; v < n; ++v) {
     auto b = list.begin() + start[v], e = list.begin() + start[v + 1];
-    if (e - b > 1) {
+    if (e - b > 2) {  // with two half-edges either order gives the same next()
       std::sort(b, e, [&](std::uint32_t h1, std::uint32_t h2) {
         const std::uint32_t d1 = dest(h1), d2 = dest(h2);
         const int g1 = d1 > v ? 0 : 1, g2 = d2 > v ? 0 : 1;  // right half first, then left
