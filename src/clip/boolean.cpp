@@ -138,11 +138,12 @@ struct SweepLog {
 struct Cycles {
   std::vector<std::uint32_t> start{0};  // cycle c: verts[start[c] .. start[c + 1])
   std::vector<std::uint32_t> verts;
+  std::vector<std::uint32_t> via;       // per entry of verts: the graph edge to the next vertex
   std::vector<std::uint32_t> cycle_of;  // per graph edge
   std::vector<std::uint8_t> forward;    // per graph edge
   std::size_t count() const { return start.size() - 1; }
   void trim(std::size_t& budget) {
-    tess::detail::keep_within_all(budget, start, verts, cycle_of, forward);
+    tess::detail::keep_within_all(budget, start, verts, via, cycle_of, forward);
   }
 };
 
@@ -151,14 +152,26 @@ struct Cycles {
 struct Dir {
   std::uint32_t from, to, edge;
 };
+namespace SimplifySpace {
+struct Item {  // a boundary vertex in the bucket grid of simplify_cycles
+  double x, y;
+  std::uint32_t pos, vert;  // its entry in Cycles::verts, its graph id
+};
+}  // namespace SimplifySpace
+
 // Per-thread working storage of the tracing (capacity kept between calls).
 struct TraceSpace {
   std::vector<Dir> bd;
   std::vector<std::uint32_t> rstart, rays, fill, next, at, stack, below_of, above_of;
   std::vector<std::uint8_t> used, seen;
+  // simplify_cycles
+  std::vector<std::uint32_t> nxt, prv, size_of, cycle_at, cell_start, cand, first_at, next_at;
+  std::vector<SimplifySpace::Item> cell_items;
+  std::vector<std::uint8_t> occ, gone;
   void trim(std::size_t& budget) {
     tess::detail::keep_within_all(budget, bd, rstart, rays, fill, next, at, stack, below_of,
-                                  above_of, used, seen);
+                                  above_of, used, seen, nxt, prv, size_of, cycle_at, cell_start,
+                                  cell_items, cand, first_at, next_at, occ, gone);
   }
 };
 
@@ -188,6 +201,7 @@ void trace_cycles(const std::vector<typename K::Point>& pts, const S& s, const O
                   TraceSpace& ws, Cycles& out) {
   out.start.assign(1, 0);
   out.verts.clear();
+  out.via.clear();
   out.cycle_of.assign(s.edges.size(), kNone);
   out.forward.assign(s.edges.size(), 0);
   std::vector<Dir>& bd = ws.bd;
@@ -262,6 +276,7 @@ void trace_cycles(const std::vector<typename K::Point>& pts, const S& s, const O
     for (std::size_t j = from; j < stack.size(); ++j) {
       const Dir& d = bd[stack[j]];
       out.verts.push_back(d.from);
+      out.via.push_back(d.edge);
       out.cycle_of[d.edge] = c;
       at[d.from] = kNone;
     }
@@ -283,6 +298,264 @@ void trace_cycles(const std::vector<typename K::Point>& pts, const S& s, const O
     } while (e != e0);
     emit(0);
   }
+}
+
+// Rounded kernels' general path: snap rounding routes every edge through
+// every hot pixel it meets, so a result edge also bends at the hot pixels of
+// crossings that are not on the result (most of them, under non-zero). This
+// removes such bends: a vertex v between u and w on a cycle goes when
+//   - v occurs once on the whole boundary;
+//   - the edges u -> v and v -> w carry the same source: both lie in the
+//     g/sqrt2 tube of one input segment, a convex set, so u -> w does too
+//     (and so does the triangle u v w, all that the region gains or loses:
+//     the area bound of the snap rounding holds unchanged);
+//   - the cycle keeps at least three vertices;
+//   - no other boundary vertex lies in the closed triangle u v w;
+//   - no boundary edge joins u and w already (two cycles that meet at u and
+//     at w would come to share an edge).
+// The last condition keeps the boundary a set of simple cycles that cross
+// nowhere and meet only at shared vertices: an edge that crossed u -> w
+// would cross neither u -> v nor v -> w (boundary edges do not cross), so it
+// would end inside the triangle. Vertices are only removed, so every vertex
+// stays a hot-pixel centre (the g/2 promise), and the nesting is unchanged.
+// Candidates come from a bucket grid over the boundary vertices (each
+// triangle visits the cells of its columns' y-ranges); every decision is an
+// exact orientation.
+template <Kernel K, class Orient>
+void simplify_cycles(const std::vector<typename K::Point>& pts,
+                     const std::vector<std::uint32_t>& edge_src, Cycles& cy, const Orient& orient3,
+                     TraceSpace& ws) {
+  const std::size_t C = cy.count(), P = cy.verts.size();
+  if (P < 4) return;
+  std::vector<std::uint8_t>&occ = ws.occ, &gone = ws.gone;
+  occ.assign(pts.size(), 0);  // 0 once removed
+  for (std::uint32_t v : cy.verts) occ[v] = static_cast<std::uint8_t>(std::min(occ[v] + 1, 2));
+  auto src_at = [&](std::uint32_t i) { return edge_src[cy.via[i]]; };
+  // Candidates: vertices that occur once, between two edges of one source
+  // (removing a neighbour keeps the source of the merged edge, so this set
+  // only shrinks), in cycle order. Nothing more is built without one.
+  std::vector<std::uint32_t>& cand = ws.cand;
+  cand.clear();
+  for (std::uint32_t c = 0; c < C; ++c)
+    for (std::uint32_t b = cy.start[c], e = cy.start[c + 1], i = b; i < e; ++i)
+      if (occ[cy.verts[i]] == 1 && src_at(i == b ? e - 1 : i - 1) == src_at(i)) cand.push_back(i);
+  // With candidates for under 1/64 of the vertices (at most that much to
+  // gain) the bookkeeping below would cost more than it saves: nothing is
+  // removed (the even-odd results of the benchmarks, the stars).
+  if (cand.size() * 64 < P) return;
+  std::vector<std::uint32_t>&nxt = ws.nxt, &prv = ws.prv, &size_of = ws.size_of,
+  &cycle_at = ws.cycle_at;
+  nxt.resize(P);
+  prv.resize(P);
+  cycle_at.resize(P);
+  size_of.resize(C);
+  for (std::uint32_t c = 0; c < C; ++c) {
+    const std::uint32_t b = cy.start[c], e = cy.start[c + 1];
+    size_of[c] = e - b;
+    for (std::uint32_t i = b; i < e; ++i) {
+      nxt[i] = i + 1 == e ? b : i + 1;
+      prv[i] = i == b ? e - 1 : i - 1;
+      cycle_at[i] = c;
+    }
+  }
+  gone.assign(P, 0);
+  auto X = [&](std::uint32_t v) { return static_cast<double>(pts[v].x); };
+  auto Y = [&](std::uint32_t v) { return static_cast<double>(pts[v].y); };
+  // x (at px, py) in the closed triangle u v w of orientation `turn`: each
+  // side's orientation first by Shewchuk's static filter on the doubles at
+  // hand (|error| <= (3 + 16 eps) eps (|t1| + |t2|), eps = 2^-53; not
+  // trusted near underflow, and an overflow fails it), exactly when the
+  // filter cannot tell.
+  auto inside = [&](std::uint32_t u, std::uint32_t v, std::uint32_t w, int turn, std::uint32_t x,
+                    double px, double py) {
+    const std::uint32_t t[3] = {u, v, w};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      const double t1 = (X(b) - X(a)) * (py - Y(a)), t2 = (Y(b) - Y(a)) * (px - X(a));
+      const double det = t1 - t2, sum = std::fabs(t1) + std::fabs(t2);
+      constexpr double eps = 0x1p-53;
+      const double bound = (3 + 16 * eps) * eps * sum;
+      int o;
+      if (sum > 0x1p-900 && det > bound)
+        o = 1;
+      else if (sum > 0x1p-900 && -det > bound)
+        o = -1;
+      else
+        o = orient3(a, b, x);
+      if (o * turn < 0) return false;
+    }
+    return true;
+  };
+  bool grid = false;
+  double minx = 0, maxx = 0, miny = 0, maxy = 0, cw = 1, ch = 1, margin = 0;
+  std::uint32_t side = 1;
+  // Monotone in x (and y): truncation of a clamped non-negative value.
+  auto col = [&](double x) {
+    return static_cast<std::uint32_t>(std::clamp((x - minx) / cw, 0.0, double(side - 1)));
+  };
+  auto row = [&](double y) {
+    return static_cast<std::uint32_t>(std::clamp((y - miny) / ch, 0.0, double(side - 1)));
+  };
+  std::vector<std::uint32_t>& cell_start = ws.cell_start;
+  std::vector<SimplifySpace::Item>& cell_items = ws.cell_items;
+  auto build_grid = [&] {
+    grid = true;
+    minx = maxx = X(cy.verts[0]), miny = maxy = Y(cy.verts[0]);
+    for (std::uint32_t v : cy.verts) {
+      minx = std::min(minx, X(v)), maxx = std::max(maxx, X(v));
+      miny = std::min(miny, Y(v)), maxy = std::max(maxy, Y(v));
+    }
+    side = static_cast<std::uint32_t>(std::max(1.0, std::ceil(std::sqrt(P / 2.0))));
+    cw = std::max((maxx - minx) / side, 0x1p-1000);
+    ch = std::max((maxy - miny) / side, 0x1p-1000);
+    // Interpolation in doubles is off by a few units in the last place of
+    // the magnitudes involved; the cross ranges are widened by far more.
+    margin =
+        std::max({std::fabs(minx), std::fabs(maxx), std::fabs(miny), std::fabs(maxy)}) * 0x1p-40 +
+        0x1p-1000;
+    cell_start.assign(std::size_t(side) * side + 1, 0);
+    auto cell = [&](std::uint32_t v) { return std::size_t(col(X(v))) * side + row(Y(v)); };
+    for (std::uint32_t i = 0; i < P; ++i) ++cell_start[cell(cy.verts[i]) + 1];
+    std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
+    cell_items.resize(P);
+    std::vector<std::uint32_t>& fill = ws.fill;
+    fill.assign(cell_start.begin(), cell_start.end() - 1);
+    for (std::uint32_t i = 0; i < P; ++i) {
+      const std::uint32_t v = cy.verts[i];
+      cell_items[fill[cell(v)]++] = {X(v), Y(v), i, v};
+    }
+  };
+  // Is a remaining boundary vertex other than u, v, w in the closed
+  // triangle? The vertices looked at are those of a bucket grid over the
+  // boundary's vertices (about two per cell, built on first need), walked in
+  // strips along the triangle's longer axis (columns for a flat triangle,
+  // rows for a steep one), each strip through the cells of its cross range,
+  // so a thin triangle visits few cells in any direction.
+  auto blocked = [&](std::uint32_t u, std::uint32_t v, std::uint32_t w, int turn) {
+    const std::uint32_t t[3] = {u, v, w};
+    const double txmin = std::min({X(u), X(v), X(w)}), txmax = std::max({X(u), X(v), X(w)});
+    const double tymin = std::min({Y(u), Y(v), Y(w)}), tymax = std::max({Y(u), Y(v), Y(w)});
+    if (!grid) build_grid();
+    const bool rows = (tymax - tymin) / ch > (txmax - txmin) / cw;
+    // Strip axis a, cross axis b.
+    auto A = [&](std::uint32_t p) { return rows ? Y(p) : X(p); };
+    auto B = [&](std::uint32_t p) { return rows ? X(p) : Y(p); };
+    const double amin = rows ? tymin : txmin, amax = rows ? tymax : txmax;
+    const double a0 = rows ? miny : minx, as = rows ? ch : cw;
+    auto strip = [&](double a) { return rows ? row(a) : col(a); };
+    auto cross = [&](double b) { return rows ? col(b) : row(b); };
+    for (std::uint32_t k0 = strip(amin), k1 = strip(amax), k = k0; k <= k1; ++k) {
+      // The strip's interval, widened by a hundredth of a cell.
+      const double lo = std::max(amin, a0 + (double(k) - 0.01) * as),
+                   hi = std::min(amax, a0 + (double(k) + 1.01) * as);
+      double blo = HUGE_VAL, bhi = -HUGE_VAL;
+      for (int e = 0; e < 3; ++e) {
+        const double pa = A(t[e]), pb = B(t[e]), qa = A(t[(e + 1) % 3]), qb = B(t[(e + 1) % 3]);
+        const double l = std::max(lo, std::min(pa, qa)), h = std::min(hi, std::max(pa, qa));
+        if (l > h) continue;
+        if (pa == qa) {
+          blo = std::min({blo, pb, qb}), bhi = std::max({bhi, pb, qb});
+          continue;
+        }
+        const double slope = (qb - pb) / (qa - pa);
+        const double b1 = pb + (l - pa) * slope, b2 = pb + (h - pa) * slope;
+        blo = std::min({blo, b1, b2}), bhi = std::max({bhi, b1, b2});
+      }
+      if (blo > bhi) continue;
+      for (std::uint32_t q0 = cross(blo - margin), q1 = cross(bhi + margin), q = q0; q <= q1; ++q) {
+        const std::size_t c = rows ? std::size_t(q) * side + k : std::size_t(k) * side + q;
+        for (std::uint32_t j = cell_start[c]; j < cell_start[c + 1]; ++j) {
+          const SimplifySpace::Item& it = cell_items[j];
+          // The triangle's box first (exact: coordinates are exact doubles).
+          if (it.x < txmin || it.x > txmax || it.y < tymin || it.y > tymax) continue;
+          const std::uint32_t x = it.vert;
+          if (occ[x] == 0 || x == u || x == v || x == w) continue;
+          if (inside(u, v, w, turn, x, it.x, it.y)) return true;
+        }
+      }
+    }
+    return false;
+  };
+  // The entries of each vertex that occurs more than once, as lists
+  // (first_at by vertex, then next_at; built on first need): another cycle
+  // can hold an edge u - w only if both occur more than once.
+  std::vector<std::uint32_t>&first_at = ws.first_at, &next_at = ws.next_at;
+  bool lists = false;
+  auto joined = [&](std::uint32_t u, std::uint32_t w) {  // an edge u - w on the boundary
+    if (occ[u] < 2 || occ[w] < 2) return false;
+    if (!lists) {
+      lists = true;
+      first_at.assign(pts.size(), kNone);
+      next_at.resize(P);
+      for (std::uint32_t i = 0; i < P; ++i) {
+        const std::uint32_t v = cy.verts[i];
+        if (occ[v] < 2) continue;
+        next_at[i] = first_at[v];
+        first_at[v] = i;
+      }
+    }
+    for (std::uint32_t j = first_at[u]; j != kNone; j = next_at[j])
+      if (cy.verts[nxt[j]] == w || cy.verts[prv[j]] == w) return true;
+    return false;
+  };
+  auto attempt = [&](std::uint32_t i) {
+    const std::uint32_t c = cycle_at[i];
+    if (size_of[c] <= 3) return false;
+    const std::uint32_t pi = prv[i], ni = nxt[i];
+    const std::uint32_t u = cy.verts[pi], v = cy.verts[i], w = cy.verts[ni];
+    // Two cycles that meet at u and w must not come to share the edge u - w.
+    if (joined(u, w)) return false;
+    const int turn = orient3(u, v, w);
+    // Collinear: v lies on u -> w (between them: the boundary does not fold
+    // back), and no vertex lies inside a boundary edge.
+    if (turn != 0 && blocked(u, v, w, turn)) return false;
+    gone[i] = 1;
+    occ[v] = 0;
+    nxt[pi] = ni;
+    prv[ni] = pi;
+    --size_of[c];
+    return true;
+  };
+  // Rounds over the candidates; in a round, the vertex right after one just
+  // removed waits for the next round, so a run of k removable vertices goes
+  // in about log2 k rounds with triangles that double in span, instead of
+  // one triangle growing along the run (quadratic on long edges).
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::uint32_t wait = kNone;
+    std::size_t kept = 0;
+    for (const std::uint32_t i : cand) {
+      if (i == wait) {
+        cand[kept++] = i;
+        continue;
+      }
+      if (attempt(i)) {
+        changed = true;
+        wait = nxt[i];
+      } else {
+        cand[kept++] = i;
+      }
+    }
+    cand.resize(kept);
+  }
+  // Compact: each cycle from its first remaining entry.
+  std::size_t n = 0;
+  std::uint32_t out_start = 0;
+  for (std::uint32_t c = 0; c < C; ++c) {
+    std::uint32_t first = cy.start[c];
+    while (gone[first]) ++first;
+    cy.start[c] = out_start;
+    std::uint32_t i = first;
+    do {
+      cy.verts[n] = cy.verts[i];
+      cy.via[n++] = cy.via[i];
+      i = nxt[i];
+    } while (i != first);
+    out_start = static_cast<std::uint32_t>(n);
+  }
+  cy.start[C] = out_start;
+  cy.verts.resize(n);
+  cy.via.resize(n);
 }
 
 // Step 5: the parent cycle of every cycle (kNone at top level) and its
@@ -518,6 +791,9 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
       return s.orient3(a, b, c);
     };
     const Nesting nest = nest_cycles(cy, log, s.edges.size(), orient3, ws);
+    if constexpr (!std::is_same_v<K, ExactKernel>)
+      if (s.tracks_sources() && opts.simplify_snapped)
+        simplify_cycles<K>(g.pts, s.src, cy, orient3, ws);
     BooleanResult<typename K::FT> res = assemble<K>(g.pts, cy, nest, orient3);
     res.path = path;
     return res;
@@ -537,6 +813,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
   log.clear(g.pts.size(), g.edges.size());
   Sweep<K, OpFill> s(g.pts, g.edges, keep);
   s.skip_diagonals();
+  if (!g.edge_src.empty()) s.track_sources(g.edge_src);
   s.set_hook(&SweepLog::hook, &log);
   if (!s.run()) throw std::logic_error("boolean: edges still cross after noding");
   return finish(s);

@@ -61,6 +61,9 @@ struct Graph {
   std::vector<typename K::Point> pts;
   std::vector<std::uint32_t> src;
   std::vector<GraphEdge> edges;
+  // After snap rounding (rounded kernels' general path): per edge, an input
+  // segment whose g/sqrt2 tube contains it (GridGraph::src); else empty.
+  std::vector<std::uint32_t> edge_src;
   std::vector<std::uint32_t> order, gid;  // scratch of the construction
   struct Keyed {
     typename K::FT x, y;
@@ -74,7 +77,7 @@ struct Graph {
   std::vector<RadixItem> radix, radix_tmp;
   void trim(std::size_t& budget) {
     pts.clear();  // exact kernel: frees the rationals' limbs
-    keep_within_all(budget, pts, src, edges, order, gid, keyed, radix, radix_tmp);
+    keep_within_all(budget, pts, src, edges, edge_src, order, gid, keyed, radix, radix_tmp);
   }
 };
 
@@ -190,6 +193,7 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
   g.pts.clear();
   g.src.clear();
   g.edges.clear();
+  g.edge_src.clear();
   std::vector<std::uint32_t>& gid = g.gid;
   gid.resize(N);
   std::vector<std::uint32_t>& order = g.order;
@@ -418,7 +422,7 @@ struct SweepSpace {
   std::vector<GraphEdge> edges;
   std::vector<std::int64_t> wind;
   std::vector<std::uint8_t> live, merge;
-  std::vector<std::uint32_t> helper, out_start, out_list, fill, ins, outs, flat;
+  std::vector<std::uint32_t> helper, out_start, out_list, fill, ins, outs, flat, src;
   std::vector<std::array<std::uint32_t, 2>> diagonals;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> extra;  // a min-heap
   std::vector<std::byte> pool;
@@ -429,7 +433,7 @@ struct SweepSpace {
   std::vector<std::pair<std::uint32_t, int>> seq, stack;
   void trim(std::size_t& budget) {
     keep_within_all(budget, edges, wind, live, merge, helper, out_start, out_list, fill, ins, outs,
-                    flat, diagonals, extra, pool, und, left, seen, start, list, pos, cyc, seq,
+                    flat, src, diagonals, extra, pool, und, left, seen, start, list, pos, cyc, seq,
                     stack);
   }
 };
@@ -463,6 +467,7 @@ class Sweep {
         wind(ws.wind),
         live(ws.live),
         diagonals(ws.diagonals),
+        src(ws.src),
         pts_(pts),
         orient_(pts),
         filled_(filled),
@@ -476,6 +481,7 @@ class Sweep {
         outs_(ws.outs),
         flat_(ws.flat) {
     flat_.clear();
+    src.clear();
     edges.assign(in.begin(), in.end());
     diagonals.clear();
     extra_.clear();
@@ -496,6 +502,14 @@ class Sweep {
 
   // No monotone-decomposition diagonals (callers that need only the labels).
   void skip_diagonals() { decompose_ = false; }
+  // Keeps a source value per edge (`src`, one per input edge): the pieces
+  // of an edge split at a vertex inherit it, so every edge after the sweep
+  // lies on an input edge with that source.
+  void track_sources(const std::vector<std::uint32_t>& sources) {
+    src.assign(sources.begin(), sources.end());
+    src.resize(edges.size(), kNone);
+    track_ = true;
+  }
   // Called at every vertex v with edges, after its out-edges are collected
   // (sorted bottom to top, merged) and before they enter the status: `below`
   // is the edge directly below v that does not end at v (kNone if none);
@@ -517,9 +531,11 @@ class Sweep {
     for (std::uint32_t v = 0; v < n; ++v) {
       if (!event(v)) return false;
     }
+    release_status();
     return true;
   }
   bool repaired() const { return repaired_; }
+  bool tracks_sources() const { return track_; }
   CLIPKIT_ALWAYS_INLINE int orient3(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     return orient_(a, b, c);
   }
@@ -528,6 +544,7 @@ class Sweep {
   std::vector<std::int64_t>& wind;  // winding number of the face above (left of a -> b)
   std::vector<std::uint8_t>& live;  // swept (edges that were merged away or cancel are not)
   std::vector<std::array<std::uint32_t, 2>>& diagonals;
+  std::vector<std::uint32_t>& src;  // per edge, with track_sources()
   SweepSpace& space() const { return ws_; }
 
  private:
@@ -568,7 +585,8 @@ class Sweep {
     const int o3 = orient3(y.a, y.b, x.a), o4 = orient3(y.a, y.b, x.b);
     return o3 != 0 && o4 != 0 && o3 != o4;
   }
-  std::uint32_t add_edge(std::uint32_t a, std::uint32_t b, std::int64_t w) {
+  std::uint32_t add_edge(std::uint32_t a, std::uint32_t b, std::int64_t w, std::uint32_t parent) {
+    if (track_) src.push_back(src[parent]);
     edges.push_back({a, b, w});
     wind.push_back(0);
     live.push_back(0);
@@ -621,7 +639,7 @@ class Sweep {
   CLIPKIT_ALWAYS_INLINE void take_in(std::uint32_t v, std::uint32_t e) {
     if (edges[e].b != v) {  // v lies inside e: split it there
       repaired_ = true;
-      const std::uint32_t f = add_edge(v, edges[e].b, edges[e].w);
+      const std::uint32_t f = add_edge(v, edges[e].b, edges[e].w, e);
       edges[e].b = v;
       outs_.push_back(f);
     }
@@ -632,6 +650,16 @@ class Sweep {
   // memmove per event), a balanced tree once it holds more than
   // kFlatLimit edges (it stays a tree from then on).
   static constexpr std::size_t kFlatLimit = 512;
+  // Once every vertex is swept the status is empty: its tree and arena go,
+  // and the buffers only the sweep used are trimmed to the thread's budget
+  // (which lowers the peak of what follows; KeepWorkspace keeps them).
+  void release_status() {
+    status_.reset();
+    pool_.reset();
+    std::size_t budget = workspace_budget();
+    keep_within_all(budget, ws_.pool, helper_, merge_, out_start_, out_list_, flat_, extra_, ins_,
+                    outs_);
+  }
   void to_tree() {
     std::byte* const buffer = reserve_pool(ws_, edges.size());
     pool_.emplace(buffer, ws_.pool.size(), std::pmr::new_delete_resource());
@@ -719,6 +747,7 @@ class Sweep {
   Orienter<K> orient_;
   Filled filled_;
   bool decompose_ = true;
+  bool track_ = false;
   Hook hook_ = nullptr;
   void* hook_ctx_ = nullptr;
   SweepSpace& ws_;
@@ -926,8 +955,8 @@ struct SnapSpace {
   std::vector<GraphEdge> off;
   Graph<K> out;
   void trim(std::size_t& budget) {
-    keep_within_all(budget, in.pts, in.edges, in.orig, sn.pts, sn.edges, sn.orig, remap, on_grid,
-                    off);
+    keep_within_all(budget, in.pts, in.edges, in.orig, sn.pts, sn.edges, sn.orig, sn.src, remap,
+                    on_grid, off);
     out.trim(budget);
   }
 };
@@ -996,6 +1025,7 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
   std::swap(g.pts, out.pts);
   std::swap(g.edges, out.edges);
   std::swap(g.src, out.src);
+  g.edge_src.assign(sn.src.begin(), sn.src.end());
   // Snap rounding's storage is not needed by the sweep that follows: large
   // buffers go back now, which lowers the call's peak.
   std::size_t budget = workspace_budget();

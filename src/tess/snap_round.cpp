@@ -271,6 +271,13 @@ GridPoint crossing_pixel(const OrigPoint& p0, const OrigPoint& q0, const OrigPoi
   return {floor_half_up(p[0] + t * dx), floor_half_up(p[1] + t * dy)};
 }
 
+// A piece of edge `src`'s snapped path.
+struct Fragment {
+  std::uint32_t a, b;
+  std::int64_t w;
+  std::uint32_t src;
+};
+
 struct ActiveEdge {
   i64 xmax, ymin, ymax;  // widened by one unit for an edge off the grid
   std::uint32_t edge;
@@ -282,7 +289,7 @@ struct SnapRoundSpace {
   std::vector<GridPoint> hot, cell_pts;
   std::vector<std::uint32_t> order, cell_start, cell_items, fill, frag_start;
   std::vector<ActiveEdge> active_edges;
-  std::vector<GraphEdge> frags, sorted;
+  std::vector<Fragment> frags, sorted;
   std::vector<std::pair<int128, std::uint32_t>> hits;
   std::array<mpq_class, 2> op, oq;
 };
@@ -329,9 +336,12 @@ void snap_round(const GridGraph& in, GridGraph& out) {
     std::vector<std::uint32_t>& order = ws.order;
     order.resize(E.size());
     std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+    auto by_a = [&](std::uint32_t i, std::uint32_t j) {
       return E[i].a < E[j].a;  // a's x is the edge's x minimum
-    });
+    };
+    // Merged edges come sorted by a already (but for the originals off the grid).
+    if (!std::is_sorted(order.begin(), order.end(), by_a))
+      std::sort(order.begin(), order.end(), by_a);
     // Active edges with their extents inline (no indirection in the scan).
     // An original segment off the grid lies within half a unit of its grid
     // end points' box: its extents are widened by one unit, and an edge is
@@ -406,7 +416,7 @@ void snap_round(const GridGraph& in, GridGraph& out) {
   //    order of the pixel centres' projections on the grid direction q - p,
   //    which is the order along the original segment too: rounding keeps
   //    each coordinate's order weakly).
-  std::vector<GraphEdge>& frags = ws.frags;
+  std::vector<Fragment>& frags = ws.frags;
   frags.clear();
   frags.reserve(E.size() + 2 * (hot.size() - P.size()) + E.size() / 8);  // a crossing: two
   std::vector<std::pair<int128, std::uint32_t>>& hits = ws.hits;
@@ -486,9 +496,9 @@ void snap_round(const GridGraph& in, GridGraph& out) {
       const std::uint32_t u = hits[i].second, v = hits[i + 1].second;
       if (u == v) continue;
       if (u < v)
-        frags.push_back({u, v, e.w});
+        frags.push_back({u, v, e.w, ei});
       else
-        frags.push_back({v, u, -e.w});
+        frags.push_back({v, u, -e.w, ei});
     }
   }
 
@@ -496,32 +506,39 @@ void snap_round(const GridGraph& in, GridGraph& out) {
   //    each a (short runs), summing multiplicities, dropping zeros.
   std::vector<std::uint32_t>& fs = ws.frag_start;
   fs.assign(hot.size() + 1, 0);
-  for (const GraphEdge& f : frags) ++fs[f.a + 1];
+  for (const Fragment& f : frags) ++fs[f.a + 1];
   std::partial_sum(fs.begin(), fs.end(), fs.begin());
-  std::vector<GraphEdge>& sorted = ws.sorted;
+  std::vector<Fragment>& sorted = ws.sorted;
   sorted.resize(frags.size());
   {
     std::vector<std::uint32_t>& fill = ws.fill;
     fill.assign(fs.begin(), fs.end() - 1);
-    for (const GraphEdge& f : frags) sorted[fill[f.a]++] = f;
+    for (const Fragment& f : frags) sorted[fill[f.a]++] = f;
   }
   out.pts = hot;
   out.edges.clear();
   out.orig.clear();
+  out.src.clear();
   out.shift = 0;
   for (std::size_t v = 0; v < hot.size(); ++v) {
     const auto b = sorted.begin() + fs[v], e = sorted.begin() + fs[v + 1];
-    if (e - b > 1)
-      std::sort(b, e, [](const GraphEdge& x, const GraphEdge& y) { return x.b < y.b; });
+    if (e - b > 1) std::sort(b, e, [](const Fragment& x, const Fragment& y) { return x.b < y.b; });
     const std::size_t first = out.edges.size();
     for (auto it = b; it != e; ++it) {
-      if (out.edges.size() > first && out.edges.back().b == it->b)
+      if (out.edges.size() > first && out.edges.back().b == it->b) {
         out.edges.back().w += it->w;
-      else
-        out.edges.push_back(*it);
+        out.src.back() = std::min(out.src.back(), it->src);
+      } else {
+        out.edges.push_back({it->a, it->b, it->w});
+        out.src.push_back(it->src);
+      }
     }
   }
-  std::erase_if(out.edges, [](const GraphEdge& g) { return g.w == 0; });
+  std::size_t n = 0;  // drop the edges whose multiplicities cancel
+  for (std::size_t i = 0; i < out.edges.size(); ++i)
+    if (out.edges[i].w != 0) out.edges[n] = out.edges[i], out.src[n++] = out.src[i];
+  out.edges.resize(n);
+  out.src.resize(n);
 }
 
 GridGraph snap_round(const GridGraph& in) {

@@ -30,6 +30,10 @@ struct GridGraph {
   // those originals rounded to the nearest grid point.
   std::vector<std::array<double, 4>> orig;
   int shift = 0;
+  // Output of snap_round: per edge, the smallest index of an input edge
+  // whose snapped path runs along it (every point of the edge lies within
+  // g/sqrt2 of that input edge's segment, its original if off the grid).
+  std::vector<std::uint32_t> src;
 };
 
 // Coordinates must satisfy |v| <= 2^53. Every vertex and every crossing of

@@ -486,4 +486,88 @@ TEST(BooleanMemory, KeepWorkspaceKeepsThenTrims) {
   EXPECT_LE(kept_after, std::size_t(1) << 20);
 }
 
+// Issue 14: under non-zero most crossings of random rings lie inside the
+// result; snap rounding bends the result's edges at their hot pixels too,
+// and BooleanOptions::simplify_snapped (the default) takes those bends out
+// again: about as many vertices as the exact result (here the bends add a
+// third under intersection), with every contract check_boolean knows (valid, nesting, every
+// vertex within g/2 of the exact arrangement, the area bound), for each
+// operation.
+template <ck::Kernel K>
+std::size_t vertex_count(const ck::BooleanResult<typename K::FT>& r) {
+  std::size_t n = 0;
+  for (const auto& p : r.polygons) n += p.num_vertices();
+  return n;
+}
+
+TEST(BooleanSnapSimplify, AboutAsManyVerticesAsTheExactResult) {
+  ck::testing::BooleanCase c;
+  for (const auto& [seed, into] :
+       {std::pair{88172645463325252ull, &c.a}, std::pair{12345ull, &c.b}})
+    for (const auto& ring : random_ring(seed, 80)) {
+      RRing q;
+      for (const auto& v : ring) q.push_back({Rational(v.x), Rational(v.y)});
+      into->push_back(std::move(q));
+    }
+  c.fa = c.fb = FillRule::nonzero;
+  for (BooleanOp op :
+       {BooleanOp::intersection, BooleanOp::union_, BooleanOp::difference, BooleanOp::xor_}) {
+    c.op = op;
+    const auto a = ck::testing::rings_in<ck::FixedKernel>(c.a);
+    const auto b = ck::testing::rings_in<ck::FixedKernel>(c.b);
+    using IR = ck::Ring<std::int32_t>;
+    ck::BooleanOptions opts = c.options();
+    const auto ea = ck::testing::rings_in<ck::ExactKernel>(c.a);
+    const auto eb = ck::testing::rings_in<ck::ExactKernel>(c.b);
+    using ER = ck::Ring<Rational>;
+    const std::size_t exact = vertex_count<ck::ExactKernel>(ck::boolean_op<ck::ExactKernel>(
+        op, std::span<const ER>(ea), std::span<const ER>(eb), opts));
+    const auto r =
+        ck::boolean_op<ck::FixedKernel>(op, std::span<const IR>(a), std::span<const IR>(b), opts);
+    ASSERT_EQ(r.path, ck::BooleanPath::general) << to_string(op);
+    opts.simplify_snapped = false;
+    const auto bent =
+        ck::boolean_op<ck::FixedKernel>(op, std::span<const IR>(a), std::span<const IR>(b), opts);
+    EXPECT_LE(vertex_count<ck::FixedKernel>(r), exact + exact / 50) << to_string(op);
+    EXPECT_LE(vertex_count<ck::FixedKernel>(r), vertex_count<ck::FixedKernel>(bent));
+    // Under intersection the result's edges pass through the crossings of
+    // edges inside the other operand (no vertices of the exact result).
+    if (op == BooleanOp::intersection) {
+      EXPECT_GT(vertex_count<ck::FixedKernel>(bent), exact + exact / 4);
+    }
+    EXPECT_EQ(ck::testing::check_boolean<ck::FixedKernel>(c), std::nullopt) << to_string(op);
+    EXPECT_EQ(ck::testing::check_boolean<ck::FloatKernel>(c), std::nullopt) << to_string(op);
+  }
+}
+
+// Found by BooleanFixed.valid and the demo: two cycles that meet at two
+// vertices, each joined to the other's vertices by a path through one
+// removable bend; taking out both bends would make the two rings share an
+// edge. Every contract of check_boolean, on these and on the xor case the
+// demo reported.
+TEST(BooleanSnapSimplify, CyclesMeetingTwiceDoNotComeToShareAnEdge) {
+  auto ring = [](Pts pts) {
+    RRing r;
+    for (const auto& [x, y] : pts) r.push_back({Rational(x), Rational(y)});
+    return r;
+  };
+  ck::testing::BooleanCase c;
+  c.a = {ring({{0, 3}, {3, 0}, {0, 0}, {0, 0}, {0, 0}, {-8, -8}, {0, 0}})};
+  c.b = {ring({{0, 0}, {3, 2}, {4, 1}, {4, 3}, {2, 2}, {4, 0}, {1, 1}})};
+  c.op = BooleanOp::union_;
+  EXPECT_EQ(ck::testing::check_boolean<ck::FixedKernel>(c), std::nullopt);
+  EXPECT_EQ(ck::testing::check_boolean<ck::FloatKernel>(c), std::nullopt);
+  ck::testing::BooleanCase d;
+  d.a = {ring({{4, 0}, {7, 7}, {8, 8}, {8, 8}, {4, 2}, {4, 4}, {0, 2}}),
+         ring({{0, 5}, {2, 3}, {8, 3}, {1, 8}, {6, 2}}),
+         ring({{7, 1}, {7, 1}, {8, 1}, {8, 5}, {7, 5}})};
+  d.b = {ring({{1, 8}, {3, 4}, {2, 1}, {7, 0}, {3, 1}, {8, 2}, {4, 0}}),
+         ring({{4, 0}, {8, 0}, {8, 6}, {4, 6}}), ring({{6, 5}, {3, 0}, {1, 0}})};
+  d.op = BooleanOp::xor_;
+  d.fa = FillRule::negative;
+  d.fb = FillRule::nonzero;
+  EXPECT_EQ(ck::testing::check_boolean<ck::FixedKernel>(d), std::nullopt);
+  EXPECT_EQ(ck::testing::check_boolean<ck::FloatKernel>(d), std::nullopt);
+}
+
 }  // namespace

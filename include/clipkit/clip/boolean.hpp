@@ -100,6 +100,10 @@ struct BooleanOptions {
   FillRule fill = FillRule::even_odd;  // the subject's rule (and the clip's, by default)
   std::optional<FillRule> clip_fill;   // the clip operand's own rule
   bool convex_fast_path = true;        // false: always the general machinery (tests)
+  // Rounded kernels, general path: remove the bends snap rounding leaves at
+  // hot pixels of crossings off the result (docs/ALGORITHMS.md, "Boolean
+  // operations"); false keeps the plain snap-rounded boundary (tests).
+  bool simplify_snapped = true;
   FillRule subject_rule() const { return fill; }
   FillRule clip_rule() const { return clip_fill.value_or(fill); }
 };
