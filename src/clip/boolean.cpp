@@ -167,11 +167,11 @@ struct TraceSpace {
   // simplify_cycles
   std::vector<std::uint32_t> nxt, prv, size_of, cycle_at, cell_start, cand, first_at, next_at;
   std::vector<SimplifySpace::Item> cell_items;
-  std::vector<std::uint8_t> occ, gone;
+  std::vector<std::uint8_t> occ;
   void trim(std::size_t& budget) {
     tess::detail::keep_within_all(budget, bd, rstart, rays, fill, next, at, stack, below_of,
                                   above_of, used, seen, nxt, prv, size_of, cycle_at, cell_start,
-                                  cell_items, cand, first_at, next_at, occ, gone);
+                                  cell_items, cand, first_at, next_at, occ);
   }
 };
 
@@ -327,8 +327,8 @@ void simplify_cycles(const std::vector<typename K::Point>& pts,
                      TraceSpace& ws) {
   const std::size_t C = cy.count(), P = cy.verts.size();
   if (P < 4) return;
-  std::vector<std::uint8_t>&occ = ws.occ, &gone = ws.gone;
-  occ.assign(pts.size(), 0);  // 0 once removed
+  std::vector<std::uint8_t>& occ = ws.occ;
+  occ.assign(pts.size(), 0);  // 0 once removed (a removed vertex occurred once)
   for (std::uint32_t v : cy.verts) occ[v] = static_cast<std::uint8_t>(std::min(occ[v] + 1, 2));
   auto src_at = [&](std::uint32_t i) { return edge_src[cy.via[i]]; };
   // Candidates: vertices that occur once, between two edges of one source
@@ -358,33 +358,12 @@ void simplify_cycles(const std::vector<typename K::Point>& pts,
       cycle_at[i] = c;
     }
   }
-  gone.assign(P, 0);
   auto X = [&](std::uint32_t v) { return static_cast<double>(pts[v].x); };
   auto Y = [&](std::uint32_t v) { return static_cast<double>(pts[v].y); };
-  // x (at px, py) in the closed triangle u v w of orientation `turn`: each
-  // side's orientation first by Shewchuk's static filter on the doubles at
-  // hand (|error| <= (3 + 16 eps) eps (|t1| + |t2|), eps = 2^-53; not
-  // trusted near underflow, and an overflow fails it), exactly when the
-  // filter cannot tell.
-  auto inside = [&](std::uint32_t u, std::uint32_t v, std::uint32_t w, int turn, std::uint32_t x,
-                    double px, double py) {
-    const std::uint32_t t[3] = {u, v, w};
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      const double t1 = (X(b) - X(a)) * (py - Y(a)), t2 = (Y(b) - Y(a)) * (px - X(a));
-      const double det = t1 - t2, sum = std::fabs(t1) + std::fabs(t2);
-      constexpr double eps = 0x1p-53;
-      const double bound = (3 + 16 * eps) * eps * sum;
-      int o;
-      if (sum > 0x1p-900 && det > bound)
-        o = 1;
-      else if (sum > 0x1p-900 && -det > bound)
-        o = -1;
-      else
-        o = orient3(a, b, x);
-      if (o * turn < 0) return false;
-    }
-    return true;
+  // x in the closed triangle u v w of orientation `turn`.
+  auto inside = [&](std::uint32_t u, std::uint32_t v, std::uint32_t w, int turn, std::uint32_t x) {
+    return orient3(u, v, x) * turn >= 0 && orient3(v, w, x) * turn >= 0 &&
+           orient3(w, u, x) * turn >= 0;
   };
   bool grid = false;
   double minx = 0, maxx = 0, miny = 0, maxy = 0, cw = 1, ch = 1, margin = 0;
@@ -470,7 +449,7 @@ void simplify_cycles(const std::vector<typename K::Point>& pts,
           if (it.x < txmin || it.x > txmax || it.y < tymin || it.y > tymax) continue;
           const std::uint32_t x = it.vert;
           if (occ[x] == 0 || x == u || x == v || x == w) continue;
-          if (inside(u, v, w, turn, x, it.x, it.y)) return true;
+          if (inside(u, v, w, turn, x)) return true;
         }
       }
     }
@@ -509,7 +488,6 @@ void simplify_cycles(const std::vector<typename K::Point>& pts,
     // Collinear: v lies on u -> w (between them: the boundary does not fold
     // back), and no vertex lies inside a boundary edge.
     if (turn != 0 && blocked(u, v, w, turn)) return false;
-    gone[i] = 1;
     occ[v] = 0;
     nxt[pi] = ni;
     prv[ni] = pi;
@@ -543,7 +521,7 @@ void simplify_cycles(const std::vector<typename K::Point>& pts,
   std::uint32_t out_start = 0;
   for (std::uint32_t c = 0; c < C; ++c) {
     std::uint32_t first = cy.start[c];
-    while (gone[first]) ++first;
+    while (occ[cy.verts[first]] == 0) ++first;  // removed
     cy.start[c] = out_start;
     std::uint32_t i = first;
     do {
