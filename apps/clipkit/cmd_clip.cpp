@@ -22,8 +22,12 @@ line per geometry:
   POLYGON or MULTIPOLYGON: a MULTIPOLYGON of the pieces of polygon ∩ window
     (Sutherland-Hodgman with exact decisions; concave results are split into
     their true pieces, holes kept; outer rings counter-clockwise, holes
-    clockwise, canonical order), or 'MULTIPOLYGON EMPTY'. Members of a
-    MULTIPOLYGON are clipped one by one. With --raw: per input polygon the
+    clockwise, canonical order), or 'MULTIPOLYGON EMPTY'. Always valid: a
+    polygon whose rings cross, touch, overlap or nest wrongly inside the
+    window (a bow-tie) is clipped as the Boolean intersection of its even-odd
+    region with the window instead (see 'clipkit boolean'; fixed and float
+    then snap round). Members of a MULTIPOLYGON are clipped one by one
+    (overlapping members give overlapping pieces). With --raw: per input polygon the
     pipeline's single polygon, which may run along the window edge with
     overlapping "bridge" edges (rings of fewer than 3 vertices are omitted).
 Empty lines and lines whose first non-blank character is '#' are skipped
@@ -53,6 +57,8 @@ examples:
   LINESTRING(0 1/3, 1 1/3)
   echo 'POLYGON((-1 -1, 3 -1, 1 3, -1 -1))' | clipkit clip --window 0,0,2,2 --kernel exact
   MULTIPOLYGON(((0 0, 2 0, 2 1, 3/2 2, 1/2 2, 0 1, 0 0)))
+  echo 'POLYGON((-1 -1, 1 1, 1 -1, -1 1, -1 -1))' | clipkit clip --window -1,-1,1,0 --kernel exact
+  MULTIPOLYGON(((-1 -1, 0 0, -1 0, -1 -1)), ((0 0, 1 -1, 1 0, 0 0)))
 
 exit status: 0 ok, 2 bad input or usage (nothing is written to stdout).
 )";

@@ -13,6 +13,9 @@
 #include <utility>
 #include <vector>
 
+#include "clipkit/clip/boolean.hpp"
+#include "clipkit/clip/simple_rings.hpp"
+
 namespace clipkit {
 
 std::string_view to_string(PolygonClipMode m) {
@@ -25,6 +28,8 @@ std::string_view to_string(PolygonPath p) {
       return "rejected_by_box";
     case PolygonPath::accepted_by_box:
       return "accepted_by_box";
+    case PolygonPath::boolean:
+      return "boolean";
     case PolygonPath::clipped:
       break;
   }
@@ -1064,6 +1069,23 @@ PolygonPath box_path(const Box2<typename K::FT>& e, const ConvexWindow<K>& w, bo
   return all_in ? PolygonPath::accepted_by_box : PolygonPath::clipped;
 }
 
+// Rings that meet: the even-odd region of the rings intersected with the
+// window by the Boolean machinery.
+template <Kernel K>
+MultiPolygon<typename K::FT> boolean_clip(const Polygon<typename K::FT>& p,
+                                          std::span<const typename K::Point> wv) {
+  using FT = typename K::FT;
+  std::vector<Ring<FT>> rings;
+  rings.reserve(p.num_rings());
+  for (std::size_t r = 0; r < p.num_rings(); ++r) rings.push_back(p.ring(r));
+  const Ring<FT> window(wv.begin(), wv.end());
+  BooleanOptions o;
+  o.fill = FillRule::even_odd;
+  return boolean_op<K>(BooleanOp::intersection, std::span<const Ring<FT>>(rings),
+                       std::span<const Ring<FT>>(&window, 1), o)
+      .polygons;
+}
+
 template <Kernel K, class Window>
 MultiPolygon<typename K::FT> clip_impl(const Polygon<typename K::FT>& p, const Window& w,
                                        std::span<const typename K::Point> wv, bool rect,
@@ -1102,10 +1124,21 @@ MultiPolygon<typename K::FT> clip_impl(const Polygon<typename K::FT>& p, const W
     out.emplace_back(std::move(outer), std::move(holes));
     return out;
   }
-  if (path == PolygonPath::accepted_by_box) return canonicalize<K>(p);
-  Clipper<K>& c = thread_clipper<K>(wv, rect);
-  c.load(p, true);
-  return c.split();
+  if (path == PolygonPath::accepted_by_box) {
+    out = canonicalize<K>(p);
+  } else {
+    Clipper<K>& c = thread_clipper<K>(wv, rect);
+    c.load(p, true);
+    out = c.split();
+  }
+  // The splitter's pieces cover the even-odd region of the rings inside the
+  // window; they are a valid set unless the rings cross, touch or nest
+  // wrongly there (or, rounded kernels, rounding made two of them touch).
+  if (!opt.assume_simple && !is_valid_polygon_set<K>(out)) {
+    if (opt.path) *opt.path = PolygonPath::boolean;
+    return boolean_clip<K>(p, wv);
+  }
+  return out;
 }
 
 }  // namespace

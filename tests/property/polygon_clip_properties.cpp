@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "clipkit/clip/simple_rings.hpp"
 #include "clipkit/testing/polygon_contracts.hpp"
 #include "clipkit/testing/polygon_generators.hpp"
 
@@ -89,6 +90,117 @@ void any_rings_match_even_odd_oracle() {
   const auto oracle = ckt::make_polygon_oracle<K>(p, w);
   for (auto mode : {PolygonClipMode::split, PolygonClipMode::raw})
     if (auto bad = oracle.check(run<K>(p, w, mode), mode)) RC_FAIL(*bad);
+}
+
+// One polygon whose rings may cross, touch or overlap themselves and each
+// other (bow-ties, pentagrams, spikes, holes across their shell): the split
+// result is a valid polygon set, and when the rings meet near the window it
+// meets the Boolean contract (exact: the oracle's intersection of the
+// even-odd region with the window, vertex for vertex; rounded: valid on the
+// grid, every vertex within g/2 of the exact arrangement, area within the
+// snapping bound).
+template <ck::Kernel K, class WG>
+void crossing_rings_give_valid_pieces() {
+  const auto w = WG::template gen<K>();
+  const auto ring = ckt::exact_window<K>(w);
+  auto mp = *ckt::gen_any_polygons<K>(ring);
+  RC_PRE(!mp.empty());
+  mp.resize(1);
+  const auto oracle = ckt::make_polygon_oracle<K>(mp, w);
+  RC_TAG(oracle.noded() ? "rings meet" : "simple");
+  const auto got = run<K>(mp, w, PolygonClipMode::split);
+  if (std::string why = ck::oracle::ogc_invalidity(ckt::exact_multipolygon<K>(got)); !why.empty())
+    RC_FAIL("invalid pieces: " + why + "\n  input: " + show(mp) + "\n  result: " + show(got));
+  if (auto bad = oracle.check(got, PolygonClipMode::split)) RC_FAIL(*bad);
+  // The path says which machinery ran.
+  ck::PolygonPath path{};
+  PolygonClipOptions o;
+  o.path = &path;
+  (void)ck::clip<typename K::FT, K>(mp.front(), w, o);
+  RC_ASSERT((path == ck::PolygonPath::boolean) == oracle.noded());
+}
+
+// The simple-boundary test against the definition, pair by pair
+// (clip/simple_rings.hpp), on the exact coordinates.
+bool brute_force_simple(const std::vector<ck::Ring<ER>>& rings, const ck::Box2<ER>* within) {
+  using E = ck::ExactKernel;
+  struct Edge {
+    ck::Point2<ER> a, b;
+    std::size_t ring, i, m;
+  };
+  std::vector<Edge> edges;
+  auto meets_box = [&](const ck::Point2<ER>& a, const ck::Point2<ER>& b) {
+    return within == nullptr ||
+           (std::max(a.x, b.x) >= within->xmin && std::min(a.x, b.x) <= within->xmax &&
+            std::max(a.y, b.y) >= within->ymin && std::min(a.y, b.y) <= within->ymax);
+  };
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    std::vector<ck::Point2<ER>> v;
+    for (const auto& p : rings[r])
+      if (v.empty() || !(v.back() == p)) v.push_back(p);
+    while (v.size() >= 2 && v.back() == v.front()) v.pop_back();
+    const std::size_t m = v.size();
+    if (m == 2 && meets_box(v[0], v[1])) return false;
+    if (m <= 2) continue;
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto& a = v[i];
+      const auto& b = v[(i + 1) % m];
+      if (!meets_box(a, b)) continue;
+      edges.push_back({a, b, r, i, m});
+      const auto& c = v[(i + 2) % m];  // the spike at b
+      if (ck::orient<E>(a, b, c) == 0 && ck::dot_sign<E>(b, a, b, c) > 0) return false;
+    }
+  }
+  auto on = [](const ck::Point2<ER>& a, const ck::Point2<ER>& b, const ck::Point2<ER>& p) {
+    return ck::orient<E>(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+           std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+  };
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      const Edge& e = edges[i];
+      const Edge& f = edges[j];
+      if (e.ring == f.ring && ((e.i + 1) % e.m == f.i || (f.i + 1) % f.m == e.i)) continue;
+      const int o1 = ck::orient<E>(e.a, e.b, f.a), o2 = ck::orient<E>(e.a, e.b, f.b);
+      const int o3 = ck::orient<E>(f.a, f.b, e.a), o4 = ck::orient<E>(f.a, f.b, e.b);
+      if (o1 * o2 < 0 && o3 * o4 < 0) return false;
+      if (on(e.a, e.b, f.a) || on(e.a, e.b, f.b) || on(f.a, f.b, e.a) || on(f.a, f.b, e.b))
+        return false;
+    }
+  return true;
+}
+
+template <ck::Kernel K>
+void simple_test_matches_definition() {
+  const auto w = *ckt::gen_box<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  std::vector<ck::Ring<typename K::FT>> rings;
+  for (const auto& q : p)
+    for (std::size_t i = 0; i < q.num_rings(); ++i) rings.push_back(q.ring(i));
+  std::vector<ck::Ring<ER>> exact;
+  for (const auto& q : ckt::exact_multipolygon<K>(p))
+    for (std::size_t i = 0; i < q.num_rings(); ++i) exact.push_back(q.ring(i));
+  const auto wb = ckt::exact_window<K>(w);
+  const ck::Box2<ER> we{wb[0].x, wb[0].y, wb[2].x, wb[2].y};
+  const bool whole = ck::rings_are_simple<K>(std::span<const ck::Ring<typename K::FT>>(rings));
+  const bool near = ck::rings_are_simple<K>(std::span<const ck::Ring<typename K::FT>>(rings), &w);
+  RC_TAG(whole ? "simple" : "not simple");
+  // A set the exact validity test accepts is valid by the oracle's checker.
+  if (ck::is_valid_polygon_set<K>(p)) {
+    const std::string why = ck::oracle::ogc_invalidity(ckt::exact_multipolygon<K>(p));
+    if (!why.empty()) RC_FAIL("accepted as valid, but: " + why + "\n  input: " + show(p));
+  }
+  RC_ASSERT(whole == brute_force_simple(exact, nullptr));
+  RC_ASSERT(near == brute_force_simple(exact, &we));
+  if (!p.empty())
+    RC_ASSERT(ck::rings_are_simple<K>(p.front()) ==
+              brute_force_simple(
+                  [&] {
+                    std::vector<ck::Ring<ER>> r;
+                    const auto q = ckt::exact_multipolygon<K>({p.front()});
+                    for (std::size_t i = 0; i < q[0].num_rings(); ++i) r.push_back(q[0].ring(i));
+                    return r;
+                  }(),
+                  nullptr));
 }
 
 // ---- algebraic laws ----
@@ -192,6 +304,15 @@ void clip_is_idempotent() {
     }
     expect_same(p, twice, once, "clip(clip(P, W), W) == clip(P, W)");
   } else {
+    // Pieces that touch at a point are valid, but the splitter's validity
+    // test (is_valid_polygon_set) takes no contact at all: such a result is
+    // clipped again by the Boolean machinery, with its own contract.
+    // A result of the Boolean route is snap rounded: its vertices may lie up
+    // to g/2 outside the window, so clipping it again may move them.
+    if (ckt::some_member_noded<K>(p, w) || ckt::some_member_noded<K>(once, w)) {
+      RC_TAG("a clip by the Boolean machinery");
+      return;
+    }
     expect_same(p, twice, ck::canonicalize<K>(once),
                 "clip(clip(P, W), W) == canonicalize(clip(P, W))");
   }
@@ -271,6 +392,14 @@ void kernels_agree_on_grid_input() {
     const auto rd = run<DK>(pd, wd, mode);
     const auto re = run<XK>(pe, we, mode);
     if (mode == PolygonClipMode::split) {
+      // Input whose splitter pieces are not valid in some kernel (rings that
+      // meet; rounding that made pieces touch) goes through the Boolean
+      // machinery there, with its own contract (crossing_rings_give_valid_pieces).
+      if (ckt::some_member_noded<FK>(p, w) || ckt::some_member_noded<DK>(pd, wd) ||
+          ckt::some_member_noded<XK>(pe, we)) {
+        RC_TAG("a kernel took the Boolean path");
+        continue;
+      }
       expect_same(p, rx, ckt::round_vertices<FK>(re), "fixed split == exact split rounded");
     } else {
       // Raw: vertex for vertex, in pipeline order.
@@ -341,9 +470,20 @@ void raw_is_the_pipeline() {
   }
 
 CLIPKIT_POLYGON_PROPS(split_matches_oracle)
+CLIPKIT_POLYGON_PROPS(crossing_rings_give_valid_pieces)
 CLIPKIT_POLYGON_PROPS(raw_matches_oracle)
 CLIPKIT_POLYGON_PROPS(fast_paths_change_nothing)
 CLIPKIT_POLYGON_PROPS(raw_is_the_pipeline)
+
+RC_GTEST_PROP(SimpleRings, float_matches_definition, ()) {
+  simple_test_matches_definition<ck::FloatKernel>();
+}
+RC_GTEST_PROP(SimpleRings, fixed_matches_definition, ()) {
+  simple_test_matches_definition<ck::FixedKernel>();
+}
+RC_GTEST_PROP(SimpleRings, exact_matches_definition, ()) {
+  simple_test_matches_definition<ck::ExactKernel>();
+}
 
 RC_GTEST_PROP(PolygonClipExact, any_rings_match_even_odd_oracle_box, ()) {
   any_rings_match_even_odd_oracle<ck::ExactKernel, BoxWindow>();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/clip/simple_rings.hpp"
 #include "clipkit/testing/seed_cases.hpp"
 
 namespace clipkit {
@@ -178,16 +179,39 @@ TYPED_TEST(PolygonClipTest, DegenerateInput) {
   EXPECT_TRUE(clip_polygon<K>(Polygon<FT>(), w, {.mode = PolygonClipMode::raw}).empty());
 }
 
-TYPED_TEST(PolygonClipTest, SelfIntersectingInputIsClippedAsABoundary) {
+TYPED_TEST(PolygonClipTest, SelfIntersectingInputGivesValidPieces) {
   using K = TypeParam;
   using FT = typename K::FT;
   // A bow-tie crossing at (5, 5), cut by x <= 8: the even-odd region inside
-  // the window is the left triangle and a trapezoid of the right one; the
-  // self-crossing stays in the boundary (it is not a vertex).
+  // the window is the left triangle and a trapezoid of the right one. The
+  // splitter's single piece would cross itself at (5, 5); the Boolean route
+  // makes the crossing a vertex and returns two valid pieces (every vertex
+  // is on the grid, so all kernels agree).
   const Polygon<FT> bowtie(ring<K>({{0, 0}, {10, 10}, {10, 0}, {0, 10}}));
-  const auto r = clip_polygon<K>(bowtie, box<K>(-1, -1, 8, 11));
-  ASSERT_EQ(r.size(), 1u);
-  EXPECT_EQ(r[0].outer(), ring<K>({{0, 0}, {8, 8}, {8, 2}, {0, 10}}));
+  PolygonPath path{};
+  const auto r = clip_polygon<K>(bowtie, box<K>(-1, -1, 8, 11), {.path = &path});
+  EXPECT_EQ(path, PolygonPath::boolean);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].outer(), ring<K>({{0, 0}, {5, 5}, {0, 10}}));
+  EXPECT_EQ(r[1].outer(), ring<K>({{5, 5}, {8, 2}, {8, 8}}));
+  // Each piece is valid; together they touch at (5, 5), which OGC allows
+  // and is_valid_polygon_set (no contact at all) does not.
+  EXPECT_TRUE(is_valid_polygon_set<K>(MultiPolygon<FT>{r[0]}));
+  EXPECT_TRUE(is_valid_polygon_set<K>(MultiPolygon<FT>{r[1]}));
+  EXPECT_FALSE(is_valid_polygon_set<K>(r));
+  // The caller who vouches for simple input gets the splitter's piece.
+  const auto raw = clip_polygon<K>(bowtie, box<K>(-1, -1, 8, 11), {.assume_simple = true});
+  ASSERT_EQ(raw.size(), 1u);
+  EXPECT_EQ(raw[0].outer(), ring<K>({{0, 0}, {8, 8}, {8, 2}, {0, 10}}));
+  EXPECT_FALSE(is_valid_polygon_set<K>(raw));
+  // A hole outside its shell (rings disjoint): two shells.
+  const Polygon<FT> apart(ring<K>({{0, 0}, {2, 0}, {2, 2}, {0, 2}}),
+                          {ring<K>({{4, 0}, {4, 2}, {6, 2}, {6, 0}})});
+  const auto two = clip_polygon<K>(apart, box<K>(-1, -1, 5, 3), {.path = &path});
+  EXPECT_EQ(path, PolygonPath::boolean);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_TRUE(two[0].holes().empty());
+  EXPECT_EQ(two[1].outer(), ring<K>({{4, 0}, {5, 0}, {5, 2}, {4, 2}}));
 }
 
 TYPED_TEST(PolygonClipTest, ConvexWindowClipsLikeTheBox) {

@@ -35,12 +35,25 @@
 // topology stays the exact one's). canonicalize() removes such leftovers.
 //
 // Input. Any rings, either orientation; repeated and collinear vertices,
-// vertices and edges on the window boundary, zero-area rings are valid. Each
-// input polygon is clipped on its own (members of a multipolygon are not
-// merged). The split result covers exactly the even-odd region of the
-// polygon's rings inside the window; a self-intersecting ring is clipped as a
-// boundary: its self-crossings are not turned into vertices (the pieces keep
-// them; use the boolean operations for a valid, noded result).
+// vertices and edges on the window boundary, zero-area rings are valid. The
+// split result is the even-odd region of the polygon's rings inside the
+// window, always a valid polygon set (OGC):
+//   - rings that are simple and meet nowhere near the window (the exact test
+//     of clip/simple_rings.hpp on the edges whose extent meets the window's)
+//     go through the pipeline and the splitter described here;
+//   - rings that cross, touch or overlap themselves or each other there, or
+//     have spikes, are sent to the Boolean machinery instead
+//     (boolean_op<K>(intersection, rings, window, even-odd), clip/boolean.hpp;
+//     PolygonPath::boolean): exact in the exact kernel (equal to the
+//     oracle), snap rounded in the rounded kernels with that contract (valid
+//     on the grid, every vertex within g/2 of the exact arrangement).
+// PolygonClipOptions::assume_simple skips the test for callers that know
+// their rings are simple and disjoint (a tiler clipping one valid polygon
+// against many tiles); on input that breaks that promise the pieces are
+// unspecified and may be invalid (never undefined behaviour).
+// Members of a multipolygon are clipped one by one (each member's pieces are
+// valid; members that overlap each other give overlapping pieces).
+// Raw mode is the pipeline's output for any input, with no test.
 #pragma once
 
 #include <cstdint>
@@ -59,7 +72,9 @@ std::string_view to_string(PolygonClipMode m);
 // Which path decided a polygon: its extent outside the window (rejected, no
 // per-edge work), inside it (accepted: returned as it is, in canonical form
 // for split mode), or straddling it (clipped by the pipeline).
-enum class PolygonPath : std::uint8_t { rejected_by_box, accepted_by_box, clipped };
+// `boolean`: the rings meet near the window (see Input above): the Boolean
+// intersection.
+enum class PolygonPath : std::uint8_t { rejected_by_box, accepted_by_box, clipped, boolean };
 
 std::string_view to_string(PolygonPath p);
 
@@ -67,6 +82,9 @@ struct PolygonClipOptions {
   PolygonClipMode mode = PolygonClipMode::split;
   bool box_fast_paths = true;   // false: always run the pipeline (for tests)
   PolygonPath* path = nullptr;  // if set, receives the path taken (one polygon)
+  // Split mode: the caller vouches that the rings are simple and meet
+  // nowhere, so the simple-boundary test is skipped (see Input above).
+  bool assume_simple = false;
 };
 
 // Validation of a polygon's coordinates for kernel K (what, where, why).

@@ -212,6 +212,84 @@ inline Point2<Rational> near_corner(const Ring<Rational>& r) {
 
 }  // namespace boolcase_detail
 
+// The contract of a Boolean result's polygons (check_boolean without the
+// nesting arrays): canonical form, OGC validity, exact == reference; rounded
+// kernels: equal to the reference when `unrounded` (no crossing was snapped),
+// else equal to it or within the snap-rounding contract (grid, g/2 from the
+// exact arrangement, area bound). `path`: for messages.
+template <Kernel K>
+std::optional<std::string> check_boolean_polygons(const BooleanCase& c,
+                                                  const MultiPolygon<typename K::FT>& polygons,
+                                                  bool unrounded,
+                                                  const MultiPolygon<Rational>& reference,
+                                                  const std::string& path) {
+  using namespace boolcase_detail;
+  const std::string tag = std::string(K::name) + ": ";
+  const auto a = rings_in<K>(c.a);
+  const auto b = rings_in<K>(c.b);
+  if (canonicalize<K>(polygons) != polygons) return tag + "result not in canonical form";
+  const MultiPolygon<Rational> got = exact_of<K>(polygons);
+  if (std::string why = oracle::ogc_invalidity(got); !why.empty())
+    return tag + "invalid result: " + why;
+  if constexpr (std::is_same_v<K, ExactKernel>) {
+    if (got != reference) {
+      std::ostringstream os;
+      os << tag << "differs from the oracle (path " << path << "): got " << mp_text(got)
+         << " expected " << mp_text(reference);
+      return os.str();
+    }
+  } else {
+    if (got == reference) return std::nullopt;
+    if (unrounded) {
+      std::ostringstream os;
+      os << tag << "unrounded path " << path << " differs from the oracle: got " << mp_text(got)
+         << " expected " << mp_text(reference);
+      return os.str();
+    }
+    double mag = 0;
+    for (const auto* rings : {&c.a, &c.b})
+      for (const auto& ring : *rings)
+        for (const auto& p : ring)
+          mag = std::max({mag, std::fabs(p.x.get_d()), std::fabs(p.y.get_d())});
+    int e = 0;
+    if (mag > 0) std::frexp(mag, &e);
+    const double g = std::is_same_v<K, FixedKernel> ? 1.0 : std::ldexp(1.0, e - 52);
+    {
+      std::vector<Ring<Rational>> input;  // the kernel's input, exactly
+      for (const auto* rings : {&a, &b})
+        for (const auto& ring : *rings) {
+          Ring<Rational> q;
+          for (const auto& v : ring) q.push_back({K::to_rational(v.x, 0), K::to_rational(v.y, 0)});
+          input.push_back(std::move(q));
+        }
+      if (auto why = vertex_off_arrangement(got, input, Rational(g / 2)))
+        return tag + "general path: " + *why;
+    }
+    if constexpr (std::is_same_v<K, FloatKernel>) {
+      for (const auto& p : polygons)
+        for (std::size_t k = 0; k < p.num_rings(); ++k)
+          for (const auto& v : p.ring(k))
+            if (std::ldexp(v.x, 52 - e) != std::trunc(std::ldexp(v.x, 52 - e)) ||
+                std::ldexp(v.y, 52 - e) != std::trunc(std::ldexp(v.y, 52 - e)))
+              return tag + "a vertex is off the snap grid";
+    }
+    double bound = 0;
+    for (const auto* rings : {&c.a, &c.b})
+      for (const auto& ring : *rings)
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+          const auto& p = ring[k];
+          const auto& q = ring[(k + 1) % ring.size()];
+          const double len = std::hypot(Rational(q.x - p.x).get_d(), Rational(q.y - p.y).get_d());
+          bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
+        }
+    const Rational diff = abs(area<ExactKernel>(got) - area<ExactKernel>(reference));
+    if (diff > Rational(bound * 1.000001))
+      return tag + "area differs from the exact one by " + std::to_string(diff.get_d()) +
+             ", more than the snapping bound " + std::to_string(bound);
+  }
+  return std::nullopt;
+}
+
 // nullopt when every contract holds, else what failed. `reference`: the
 // case's oracle::reference_boolean when the caller has it already.
 template <Kernel K>
@@ -231,8 +309,6 @@ std::optional<std::string> check_boolean(const BooleanCase& c,
   }
   if (canonicalize<K>(r.polygons) != r.polygons) return tag + "result not in canonical form";
   const MultiPolygon<Rational> got = exact_of<K>(r.polygons);
-  if (std::string why = oracle::ogc_invalidity(got); !why.empty())
-    return tag + "invalid result: " + why;
   if (r.parent.size() != got.size() || r.parent_hole.size() != got.size())
     return tag + "nesting arrays of the wrong size";
   for (std::size_t i = 0; i < got.size(); ++i) {
@@ -260,65 +336,8 @@ std::optional<std::string> check_boolean(const BooleanCase& c,
     ref = oracle::reference_boolean(c.op, c.a, c.b, c.fa, c.fb);
     reference = &ref;
   }
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    if (got != *reference) {
-      std::ostringstream os;
-      os << tag << "differs from the oracle (path " << to_string(r.path) << "): got "
-         << mp_text(got) << " expected " << mp_text(*reference);
-      return os.str();
-    }
-  } else {
-    if (r.path != BooleanPath::general) {
-      if (got != *reference) {
-        std::ostringstream os;
-        os << tag << "unrounded path " << to_string(r.path) << " differs from the oracle: got "
-           << mp_text(got) << " expected " << mp_text(*reference);
-        return os.str();
-      }
-      return std::nullopt;
-    }
-    double mag = 0;
-    for (const auto* rings : {&c.a, &c.b})
-      for (const auto& ring : *rings)
-        for (const auto& p : ring)
-          mag = std::max({mag, std::fabs(p.x.get_d()), std::fabs(p.y.get_d())});
-    int e = 0;
-    if (mag > 0) std::frexp(mag, &e);
-    const double g = std::is_same_v<K, FixedKernel> ? 1.0 : std::ldexp(1.0, e - 52);
-    {
-      std::vector<Ring<Rational>> input;  // the kernel's input, exactly
-      for (const auto* rings : {&a, &b})
-        for (const auto& ring : *rings) {
-          Ring<Rational> q;
-          for (const auto& v : ring) q.push_back({K::to_rational(v.x, 0), K::to_rational(v.y, 0)});
-          input.push_back(std::move(q));
-        }
-      if (auto why = vertex_off_arrangement(got, input, Rational(g / 2)))
-        return tag + "general path: " + *why;
-    }
-    if constexpr (std::is_same_v<K, FloatKernel>) {
-      for (const auto& p : r.polygons)
-        for (std::size_t k = 0; k < p.num_rings(); ++k)
-          for (const auto& v : p.ring(k))
-            if (std::ldexp(v.x, 52 - e) != std::trunc(std::ldexp(v.x, 52 - e)) ||
-                std::ldexp(v.y, 52 - e) != std::trunc(std::ldexp(v.y, 52 - e)))
-              return tag + "a vertex is off the snap grid";
-    }
-    double bound = 0;
-    for (const auto* rings : {&c.a, &c.b})
-      for (const auto& ring : *rings)
-        for (std::size_t k = 0; k < ring.size(); ++k) {
-          const auto& p = ring[k];
-          const auto& q = ring[(k + 1) % ring.size()];
-          const double len = std::hypot(Rational(q.x - p.x).get_d(), Rational(q.y - p.y).get_d());
-          bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
-        }
-    const Rational diff = abs(area<ExactKernel>(got) - area<ExactKernel>(*reference));
-    if (diff > Rational(bound * 1.000001))
-      return tag + "area differs from the exact one by " + std::to_string(diff.get_d()) +
-             ", more than the snapping bound " + std::to_string(bound);
-  }
-  return std::nullopt;
+  return check_boolean_polygons<K>(c, r.polygons, r.path != BooleanPath::general, *reference,
+                                   std::string(to_string(r.path)));
 }
 
 }  // namespace clipkit::testing

@@ -77,7 +77,9 @@
 #include <vector>
 
 #include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/clip/simple_rings.hpp"
 #include "clipkit/oracle/polygon_oracle.hpp"
+#include "clipkit/testing/boolean_cases.hpp"
 #include "clipkit/testing/contracts.hpp"
 
 namespace clipkit {
@@ -428,6 +430,13 @@ class PolygonClipOracle {
     for (const auto& p : input_) valid_ = valid_ && oracle::is_valid_polygon(p);
   }
 
+  // Which members went through the Boolean machinery (clip/polygon_clip.hpp,
+  // "Input"): set by make_polygon_oracle, which has the kernel's window.
+  void set_noded(bool v) { noded_ = v; }
+
+  // Some member went through the Boolean machinery.
+  bool noded() const { return noded_; }
+
   bool valid() const { return valid_; }
   double magnitude() const { return m_; }
   const MultiPolygon<Rational>& exact_input() const { return input_; }
@@ -450,7 +459,7 @@ class PolygonClipOracle {
     std::ostringstream os;
     os << to_string(mode) << " mode: " << *v << "\n  input:  " << input_
        << "\n  result: " << result;
-    if (valid_ && mode == PolygonClipMode::split) os << "\n  oracle: " << pieces();
+    if (valid_ && !noded_ && mode == PolygonClipMode::split) os << "\n  oracle: " << pieces();
     return os.str();
   }
 
@@ -460,7 +469,19 @@ class PolygonClipOracle {
       if (canonicalize<K>(result) != result)
         return "result is not in canonical form; canonical: " + text_of(canonicalize<K>(result));
     }
-    if (valid_) {
+    if (noded_ && input_.size() == 1) {
+      // The Boolean contract: intersection of the member's even-odd region
+      // with the window (boolean_cases.hpp).
+      BooleanCase bc;
+      bc.a = oracle::rings_of(input_);
+      bc.b = {window_};
+      bc.kind = "clip";
+      const MultiPolygon<Rational> ref = oracle::reference_boolean(bc.op, bc.a, bc.b, bc.fa, bc.fb);
+      if (auto bad = check_boolean_polygons<K>(bc, result, false, ref, "boolean"))
+        return "rings meet near the window, Boolean contract: " + *bad;
+      return std::nullopt;
+    }
+    if (valid_ && !noded_) {
       const auto& want = pieces();
       if constexpr (std::is_same_v<K, ExactKernel>) {
         if (result == want) return std::nullopt;
@@ -505,7 +526,8 @@ class PolygonClipOracle {
     const std::vector<Ring<Rational>> result_rings = oracle::rings_of(exact_result);
     const Rational want = oracle::even_odd_area_in_window(oracle::rings_of(input_), window_);
     const Rational got = oracle::even_odd_area(result_rings);
-    const Rational bound = even_odd_rounding_bound(result_rings, delta_);
+    Rational bound = even_odd_rounding_bound(result_rings, delta_);
+    if (noded_ && !std::is_same_v<K, ExactKernel>) bound += snapping_bound();
     std::ostringstream os;
     if (abs(Rational(got - want)) > bound) {
       os << "even-odd area of the result rings " << to_string(got) << ", of input ∩ window "
@@ -580,8 +602,28 @@ class PolygonClipOracle {
     return std::nullopt;
   }
 
+  // Snap rounding's area bound (boolean.hpp) over the input's and the
+  // window's edges: sum of (2 sqrt2 len + 2 pi) g^2, g the Boolean grid.
+  Rational snapping_bound() const {
+    int e = 0;
+    if (m_ > 0) std::frexp(m_, &e);
+    const double g = std::is_same_v<K, FixedKernel> ? 1.0 : std::ldexp(1.0, e - 52);
+    std::vector<Ring<Rational>> rings = oracle::rings_of(input_);
+    rings.push_back(window_);
+    double bound = 0;
+    for (const auto& ring : rings)
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const auto& p = ring[k];
+        const auto& q = ring[(k + 1) % ring.size()];
+        const double len = std::hypot(Rational(q.x - p.x).get_d(), Rational(q.y - p.y).get_d());
+        bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
+      }
+    return Rational(bound * 1.000001);
+  }
+
   MultiPolygon<Rational> input_;
   std::vector<Point2<Rational>> window_;
+  bool noded_ = false;
   double m_;
   Rational delta_;
   bool valid_ = false;
@@ -598,12 +640,27 @@ double polygon_magnitude(const MultiPolygon<typename K::FT>& mp) {
   return m;
 }
 
+// Whether clip sends some member of `input` to the Boolean machinery: the
+// splitter's pieces (assume_simple) are not a valid set (the library's own
+// exact test, is_valid_polygon_set, which the SimpleRings properties check
+// against the definition).
+template <Kernel K, class Window>
+bool some_member_noded(const MultiPolygon<typename K::FT>& input, const Window& w) {
+  PolygonClipOptions o;
+  o.assume_simple = true;
+  for (const auto& p : input)
+    if (!is_valid_polygon_set<K>(clip_polygon<K>(p, w, o))) return true;
+  return false;
+}
+
 template <Kernel K>
 PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& input,
                                          const Box2<typename K::FT>& w) {
   const double m =
       std::max(polygon_magnitude<K>(input), max_magnitude<K>({w.xmin, w.ymin, w.xmax, w.ymax}));
-  return PolygonClipOracle<K>(input, oracle::box_ring(exact_of<K>(w)), m);
+  PolygonClipOracle<K> o(input, oracle::box_ring(exact_of<K>(w)), m);
+  o.set_noded(some_member_noded<K>(input, w));
+  return o;
 }
 template <Kernel K>
 PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& input,
@@ -614,7 +671,9 @@ PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& inp
     ring.push_back(exact_of<K>(p));
     m = std::max(m, max_magnitude<K>({p.x, p.y}));
   }
-  return PolygonClipOracle<K>(input, std::move(ring), m);
+  PolygonClipOracle<K> o(input, std::move(ring), m);
+  o.set_noded(some_member_noded<K>(input, w));
+  return o;
 }
 
 // The contract of clip(input, window, {mode}) = result (see the top).
