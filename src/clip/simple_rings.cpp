@@ -1,12 +1,15 @@
 // The simple-boundary test (include/clipkit/clip/simple_rings.hpp): a
-// Shamos-Hoey sweep over the looked-at edges in lexicographic vertex order,
-// with exact predicates, stopping at the first contact.
+// Shamos-Hoey sweep over the edges in lexicographic vertex order, with exact
+// predicates, stopping at the first contact.
 #include "clipkit/clip/simple_rings.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
+#include "clipkit/core/expansion.hpp"
 #include "clipkit/core/workspace.hpp"
 
 namespace clipkit {
@@ -16,101 +19,237 @@ namespace {
 // workspace budget.
 template <class P>
 struct SimpleScratch {
+  using FT = decltype(P::x);
+  struct Key {
+    FT x, y;
+    std::uint32_t v;
+  };
+  // A vertex as the sweep reads it: the point itself for arithmetic
+  // coordinates; for rationals a pointer with the value as a double when it
+  // is exactly one (all input data that came from doubles), so most
+  // comparisons and orientations run on doubles.
+  struct XRef {
+    const P* p;
+    double x, y;  // nearest doubles
+    double err;   // |x - p->x|, |y - p->y| <= err (0: exactly doubles)
+    bool ex, ey;  // x, y (each) exactly the rational
+    bool exact;   // both
+    bool usable;  // x, y and err are in the range the filter takes
+  };
+  using Ref = std::conditional_t<std::is_arithmetic_v<FT>, P, XRef>;
+  // A status entry: edge e with its ends (lexicographically smaller first),
+  // by value (the binary search reads one contiguous entry per probe).
+  struct Slot {
+    Ref a, b;
+    std::uint32_t e;
+  };
   std::vector<const P*> pts;
-  std::vector<std::uint32_t> prev, next, order, status;
-  std::vector<std::uint8_t> looked;  // bit 0: edge v -> next[v] looked at; bit 1: vertex looked at
+  std::vector<Ref> refs;
+  // Strict mode: the ring of every vertex, and per ring its polygon, whether
+  // it is a hole, its orientation and its immediate container.
+  struct RingInfo {
+    std::uint32_t poly;
+    bool hole;
+    bool started = false;
+    bool ccw = false;
+    std::uint32_t parent = ~std::uint32_t(0);
+  };
+  std::vector<std::uint32_t> prev, next, lo, hi, order, pos, ring_of;
+  std::vector<RingInfo> rings;
+  std::vector<Slot> status;
+  std::vector<Key> keys;  // arithmetic coordinates: events sorted by value
+  struct DKey {
+    double x, y;
+    std::uint32_t v;
+  };
+  std::vector<DKey> dkeys;  // rationals: events sorted by their nearest doubles first
   void trim() {
-    const std::size_t bytes =
-        pts.capacity() * sizeof(const P*) +
-        (prev.capacity() + next.capacity() + order.capacity() + status.capacity()) *
-            sizeof(std::uint32_t) +
-        looked.capacity();
+    const std::size_t bytes = pts.capacity() * sizeof(const P*) + refs.capacity() * sizeof(Ref) +
+                              keys.capacity() * sizeof(Key) + dkeys.capacity() * sizeof(DKey) +
+                              status.capacity() * sizeof(Slot) +
+                              rings.capacity() * sizeof(RingInfo) +
+                              (prev.capacity() + next.capacity() + lo.capacity() + hi.capacity() +
+                               order.capacity() + pos.capacity() + ring_of.capacity()) *
+                                  sizeof(std::uint32_t);
     if (bytes > workspace_budget() / 4) *this = SimpleScratch{};
   }
 };
 
+// Edge e runs from vertex e to next[e]; lo[e] / hi[e] are its
+// lexicographically smaller / larger ends.
 template <Kernel K>
 class SimpleTest {
  public:
   using FT = typename K::FT;
   using P = typename K::Point;
 
-  SimpleTest(const Box2<FT>* within, SimpleScratch<P>& s) : within_(within), s_(s), pts_(s.pts) {}
+  // strict (the validity of a polygon set): a repeated consecutive vertex
+  // or a ring of fewer than 3 vertices fails instead of being skipped, and
+  // the nesting is checked too (every hole directly inside its own outer
+  // ring, every outer ring at top level or directly inside a hole).
+  SimpleTest(SimpleScratch<P>& s, bool strict) : s_(s), pts_(s.pts), strict_(strict) {}
 
-  // for_each(f) calls f(ring) for every ring.
+  // for_each(f) calls f(ring, polygon index, is a hole) for every ring.
   template <class ForEach>
   bool run(ForEach&& for_each) {
-    if (!collect(for_each)) return false;
-    if (!no_spikes()) return false;
-    sort_events();
-    if (!distinct_points()) return false;
-    return sweep();
+    return collect(for_each) && no_spikes() && sorted_distinct_events() && sweep();
   }
 
  private:
-  const P& pt(std::uint32_t v) const { return *pts_[v]; }
-  bool lex_less(const P& a, const P& b) const {
-    const int c = K::compare(a.x, b.x);
-    return c < 0 || (c == 0 && K::compare(a.y, b.y) < 0);
-  }
-  bool same(const P& a, const P& b) const {
+  using Ref = typename SimpleScratch<P>::Ref;
+  const Ref& rv(std::uint32_t v) const { return s_.refs[v]; }
+  static const P& point(const P& q) { return q; }
+  static const P& point(const typename SimpleScratch<P>::XRef& q) { return *q.p; }
+
+  static bool same_point(const P& a, const P& b) {
     return K::compare(a.x, b.x) == 0 && K::compare(a.y, b.y) == 0;
   }
-  // The edge v -> next[v], from its lexicographically smaller end.
-  std::uint32_t left(std::uint32_t e) const {
-    const std::uint32_t w = s_.next[e];
-    return lex_less(pt(w), pt(e)) ? w : e;
+  static bool lex_less(const Ref& a, const Ref& b) {
+    if constexpr (!std::is_arithmetic_v<FT>) {
+      // Each coordinate by the doubles when both are exact, or apart by
+      // more than the two errors; by the rationals otherwise.
+      auto cmp = [](double u, double v, bool eu, bool ev, double tol, const Rational& ru,
+                    const Rational& rv) {
+        if ((eu && ev) || std::fabs(u - v) > tol) return (u > v) - (u < v);
+        return K::compare(ru, rv);
+      };
+      const double tol = a.usable && b.usable ? a.err + b.err : HUGE_VAL;
+      const int c = cmp(a.x, b.x, a.ex, b.ex, tol, a.p->x, b.p->x);
+      return c < 0 || (c == 0 && cmp(a.y, b.y, a.ey, b.ey, tol, a.p->y, b.p->y) < 0);
+    } else {
+      const int c = K::compare(a.x, b.x);
+      return c < 0 || (c == 0 && K::compare(a.y, b.y) < 0);
+    }
   }
-  std::uint32_t right(std::uint32_t e) const { return left(e) == e ? s_.next[e] : e; }
-  bool edge_meets_box(const P& a, const P& b) const {
-    const Box2<FT>& w = *within_;
-    const bool ax = K::compare(a.x, b.x) <= 0;
-    const bool ay = K::compare(a.y, b.y) <= 0;
-    const FT& x0 = ax ? a.x : b.x;
-    const FT& x1 = ax ? b.x : a.x;
-    const FT& y0 = ay ? a.y : b.y;
-    const FT& y1 = ay ? b.y : a.y;
-    return K::compare(x1, w.xmin) >= 0 && K::compare(x0, w.xmax) <= 0 &&
-           K::compare(y1, w.ymin) >= 0 && K::compare(y0, w.ymax) <= 0;
+  static bool same(const Ref& a, const Ref& b) {
+    if constexpr (!std::is_arithmetic_v<FT>) {
+      if (a.exact && b.exact) return a.x == b.x && a.y == b.y;
+    }
+    return same_point(point(a), point(b));
+  }
+  // orient<K>: in int64 for fixed coordinates below 2^30 (products < 2^62);
+  // by the exact float predicate for rationals that are doubles.
+  CLIPKIT_ALWAYS_INLINE int orient3(const Ref& a, const Ref& b, const Ref& c) const {
+    if constexpr (std::is_same_v<K, FixedKernel>) {
+      if (small_) {
+        const std::int64_t d =
+            std::int64_t(b.x - a.x) * (c.y - a.y) - std::int64_t(b.y - a.y) * (c.x - a.x);
+        return (d > 0) - (d < 0);
+      }
+      return K::diff_det_sign(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
+    } else if constexpr (std::is_arithmetic_v<FT>) {
+      return K::diff_det_sign(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
+    } else {
+      if (a.exact && b.exact && c.exact)
+        return fp::diff_det_sign(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
+      if (a.usable && b.usable && c.usable) {
+        if (const int s = approx_orient(a, b, c); s != 0) return s;
+      }
+      return orient<K>(*a.p, *b.p, *c.p);
+    }
   }
 
-  // Vertices without consecutive repeats, ring neighbours, and which edges
-  // and vertices are looked at. False: a ring of two distinct vertices.
+  // The sign of orient(a, b, c) from the nearest doubles when it is certain,
+  // else 0. With d1 = bx - ax, d2 = by - ay, d3 = cx - ax, d4 = cy - ay
+  // computed in doubles from coordinates within delta of the true ones, each
+  // true difference is within h_i = 2 delta + 1.01 u |d_i| of d_i (u = 2^-53),
+  // and the rounded determinant fl(fl(d1 d4) - fl(d2 d3)) is within
+  //   E = 4.2 u (|d1 d4| + |d2 d3|) + 2.001 delta (|d1| + |d2| + |d3| + |d4|)
+  //       + 8 delta^2
+  // of the true one (products of the h_i and the u^2 terms folded into the
+  // factors). Every nonzero |d_i| lies in [2^-400, 2^400], so no product
+  // underflows or overflows.
+  static int approx_orient(const Ref& a, const Ref& b, const Ref& c) {
+    const double d1 = b.x - a.x, d2 = b.y - a.y, d3 = c.x - a.x, d4 = c.y - a.y;
+    for (const double d : {d1, d2, d3, d4}) {
+      const double m = std::fabs(d);
+      if (m != 0 && !(m >= 0x1p-400 && m <= 0x1p400)) return 0;
+    }
+    const double delta = std::max({a.err, b.err, c.err});
+    const double p1 = d1 * d4, p2 = d2 * d3;
+    const double det = p1 - p2;
+    const double bound =
+        0x1p-53 * 4.2 * (std::fabs(p1) + std::fabs(p2)) +
+        2.001 * delta * (std::fabs(d1) + std::fabs(d2) + std::fabs(d3) + std::fabs(d4)) +
+        8 * delta * delta;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+    return 0;
+  }
+
+  // Vertices (consecutive repeats dropped, or failing when strict), ring
+  // neighbours and edge ends. False: a ring of two distinct vertices (it
+  // overlaps itself), or a strict failure.
   template <class ForEach>
   bool collect(ForEach& for_each) {
     s_.prev.clear();
     s_.next.clear();
-    s_.looked.clear();
+    s_.ring_of.clear();
+    s_.rings.clear();
     pts_.clear();
-    bool two = false;  // a looked-at ring of two distinct vertices
-    for_each([&](const Ring<FT>& r) {
-      if (two) return;
-      const std::size_t n = r.size();
+    bool bad = false;
+    for_each([&](const Ring<FT>& r, std::size_t poly, bool hole) {
+      if (bad) return;
       const auto first = static_cast<std::uint32_t>(pts_.size());
-      for (std::size_t k = 0; k < n; ++k)
-        if (pts_.size() == first || !same(*pts_.back(), r[k])) pts_.push_back(&r[k]);
-      while (pts_.size() - first >= 2 && same(*pts_.back(), *pts_[first])) pts_.pop_back();
+      for (const P& q : r)
+        if (pts_.size() == first || !same_point(*pts_.back(), q)) pts_.push_back(&q);
+      while (pts_.size() - first >= 2 && same_point(*pts_.back(), *pts_[first])) pts_.pop_back();
       const auto m = static_cast<std::uint32_t>(pts_.size() - first);
-      if (m == 2 && (within_ == nullptr || edge_meets_box(*pts_[first], *pts_[first + 1])))
-        two = true;
+      if ((strict_ && (m != r.size() || m < 3)) || m == 2) bad = true;
       if (m <= 2) {  // no edges to sweep
         pts_.resize(first);
         return;
       }
       for (std::uint32_t k = 0; k < m; ++k) {
-        s_.prev.push_back(first + (k + m - 1) % m);
-        s_.next.push_back(first + (k + 1) % m);
+        s_.prev.push_back(k == 0 ? first + m - 1 : first + k - 1);
+        s_.next.push_back(k + 1 == m ? first : first + k + 1);
+      }
+      if (strict_) {
+        s_.ring_of.resize(pts_.size(), static_cast<std::uint32_t>(s_.rings.size()));
+        s_.rings.push_back({static_cast<std::uint32_t>(poly), hole});
       }
     });
-    if (two) return false;
+    if (bad) return false;
     const auto n = static_cast<std::uint32_t>(pts_.size());
-    s_.looked.assign(n, within_ == nullptr ? 3 : 0);
-    if (within_ != nullptr) {
-      for (std::uint32_t v = 0; v < n; ++v)
-        if (edge_meets_box(pt(v), pt(s_.next[v]))) {
-          s_.looked[v] |= 3;
-          s_.looked[s_.next[v]] |= 2;
+    auto& refs = s_.refs;
+    refs.resize(n);
+    for (std::uint32_t v = 0; v < n; ++v) {
+      if constexpr (std::is_arithmetic_v<FT>) {
+        refs[v] = *pts_[v];
+      } else {
+        auto& r = refs[v];
+        r.p = pts_[v];
+        r.ex = K::as_double(r.p->x, r.x);
+        r.ey = K::as_double(r.p->y, r.y);
+        r.exact = r.ex && r.ey;
+        r.err = 0;
+        r.usable = true;
+        if (!r.exact) {
+          // Nearest doubles, within half an ulp of the larger one (both
+          // normal and far from overflow, or the filter is not used).
+          if (!r.ex) r.x = round_to_double(r.p->x);
+          if (!r.ey) r.y = round_to_double(r.p->y);
+          const double m = std::max(std::fabs(r.x), std::fabs(r.y));
+          r.usable = m >= 0x1p-300 && m <= 0x1p300 && (r.x == 0 || std::fabs(r.x) >= 0x1p-300) &&
+                     (r.y == 0 || std::fabs(r.y) >= 0x1p-300);
+          r.err = std::ldexp(1.0, std::ilogb(m) - 52);  // ulp(m) >= each half ulp
+          if (!r.usable) r.err = HUGE_VAL;
         }
+      }
+    }
+    s_.lo.resize(n);
+    s_.hi.resize(n);
+    for (std::uint32_t e = 0; e < n; ++e) {
+      const std::uint32_t w = s_.next[e];
+      const bool fwd = lex_less(rv(e), rv(w));
+      s_.lo[e] = fwd ? e : w;
+      s_.hi[e] = fwd ? w : e;
+    }
+    if constexpr (std::is_same_v<K, FixedKernel>) {
+      constexpr std::int32_t kSmall = std::int32_t(1) << 30;
+      small_ = true;
+      for (const P& c : refs)
+        small_ &= (c.x > -kSmall) & (c.x < kSmall) & (c.y > -kSmall) & (c.y < kSmall);
     }
     return true;
   }
@@ -118,251 +257,240 @@ class SimpleTest {
   // Consecutive edges of a ring overlap when they are collinear and go back.
   bool no_spikes() const {
     for (std::uint32_t v = 0; v < pts_.size(); ++v) {
-      if ((s_.looked[v] & 2) == 0) continue;
-      const P& u = pt(s_.prev[v]);
-      const P& w = pt(s_.next[v]);
-      if (orient<K>(u, pt(v), w) == 0 && dot_sign<K>(pt(v), u, pt(v), w) > 0) return false;
+      const Ref& u = rv(s_.prev[v]);
+      const Ref& w = rv(s_.next[v]);
+      if (orient3(u, rv(v), w) == 0 &&
+          dot_sign<K>(point(rv(v)), point(u), point(rv(v)), point(w)) > 0)
+        return false;
     }
     return true;
   }
 
-  void sort_events() {
-    s_.order.clear();
-    for (std::uint32_t v = 0; v < pts_.size(); ++v)
-      if ((s_.looked[v] & 2) != 0) s_.order.push_back(v);
-    std::sort(s_.order.begin(), s_.order.end(),
-              [this](std::uint32_t a, std::uint32_t b) { return lex_less(pt(a), pt(b)); });
-  }
-
-  // A point at two ring positions is a contact of their edges.
-  bool distinct_points() const {
-    for (std::size_t i = 1; i < s_.order.size(); ++i)
-      if (same(pt(s_.order[i - 1]), pt(s_.order[i]))) return false;
+  // The vertices in lexicographic order; a point at two ring positions is a
+  // contact of their edges.
+  bool sorted_distinct_events() {
+    const auto n = static_cast<std::uint32_t>(pts_.size());
+    auto& order = s_.order;
+    order.resize(n);
+    if constexpr (std::is_arithmetic_v<FT>) {
+      auto& keys = s_.keys;
+      keys.resize(n);
+      for (std::uint32_t v = 0; v < n; ++v) keys[v] = {rv(v).x, rv(v).y, v};
+      std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
+        return a.x < b.x || (a.x == b.x && a.y < b.y);
+      });
+      for (std::uint32_t i = 0; i < n; ++i) {
+        if (i > 0 && keys[i].x == keys[i - 1].x && keys[i].y == keys[i - 1].y) return false;
+        order[i] = keys[i].v;
+      }
+    } else {
+      // Rounding to nearest is monotone, so the order of the nearest doubles
+      // is the true order wherever their x differ; runs of equal x are then
+      // put in order by the exact comparison.
+      auto& keys = s_.dkeys;
+      keys.resize(n);
+      for (std::uint32_t v = 0; v < n; ++v) keys[v] = {rv(v).x, rv(v).y, v};
+      std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
+        return a.x < b.x || (a.x == b.x && a.y < b.y);
+      });
+      for (std::uint32_t i = 0; i < n; ++i) order[i] = keys[i].v;
+      for (std::uint32_t i = 0; i < n;) {
+        std::uint32_t j = i + 1;
+        while (j < n && keys[j].x == keys[i].x) ++j;
+        if (j - i > 1)
+          std::sort(order.begin() + i, order.begin() + j,
+                    [this](std::uint32_t a, std::uint32_t b) { return lex_less(rv(a), rv(b)); });
+        i = j;
+      }
+      for (std::uint32_t i = 1; i < n; ++i)
+        if (same(rv(order[i - 1]), rv(order[i]))) return false;
+    }
     return true;
   }
+
+  using Slot = typename SimpleScratch<P>::Slot;
+  Slot slot(std::uint32_t e) const { return {rv(s_.lo[e]), rv(s_.hi[e]), e}; }
 
   bool share_vertex(std::uint32_t e, std::uint32_t f) const {
     return s_.next[e] == f || s_.next[f] == e;
   }
-  // Edge g has vertex v as an end.
-  bool incident(std::uint32_t g, std::uint32_t v) const { return g == v || s_.next[g] == v; }
 
-  // Closed segments e and f (edges without a shared vertex) have a common point.
-  bool meet(std::uint32_t e, std::uint32_t f) const {
-    const P& a = pt(e);
-    const P& b = pt(s_.next[e]);
-    const P& c = pt(f);
-    const P& d = pt(s_.next[f]);
-    const int o1 = orient<K>(a, b, c), o2 = orient<K>(a, b, d);
+  // Closed segments ab and cd have a common point.
+  bool meet(const Ref& a, const Ref& b, const Ref& c, const Ref& d) const {
+    const int o1 = orient3(a, b, c), o2 = orient3(a, b, d);
     if (o1 * o2 > 0) return false;
-    const int o3 = orient<K>(c, d, a), o4 = orient<K>(c, d, b);
+    const int o3 = orient3(c, d, a), o4 = orient3(c, d, b);
     if (o3 * o4 > 0) return false;
     if (o1 != 0 || o2 != 0 || o3 != 0 || o4 != 0) return true;
-    // Collinear: overlap of the lexicographic intervals.
-    const P& el = pt(left(e));
-    const P& er = pt(right(e));
-    const P& fl = pt(left(f));
-    const P& fr = pt(right(f));
-    return !lex_less(er, fl) && !lex_less(fr, el);
+    return !lex_less(b, c) && !lex_less(d, a);  // collinear: the intervals overlap
   }
 
-  bool contact(std::uint32_t e, std::uint32_t f) const { return !share_vertex(e, f) && meet(e, f); }
-
-  // Side of the event point p = pt(v) against status edge g: > 0 above g,
-  // < 0 below; 0 when p is on g's line (g spans p, so p is on g).
-  int side(std::uint32_t g, const P& p) const { return orient<K>(pt(left(g)), pt(right(g)), p); }
-
-  bool remove(std::uint32_t e, std::uint32_t v) {
-    auto& st = s_.status;
-    const P& p = pt(v);
-    std::size_t lo = 0, hi = st.size();
-    while (lo < hi) {  // first edge not strictly below p
-      const std::size_t mid = (lo + hi) / 2;
-      if (st[mid] != e && side(st[mid], p) > 0) {
-        lo = mid + 1;
-      } else {
-        hi = mid;
-      }
-    }
-    std::size_t i = lo;
-    for (; i < st.size() && st[i] != e; ++i) {
-      // Only the other edge of v ends at p; anything else through p touches e.
-      if (!incident(st[i], v) || side(st[i], p) != 0) return false;
-    }
-    if (i == st.size()) return false;  // not where the order says: a contact
-    st.erase(st.begin() + static_cast<std::ptrdiff_t>(i));
-    return !(i > 0 && i < st.size() && contact(st[i - 1], st[i]));
+  // Edges without a shared vertex that have a common point.
+  bool contact(const Slot& x, const Slot& y) const {
+    return !share_vertex(x.e, y.e) && meet(x.a, x.b, y.a, y.b);
   }
 
-  bool insert(std::uint32_t e, std::uint32_t v) {
+  // Side of the event point p against status edge g: > 0 above g, < 0
+  // below; 0 when p is on g's line (g spans p, so p is on g).
+  int side(const Slot& g, const Ref& p) const { return orient3(g.a, g.b, p); }
+
+  // Status positions: pos[e] for every edge in the status, kept up to date
+  // by every insertion and removal (they shift the entries behind).
+  void renumber(std::size_t from) {
     auto& st = s_.status;
-    const P& p = pt(v);
-    const P& b = pt(right(e));
+    for (std::size_t j = from; j < st.size(); ++j) s_.pos[st[j].e] = static_cast<std::uint32_t>(j);
+  }
+
+  // The pairs that became adjacent around position i have no contact.
+  bool clear_around(std::size_t i) const {
+    const auto& st = s_.status;
+    return !(i > 0 && contact(st[i - 1], st[i])) &&
+           !(i + 1 < st.size() && contact(st[i], st[i + 1]));
+  }
+
+  // Edge e ends at v where edge f starts: f takes e's place (no other edge
+  // passes through v, so the order around it is the same).
+  bool replace(std::uint32_t e, std::uint32_t f) {
+    const std::uint32_t i = s_.pos[e];
+    s_.status[i] = slot(f);
+    s_.pos[f] = i;
+    return clear_around(i);
+  }
+
+  // Both edges e and f end at v: they are neighbours in the status (an edge
+  // between them would pass through v), and their two neighbours become
+  // adjacent.
+  bool remove_pair(std::uint32_t e, std::uint32_t f) {
+    auto& st = s_.status;
+    const std::uint32_t i = s_.pos[e], k = s_.pos[f];
+    if (i + 1 != k && k + 1 != i) return false;
+    const std::size_t lo = std::min(i, k);
+    st.erase(st.begin() + static_cast<std::ptrdiff_t>(lo),
+             st.begin() + static_cast<std::ptrdiff_t>(lo + 2));
+    renumber(lo);
+    return !(lo > 0 && lo < st.size() && contact(st[lo - 1], st[lo]));
+  }
+
+  // Both edges e and f start at v: e by binary search (the event point on a
+  // probed edge is a contact), f next to it on the side its far end lies.
+  bool insert_pair(std::uint32_t e, std::uint32_t f, std::uint32_t v) {
+    auto& st = s_.status;
+    const Ref& p = rv(v);
     std::size_t lo = 0, hi = st.size();
-    while (lo < hi) {  // first edge above e
+    while (lo < hi) {  // first edge above p
       const std::size_t mid = (lo + hi) / 2;
-      const std::uint32_t g = st[mid];
-      int s = side(g, p);
-      if (s == 0) {
-        if (!incident(g, v)) return false;  // p on g
-        s = orient<K>(p, pt(right(g)), b);  // g also starts at p
-      }
+      const int s = side(st[mid], p);
+      if (s == 0) return false;  // p on an edge
       if (s > 0) {
         lo = mid + 1;
       } else {
         hi = mid;
       }
     }
-    st.insert(st.begin() + static_cast<std::ptrdiff_t>(lo), e);
-    if (lo > 0 && contact(st[lo - 1], e)) return false;
-    if (lo + 1 < st.size() && contact(st[lo + 1], e)) return false;
-    return true;
+    if (strict_ && !nest(v, lo)) return false;
+    const bool f_above = orient3(p, rv(s_.hi[e]), rv(s_.hi[f])) > 0;
+    const Slot se = slot(e), sf = slot(f);
+    const Slot pair[2] = {f_above ? se : sf, f_above ? sf : se};
+    st.insert(st.begin() + static_cast<std::ptrdiff_t>(lo), pair, pair + 2);
+    renumber(lo);
+    return clear_around(lo) && clear_around(lo + 1);
+  }
+
+  // Strict mode, at the first event of vertex v's ring (its smallest vertex,
+  // where both edges start), with the ring's edges going in at status
+  // position `at`: the ring's immediate container is found from the edge
+  // just below. If that edge's ring G has its interior above the edge, G
+  // contains the new ring; otherwise the new ring is G's sibling and has
+  // G's container. (The rings are disjoint so far: no contact was found.)
+  // False when the nesting is not that of a valid polygon set.
+  bool nest(std::uint32_t v, std::size_t at) {
+    auto& ri = s_.rings[s_.ring_of[v]];
+    if (ri.started) return true;
+    ri.started = true;
+    // At the smallest vertex the ring turns strictly (no spikes): its
+    // orientation.
+    ri.ccw = orient3(rv(s_.prev[v]), rv(v), rv(s_.next[v])) > 0;
+    if (at > 0) {
+      const std::uint32_t g = s_.status[at - 1].e;
+      const auto& rg = s_.rings[s_.ring_of[g]];
+      // Interior on the left of a counter-clockwise ring's edges; edge g
+      // runs left to right when it starts at its smaller end.
+      const bool interior_above = (s_.lo[g] == g) == rg.ccw;
+      ri.parent = interior_above ? s_.ring_of[g] : rg.parent;
+    }
+    const bool top = ri.parent == ~std::uint32_t(0);
+    if (ri.hole) {
+      if (top) return false;
+      const auto& pr = s_.rings[ri.parent];
+      return !pr.hole && pr.poly == ri.poly;
+    }
+    return top || s_.rings[ri.parent].hole;
   }
 
   bool sweep() {
     s_.status.clear();
+    s_.pos.resize(pts_.size());
     for (const std::uint32_t v : s_.order) {
       const std::uint32_t in = s_.prev[v], out = v;
-      const bool in_looked = (s_.looked[in] & 1) != 0, out_looked = (s_.looked[out] & 1) != 0;
-      // Edges ending at v first, then edges starting at v.
-      if (in_looked && right(in) == v && !remove(in, v)) return false;
-      if (out_looked && right(out) == v && !remove(out, v)) return false;
-      if (in_looked && left(in) == v && !insert(in, v)) return false;
-      if (out_looked && left(out) == v && !insert(out, v)) return false;
+      const bool in_ends = s_.hi[in] == v, out_ends = s_.hi[out] == v;
+      bool ok;
+      if (in_ends != out_ends) {
+        ok = in_ends ? replace(in, out) : replace(out, in);
+      } else if (in_ends) {
+        ok = remove_pair(in, out);
+      } else {
+        ok = insert_pair(in, out, v);
+      }
+      if (!ok) return false;
     }
     return true;
   }
 
-  const Box2<FT>* within_;
   SimpleScratch<P>& s_;
   std::vector<const P*>& pts_;
+  bool strict_;
+  bool small_ = false;  // fixed kernel: every coordinate below 2^30 in magnitude
 };
 
 template <Kernel K, class ForEach>
-bool simple(const Box2<typename K::FT>* within, ForEach&& for_each) {
+bool simple(bool strict, ForEach&& for_each) {
   thread_local SimpleScratch<typename K::Point> scratch;
-  SimpleTest<K> t(within, scratch);
+  SimpleTest<K> t(scratch, strict);
   const bool ok = t.run(for_each);
   scratch.trim();
   return ok;
 }
 
+template <Kernel K>
+bool simple_multipolygon(const MultiPolygon<typename K::FT>& mp, bool strict) {
+  return simple<K>(strict, [&](auto&& f) {
+    for (std::size_t i = 0; i < mp.size(); ++i)
+      for (std::size_t r = 0; r < mp[i].num_rings(); ++r) f(mp[i].ring(r), i, r > 0);
+  });
+}
+
 }  // namespace
 
 template <Kernel K>
-bool rings_are_simple(std::span<const Ring<typename K::FT>> rings,
-                      const Box2<typename K::FT>* within) {
-  return simple<K>(within, [&](auto&& f) {
-    for (const auto& r : rings) f(r);
+bool rings_are_simple(std::span<const Ring<typename K::FT>> rings) {
+  return simple<K>(false, [&](auto&& f) {
+    for (std::size_t i = 0; i < rings.size(); ++i) f(rings[i], i, false);
   });
 }
 
 template <Kernel K>
-bool rings_are_simple(const Polygon<typename K::FT>& p, const Box2<typename K::FT>* within) {
-  return simple<K>(within, [&](auto&& f) {
-    for (std::size_t r = 0; r < p.num_rings(); ++r) f(p.ring(r));
-  });
+bool rings_are_simple(const MultiPolygon<typename K::FT>& mp) {
+  return simple_multipolygon<K>(mp, false);
 }
-
-template <Kernel K>
-bool rings_are_simple(const MultiPolygon<typename K::FT>& mp, const Box2<typename K::FT>* within) {
-  return simple<K>(within, [&](auto&& f) {
-    for (const auto& p : mp)
-      for (std::size_t r = 0; r < p.num_rings(); ++r) f(p.ring(r));
-  });
-}
-
-namespace {
-
-// Exact crossing parity of the rightward ray from q with ring r (q not on r).
-template <Kernel K>
-bool inside_ring(const typename K::Point& q, const Ring<typename K::FT>& r) {
-  bool in = false;
-  const std::size_t n = r.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const auto& a = r[j];
-    const auto& b = r[i];
-    const bool ua = K::compare(a.y, q.y) > 0, ub = K::compare(b.y, q.y) > 0;
-    if (ua == ub) continue;
-    // The edge crosses the line y = q.y; to the right of q when q is on the
-    // side of a -> b that points left of the upward direction.
-    const int o = orient<K>(a, b, q);
-    if ((o > 0) == ub) in = !in;
-  }
-  return in;
-}
-
-}  // namespace
 
 template <Kernel K>
 bool is_valid_polygon_set(const MultiPolygon<typename K::FT>& mp) {
-  using FT = typename K::FT;
-  for (const auto& p : mp)
-    for (std::size_t r = 0; r < p.num_rings(); ++r) {
-      const auto& ring = p.ring(r);
-      if (ring.size() < 3) return false;
-      for (std::size_t i = 0; i < ring.size(); ++i)
-        if (ring[i] == ring[(i + 1) % ring.size()]) return false;
-      for (std::size_t i = 0; i < ring.size(); ++i)
-        if (orient<K>(ring[i], ring[(i + 1) % ring.size()], ring[(i + 2) % ring.size()]) == 0 &&
-            dot_sign<K>(ring[(i + 1) % ring.size()], ring[i], ring[(i + 1) % ring.size()],
-                        ring[(i + 2) % ring.size()]) > 0)
-          return false;
-    }
-  if (!rings_are_simple<K>(mp)) return false;
-  // The rings are disjoint: nesting by containment of one vertex each.
-  struct R {
-    const Ring<FT>* ring;
-    Box2<FT> box;
-    std::size_t poly;
-    bool hole;
-  };
-  std::vector<R> rs;
-  for (std::size_t i = 0; i < mp.size(); ++i)
-    for (std::size_t r = 0; r < mp[i].num_rings(); ++r)
-      rs.push_back({&mp[i].ring(r), extent_of(mp[i].ring(r)), i, r > 0});
-  if (rs.size() <= 1) return true;
-  std::vector<std::size_t> order(rs.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return K::compare(rs[a].box.xmin, rs[b].box.xmin) < 0;
-  });
-  // containers[j]: the rings containing ring j's first vertex.
-  std::vector<std::vector<std::size_t>> containers(rs.size());
-  for (std::size_t oi = 0; oi < order.size(); ++oi) {
-    const std::size_t i = order[oi];
-    for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
-      const std::size_t j = order[oj];
-      if (K::compare(rs[j].box.xmin, rs[i].box.xmax) > 0) break;
-      // i may contain j, or j contain i (xmin of j >= xmin of i: only when equal).
-      for (const auto& [outer, inner] : {std::pair{i, j}, std::pair{j, i}}) {
-        const Box2<FT>& a = rs[outer].box;
-        const Box2<FT>& b = rs[inner].box;
-        if (K::compare(b.xmin, a.xmin) < 0 || K::compare(a.xmax, b.xmax) < 0 ||
-            K::compare(b.ymin, a.ymin) < 0 || K::compare(a.ymax, b.ymax) < 0)
-          continue;
-        if (inside_ring<K>(rs[inner].ring->front(), *rs[outer].ring))
-          containers[inner].push_back(outer);
-      }
-    }
-  }
-  for (std::size_t j = 0; j < rs.size(); ++j) {
-    std::size_t parent = rs.size();  // the container contained by all others
-    for (const std::size_t c : containers[j])
-      if (parent == rs.size() || containers[c].size() > containers[parent].size()) parent = c;
-    if (rs[j].hole) {
-      if (parent == rs.size() || rs[parent].hole || rs[parent].poly != rs[j].poly) return false;
-    } else if (parent != rs.size() && !rs[parent].hole) {
-      return false;
-    }
-  }
-  return true;
+  return simple_multipolygon<K>(mp, true);
 }
 
-#define CLIPKIT_INSTANTIATE_SIMPLE_RINGS(K)                                            \
-  template bool rings_are_simple<K>(std::span<const Ring<K::FT>>, const Box2<K::FT>*); \
-  template bool rings_are_simple<K>(const Polygon<K::FT>&, const Box2<K::FT>*);        \
-  template bool rings_are_simple<K>(const MultiPolygon<K::FT>&, const Box2<K::FT>*);   \
+#define CLIPKIT_INSTANTIATE_SIMPLE_RINGS(K)                        \
+  template bool rings_are_simple<K>(std::span<const Ring<K::FT>>); \
+  template bool rings_are_simple<K>(const MultiPolygon<K::FT>&);   \
   template bool is_valid_polygon_set<K>(const MultiPolygon<K::FT>&);
 CLIPKIT_INSTANTIATE_SIMPLE_RINGS(FloatKernel)
 CLIPKIT_INSTANTIATE_SIMPLE_RINGS(FixedKernel)

@@ -107,45 +107,38 @@ void crossing_rings_give_valid_pieces() {
   RC_PRE(!mp.empty());
   mp.resize(1);
   const auto oracle = ckt::make_polygon_oracle<K>(mp, w);
-  RC_TAG(oracle.noded() ? "rings meet" : "simple");
-  const auto got = run<K>(mp, w, PolygonClipMode::split);
+  RC_TAG(oracle.noded() ? "Boolean route" : "splitter");
+  ck::PolygonPath path{};
+  PolygonClipOptions o;
+  o.path = &path;
+  const auto got = ck::clip<typename K::FT, K>(mp.front(), w, o);
   if (std::string why = ck::oracle::ogc_invalidity(ckt::exact_multipolygon<K>(got)); !why.empty())
     RC_FAIL("invalid pieces: " + why + "\n  input: " + show(mp) + "\n  result: " + show(got));
   if (auto bad = oracle.check(got, PolygonClipMode::split)) RC_FAIL(*bad);
   // The path says which machinery ran.
-  ck::PolygonPath path{};
-  PolygonClipOptions o;
-  o.path = &path;
-  (void)ck::clip<typename K::FT, K>(mp.front(), w, o);
   RC_ASSERT((path == ck::PolygonPath::boolean) == oracle.noded());
 }
 
 // The simple-boundary test against the definition, pair by pair
 // (clip/simple_rings.hpp), on the exact coordinates.
-bool brute_force_simple(const std::vector<ck::Ring<ER>>& rings, const ck::Box2<ER>* within) {
+bool brute_force_simple(const std::vector<ck::Ring<ER>>& rings) {
   using E = ck::ExactKernel;
   struct Edge {
     ck::Point2<ER> a, b;
     std::size_t ring, i, m;
   };
   std::vector<Edge> edges;
-  auto meets_box = [&](const ck::Point2<ER>& a, const ck::Point2<ER>& b) {
-    return within == nullptr ||
-           (std::max(a.x, b.x) >= within->xmin && std::min(a.x, b.x) <= within->xmax &&
-            std::max(a.y, b.y) >= within->ymin && std::min(a.y, b.y) <= within->ymax);
-  };
   for (std::size_t r = 0; r < rings.size(); ++r) {
     std::vector<ck::Point2<ER>> v;
     for (const auto& p : rings[r])
       if (v.empty() || !(v.back() == p)) v.push_back(p);
     while (v.size() >= 2 && v.back() == v.front()) v.pop_back();
     const std::size_t m = v.size();
-    if (m == 2 && meets_box(v[0], v[1])) return false;
-    if (m <= 2) continue;
+    if (m == 2) return false;
+    if (m < 2) continue;
     for (std::size_t i = 0; i < m; ++i) {
       const auto& a = v[i];
       const auto& b = v[(i + 1) % m];
-      if (!meets_box(a, b)) continue;
       edges.push_back({a, b, r, i, m});
       const auto& c = v[(i + 2) % m];  // the spike at b
       if (ck::orient<E>(a, b, c) == 0 && ck::dot_sign<E>(b, a, b, c) > 0) return false;
@@ -169,38 +162,75 @@ bool brute_force_simple(const std::vector<ck::Ring<ER>>& rings, const ck::Box2<E
   return true;
 }
 
+// rings_are_simple equals the definition, and is_valid_polygon_set is the
+// OGC validity of the oracle's checker minus point contacts (it accepts a set
+// only when the checker does, and every set the checker accepts that has no
+// contact at all): on generated polygons (often self-intersecting) and on
+// the splitter's own pieces of them (assume_simple; runs along the window
+// boundary, pieces meeting there), which is what the clipper tests.
 template <ck::Kernel K>
-void simple_test_matches_definition() {
+void simple_rings_matches_definition() {
   const auto w = *ckt::gen_box<K>();
   const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
-  std::vector<ck::Ring<typename K::FT>> rings;
-  for (const auto& q : p)
-    for (std::size_t i = 0; i < q.num_rings(); ++i) rings.push_back(q.ring(i));
-  std::vector<ck::Ring<ER>> exact;
-  for (const auto& q : ckt::exact_multipolygon<K>(p))
-    for (std::size_t i = 0; i < q.num_rings(); ++i) exact.push_back(q.ring(i));
-  const auto wb = ckt::exact_window<K>(w);
-  const ck::Box2<ER> we{wb[0].x, wb[0].y, wb[2].x, wb[2].y};
-  const bool whole = ck::rings_are_simple<K>(std::span<const ck::Ring<typename K::FT>>(rings));
-  const bool near = ck::rings_are_simple<K>(std::span<const ck::Ring<typename K::FT>>(rings), &w);
-  RC_TAG(whole ? "simple" : "not simple");
-  // A set the exact validity test accepts is valid by the oracle's checker.
-  if (ck::is_valid_polygon_set<K>(p)) {
-    const std::string why = ck::oracle::ogc_invalidity(ckt::exact_multipolygon<K>(p));
-    if (!why.empty()) RC_FAIL("accepted as valid, but: " + why + "\n  input: " + show(p));
+  PolygonClipOptions o;
+  o.assume_simple = true;
+  const auto pieces = ck::clip<typename K::FT, K>(p, w, o);
+  for (const auto* mp : {&p, &pieces}) {
+    const auto exact = ckt::exact_multipolygon<K>(*mp);
+    const std::vector<ck::Ring<ER>> exact_rings = ck::oracle::rings_of(exact);
+    std::vector<ck::Ring<typename K::FT>> rings;
+    for (const auto& q : *mp)
+      for (std::size_t i = 0; i < q.num_rings(); ++i) rings.push_back(q.ring(i));
+    const bool simple = brute_force_simple(exact_rings);
+    RC_TAG(mp == &p ? "input" : "pieces", simple ? "simple" : "not simple");
+    RC_ASSERT(ck::rings_are_simple<K>(std::span<const ck::Ring<typename K::FT>>(rings)) == simple);
+    RC_ASSERT(ck::rings_are_simple<K>(*mp) == simple);
+    const bool valid = ck::is_valid_polygon_set<K>(*mp);
+    const std::string why = ck::oracle::ogc_invalidity(exact);
+    if (valid && !why.empty()) RC_FAIL("accepted as valid, but: " + why + "\n  set: " + show(*mp));
+    if (!valid && why.empty() && simple)
+      RC_FAIL("valid by the oracle and without contacts, but rejected\n  set: " + show(*mp));
   }
-  RC_ASSERT(whole == brute_force_simple(exact, nullptr));
-  RC_ASSERT(near == brute_force_simple(exact, &we));
-  if (!p.empty())
-    RC_ASSERT(ck::rings_are_simple<K>(p.front()) ==
-              brute_force_simple(
-                  [&] {
-                    std::vector<ck::Ring<ER>> r;
-                    const auto q = ckt::exact_multipolygon<K>({p.front()});
-                    for (std::size_t i = 0; i < q[0].num_rings(); ++i) r.push_back(q[0].ring(i));
-                    return r;
-                  }(),
-                  nullptr));
+}
+
+// Nesting: squares that nest or lie apart (crossing ones are left out, they
+// are contacts), each a new polygon's outer ring or a hole of an earlier
+// polygon: is_valid_polygon_set agrees with the oracle's OGC checker
+// (shells inside shells, holes outside their shell or inside another hole,
+// islands in holes).
+template <ck::Kernel K>
+void simple_rings_nesting_matches_oracle() {
+  using FT = typename K::FT;
+  const int n = *rc::gen::inRange(2, 7);
+  std::vector<ck::Ring<FT>> squares;
+  for (int i = 0; i < n; ++i) {
+    const int cx = *rc::gen::inRange(0, 4) * 8, cy = *rc::gen::inRange(0, 4) * 8;
+    const int h = 1 + 2 * *rc::gen::inRange(0, 8);  // odd: no two squares share a line
+    const FT x0 = FT(cx - h), x1 = FT(cx + h), y0 = FT(cy - h), y1 = FT(cy + h);
+    ck::Ring<FT> r{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    if (*rc::gen::arbitrary<bool>()) std::reverse(r.begin(), r.end());
+    squares.push_back(std::move(r));
+  }
+  ck::MultiPolygon<FT> mp;
+  std::vector<std::vector<ck::Ring<FT>>> holes;
+  std::vector<ck::Ring<FT>> outers;
+  for (auto& r : squares) {
+    if (outers.empty() || *rc::gen::arbitrary<bool>()) {
+      outers.push_back(r);
+      holes.emplace_back();
+    } else {
+      holes[*rc::gen::inRange<std::size_t>(0, outers.size())].push_back(r);
+    }
+  }
+  for (std::size_t i = 0; i < outers.size(); ++i) mp.emplace_back(outers[i], holes[i]);
+  const auto exact = ckt::exact_multipolygon<K>(mp);
+  RC_PRE(brute_force_simple(ck::oracle::rings_of(exact)));
+  const bool valid = ck::is_valid_polygon_set<K>(mp);
+  const bool oracle_valid = ck::oracle::ogc_invalidity(exact).empty();
+  RC_TAG(valid ? "valid" : "invalid");
+  if (valid != oracle_valid)
+    RC_FAIL(std::string(valid ? "accepted" : "rejected") +
+            " against the oracle\n  set: " + show(mp));
 }
 
 // ---- algebraic laws ----
@@ -475,15 +505,20 @@ CLIPKIT_POLYGON_PROPS(raw_matches_oracle)
 CLIPKIT_POLYGON_PROPS(fast_paths_change_nothing)
 CLIPKIT_POLYGON_PROPS(raw_is_the_pipeline)
 
-RC_GTEST_PROP(SimpleRings, float_matches_definition, ()) {
-  simple_test_matches_definition<ck::FloatKernel>();
-}
-RC_GTEST_PROP(SimpleRings, fixed_matches_definition, ()) {
-  simple_test_matches_definition<ck::FixedKernel>();
-}
-RC_GTEST_PROP(SimpleRings, exact_matches_definition, ()) {
-  simple_test_matches_definition<ck::ExactKernel>();
-}
+// The simple-boundary and validity tests, per kernel.
+#define CLIPKIT_SIMPLE_RINGS_PROPS(NAME)         \
+  RC_GTEST_PROP(SimpleRings, float_##NAME, ()) { \
+    simple_rings_##NAME<ck::FloatKernel>();      \
+  }                                              \
+  RC_GTEST_PROP(SimpleRings, fixed_##NAME, ()) { \
+    simple_rings_##NAME<ck::FixedKernel>();      \
+  }                                              \
+  RC_GTEST_PROP(SimpleRings, exact_##NAME, ()) { \
+    simple_rings_##NAME<ck::ExactKernel>();      \
+  }
+CLIPKIT_SIMPLE_RINGS_PROPS(matches_definition)
+CLIPKIT_SIMPLE_RINGS_PROPS(nesting_matches_oracle)
+#undef CLIPKIT_SIMPLE_RINGS_PROPS
 
 RC_GTEST_PROP(PolygonClipExact, any_rings_match_even_odd_oracle_box, ()) {
   any_rings_match_even_odd_oracle<ck::ExactKernel, BoxWindow>();

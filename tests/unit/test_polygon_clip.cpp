@@ -223,6 +223,42 @@ TYPED_TEST(PolygonClipTest, ConvexWindowClipsLikeTheBox) {
             clip_polygon<K>(seed_comb<K>(), w, {.mode = PolygonClipMode::raw}));
 }
 
+TEST(SimpleRings, RationalContactsAreExact) {
+  // A vertex at (1/3, 1/3), not a double, on the other ring's edge from
+  // (0, 0) to (1, 1): a contact, which the double filter on the nearest
+  // doubles must leave to the exact test; moved off the edge by 10^-30
+  // (far below a double's resolution there) it is not one.
+  using R = Rational;
+  const R third(1, 3);
+  const Ring<R> above{{0, 0}, {1, 1}, {0, 1}};
+  auto below = [&](const R& eps) { return Ring<R>{{third, third - eps}, {1, 0}, {1, third}}; };
+  const R tiny("1/1000000000000000000000000000000");
+  const std::vector<Ring<R>> touching{above, below(0)};
+  const std::vector<Ring<R>> apart{above, below(tiny)};
+  EXPECT_FALSE(rings_are_simple<ExactKernel>(std::span<const Ring<R>>(touching)));
+  EXPECT_TRUE(rings_are_simple<ExactKernel>(std::span<const Ring<R>>(apart)));
+  const MultiPolygon<R> two{Polygon<R>(above), Polygon<R>(below(tiny))};
+  EXPECT_TRUE(is_valid_polygon_set<ExactKernel>(two));
+  // Far from the origin a coordinate's rounding error (about 6e-11 at 10^6)
+  // is far above the determinant's: the filter must count it. The vertex
+  // (10^6 + 1, 10^6 + 1/3 + eps) against the edge (10^6, 10^6) ->
+  // (10^6 + 3, 10^6 + 1): on it for eps = 0, just above it for eps > 0,
+  // while its nearest doubles may lie on either side.
+  const R M(1000000);
+  const Ring<R> low{{M, M}, {M + 3, M - 1}, {M + 3, M + 1}};
+  auto high = [&](const R& eps) {
+    return Ring<R>{{M + 1, M + third + eps}, {M + 2, M + 3}, {M, M + 2}};
+  };
+  for (const R& eps : std::vector<R>{R(0), tiny, R(-tiny)}) {
+    const std::vector<Ring<R>> rings{low, high(eps)};
+    EXPECT_EQ(rings_are_simple<ExactKernel>(std::span<const Ring<R>>(rings)), eps > 0)
+        << "eps " << eps.get_str();
+  }
+  // The same point as a hole of the triangle above (outside it): invalid.
+  const MultiPolygon<R> hole_outside{Polygon<R>(above, {below(tiny)})};
+  EXPECT_FALSE(is_valid_polygon_set<ExactKernel>(hole_outside));
+}
+
 TEST(PolygonClipRounding, FixedVerticesAreTheExactOnesRounded) {
   // A triangle whose cut points are not on the grid (frac bits 0 here: the
   // grid is the integers).

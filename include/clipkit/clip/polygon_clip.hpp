@@ -37,16 +37,20 @@
 // Input. Any rings, either orientation; repeated and collinear vertices,
 // vertices and edges on the window boundary, zero-area rings are valid. The
 // split result is the even-odd region of the polygon's rings inside the
-// window, always a valid polygon set (OGC):
-//   - rings that are simple and meet nowhere near the window (the exact test
-//     of clip/simple_rings.hpp on the edges whose extent meets the window's)
-//     go through the pipeline and the splitter described here;
-//   - rings that cross, touch or overlap themselves or each other there, or
-//     have spikes, are sent to the Boolean machinery instead
-//     (boolean_op<K>(intersection, rings, window, even-odd), clip/boolean.hpp;
-//     PolygonPath::boolean): exact in the exact kernel (equal to the
-//     oracle), snap rounded in the rounded kernels with that contract (valid
-//     on the grid, every vertex within g/2 of the exact arrangement).
+// window, always a valid polygon set (OGC). The pipeline and the splitter
+// described here run first; their pieces are tested exactly
+// (is_valid_polygon_set, clip/simple_rings.hpp: rings simple, disjoint and
+// properly nested, by one sweep over the pieces' vertices). Pieces fail when
+// the rings cross, touch, overlap or nest wrongly inside the window (a
+// bow-tie, a hole outside its shell), or when rounding made two pieces touch
+// (rounded kernels). The polygon is then clipped by the Boolean machinery
+// instead (boolean_op<K>(intersection, rings, window, even-odd),
+// clip/boolean.hpp; PolygonPath::boolean): exact in the exact kernel (equal
+// to the oracle), snap rounded in the rounded kernels with that contract
+// (valid on the grid, every vertex within g/2 of the exact arrangement; a
+// vertex may then lie up to g/2 outside the window). Pieces that touch at a
+// single point are valid but take that route too (the test accepts no
+// contact at all).
 // PolygonClipOptions::assume_simple skips the test for callers that know
 // their rings are simple and disjoint (a tiler clipping one valid polygon
 // against many tiles); on input that breaks that promise the pieces are
@@ -72,8 +76,8 @@ std::string_view to_string(PolygonClipMode m);
 // Which path decided a polygon: its extent outside the window (rejected, no
 // per-edge work), inside it (accepted: returned as it is, in canonical form
 // for split mode), or straddling it (clipped by the pipeline).
-// `boolean`: the rings meet near the window (see Input above): the Boolean
-// intersection.
+// `boolean`: the splitter's pieces were not a valid set (see Input above):
+// the Boolean intersection.
 enum class PolygonPath : std::uint8_t { rejected_by_box, accepted_by_box, clipped, boolean };
 
 std::string_view to_string(PolygonPath p);
@@ -83,7 +87,7 @@ struct PolygonClipOptions {
   bool box_fast_paths = true;   // false: always run the pipeline (for tests)
   PolygonPath* path = nullptr;  // if set, receives the path taken (one polygon)
   // Split mode: the caller vouches that the rings are simple and meet
-  // nowhere, so the simple-boundary test is skipped (see Input above).
+  // nowhere, so the pieces' validity test is skipped (see Input above).
   bool assume_simple = false;
 };
 

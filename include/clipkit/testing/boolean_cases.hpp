@@ -253,7 +253,7 @@ std::optional<std::string> check_boolean_polygons(const BooleanCase& c,
           mag = std::max({mag, std::fabs(p.x.get_d()), std::fabs(p.y.get_d())});
     int e = 0;
     if (mag > 0) std::frexp(mag, &e);
-    const double g = std::is_same_v<K, FixedKernel> ? 1.0 : std::ldexp(1.0, e - 52);
+    const double g = snap_grid_unit<K>(mag);
     {
       std::vector<Ring<Rational>> input;  // the kernel's input, exactly
       for (const auto* rings : {&a, &b})
@@ -273,15 +273,7 @@ std::optional<std::string> check_boolean_polygons(const BooleanCase& c,
                 std::ldexp(v.y, 52 - e) != std::trunc(std::ldexp(v.y, 52 - e)))
               return tag + "a vertex is off the snap grid";
     }
-    double bound = 0;
-    for (const auto* rings : {&c.a, &c.b})
-      for (const auto& ring : *rings)
-        for (std::size_t k = 0; k < ring.size(); ++k) {
-          const auto& p = ring[k];
-          const auto& q = ring[(k + 1) % ring.size()];
-          const double len = std::hypot(Rational(q.x - p.x).get_d(), Rational(q.y - p.y).get_d());
-          bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
-        }
+    const double bound = snapping_area_bound(c.a, g) + snapping_area_bound(c.b, g);
     const Rational diff = abs(area<ExactKernel>(got) - area<ExactKernel>(reference));
     if (diff > Rational(bound * 1.000001))
       return tag + "area differs from the exact one by " + std::to_string(diff.get_d()) +

@@ -603,22 +603,12 @@ class PolygonClipOracle {
   }
 
   // Snap rounding's area bound (boolean.hpp) over the input's and the
-  // window's edges: sum of (2 sqrt2 len + 2 pi) g^2, g the Boolean grid.
+  // window's edges, on the Boolean operation's grid.
   Rational snapping_bound() const {
-    int e = 0;
-    if (m_ > 0) std::frexp(m_, &e);
-    const double g = std::is_same_v<K, FixedKernel> ? 1.0 : std::ldexp(1.0, e - 52);
-    std::vector<Ring<Rational>> rings = oracle::rings_of(input_);
-    rings.push_back(window_);
-    double bound = 0;
-    for (const auto& ring : rings)
-      for (std::size_t k = 0; k < ring.size(); ++k) {
-        const auto& p = ring[k];
-        const auto& q = ring[(k + 1) % ring.size()];
-        const double len = std::hypot(Rational(q.x - p.x).get_d(), Rational(q.y - p.y).get_d());
-        bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
-      }
-    return Rational(bound * 1.000001);
+    const double g = snap_grid_unit<K>(m_);
+    const double b =
+        snapping_area_bound(oracle::rings_of(input_), g) + snapping_area_bound({window_}, g);
+    return Rational(b * 1.000001);
   }
 
   MultiPolygon<Rational> input_;

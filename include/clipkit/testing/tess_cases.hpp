@@ -325,6 +325,36 @@ inline void with_bits_finer_than_the_float_grid(
       }
 }
 
+// Snap rounding's grid unit for input of largest coordinate magnitude mag:
+// 1 for the fixed kernel, 2^(E - 52) for the float kernel (2^E the smallest
+// power of two above mag).
+template <Kernel K>
+double snap_grid_unit(double mag) {
+  if constexpr (std::is_same_v<K, FixedKernel>) {
+    (void)mag;
+    return 1.0;
+  } else {
+    int e = 0;
+    if (mag > 0) std::frexp(mag, &e);
+    return std::ldexp(1.0, e - 52);
+  }
+}
+
+// Snap rounding's area bound over the edges of `rings` (closing edges
+// included): each edge sweeps at most a tube of radius sqrt2 g, so the area
+// moves by at most sum of (2 sqrt2 len + 2 pi g) g.
+inline double snapping_area_bound(const std::vector<Ring<Rational>>& rings, double g) {
+  double bound = 0;
+  for (const auto& r : rings)
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const auto& a = r[i];
+      const auto& b = r[(i + 1) % r.size()];
+      const double len = std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
+      bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
+    }
+  return bound;
+}
+
 // Snap rounding's vertex promise, checked directly: every point of `got`
 // lies within `half` (in each coordinate: the closed square of side 2 half
 // around it) of a vertex of `input` or of a proper crossing of two of its
@@ -543,14 +573,7 @@ std::optional<std::string> check_tess(const TessCase& c, const tess::TessOptions
           if (std::ldexp(x, 52 - e) != std::floor(std::ldexp(x, 52 - e)))
             return tag + "a vertex is off the snap grid";
     }
-    double bound = 0;
-    for (const auto& r : c.rings)
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        const auto& a = r[i];
-        const auto& b = r[(i + 1) % r.size()];
-        const double len = std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
-        bound += 2 * std::sqrt(2.0) * len * g + 2 * M_PI * g * g;
-      }
+    const double bound = snapping_area_bound(c.rings, g);
     const Rational diff = abs(area - ref.area);
     if (diff > Rational(bound * 1.000001))
       return tag + "area " + area.get_str() + " differs from the exact " + ref.area.get_str() +
