@@ -1,5 +1,6 @@
 // Workload pipeline/painter: depth sort (Newell, Newell and Sancha) of 10,000
-// small random triangles in a 1024 x 1024 window.
+// and 100,000 small random triangles in a 1024 x 1024 window (rows
+// pipeline/painter/<implementation>/<triangles>).
 //
 // The triangles (make_scene below; std::mt19937_64, fixed seed): centre
 // uniform in [32, 992]^2, corner k at angle phi + 2 pi k / 3 + U(-0.35, 0.35)
@@ -12,7 +13,11 @@
 // split).
 //
 //   clipkit_exact_depth_sort  clipkit::raster::depth_sort (exact tests, swaps,
-//                             splits; rationals in, rational pieces out)
+//                             splits; rationals in, rational pieces out), with
+//                             its screen-space bins (the default)
+//   clipkit_exact_depth_sort_scan  the same without the bins
+//                             (DepthSortOptions::spatial_index = false: every
+//                             z-overlapping pair compared; the same pieces)
 //   naive_sort_max_z          std::sort of the triangle indices by max z,
 //                             farthest first: the painter's algorithm without
 //                             the tests (no reordering, no splitting)
@@ -37,6 +42,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <numeric>
@@ -61,7 +67,6 @@ using clipkit::raster::Rgba8;
 using clipkit::raster::Vertex;
 
 constexpr int kSize = 1024;
-constexpr std::size_t kTriangles = 10'000;
 constexpr int kSubpixelBits = 8;
 constexpr std::uint64_t kSeed = 0x7061696e746572;  // "painter"
 
@@ -72,14 +77,14 @@ struct Scene {
 
 // ---- the input, built once on first use (never inside a timed region) ----
 
-const Scene& scene() {
-  static const Scene s = [] {
+Scene make_scene(std::size_t triangles) {
+  {
     std::mt19937_64 rng(kSeed);
     std::uniform_real_distribution<double> centre(32, kSize - 32), angle(0, 2 * std::numbers::pi),
         jitter(-0.35, 0.35), dist(0.6, 1.0), radius(6, 17), base(0.05, 0.95), dz(-0.02, 0.02),
         colour(0, 1);
     Scene out;
-    while (out.indices.size() < 3 * kTriangles) {
+    while (out.indices.size() < 3 * triangles) {
       const double cx = centre(rng), cy = centre(rng), phi = angle(rng), r = radius(rng);
       const double z0 = base(rng);
       const std::array<float, 4> col = {static_cast<float>(colour(rng)),
@@ -104,8 +109,14 @@ const Scene& scene() {
       }
     }
     return out;
-  }();
-  return s;
+  }
+}
+
+const Scene& scene(std::size_t triangles) {
+  static std::map<std::size_t, Scene> scenes;
+  auto it = scenes.find(triangles);
+  if (it == scenes.end()) it = scenes.emplace(triangles, make_scene(triangles)).first;
+  return it->second;
 }
 
 clipkit::raster::DrawOptions draw_options() {
@@ -115,17 +126,22 @@ clipkit::raster::DrawOptions draw_options() {
   return o;
 }
 
-const clipkit::testing::NearestSurface& oracle() {
-  static const clipkit::testing::NearestSurface ns =
-      clipkit::testing::nearest_surface(scene().vertices, scene().indices, kSize, kSize,
-                                        kSubpixelBits, clipkit::raster::TieRule::bottom_left);
-  return ns;
+const clipkit::testing::NearestSurface& oracle(std::size_t triangles) {
+  static std::map<std::size_t, clipkit::testing::NearestSurface> oracles;
+  auto it = oracles.find(triangles);
+  if (it == oracles.end())
+    it = oracles
+             .emplace(triangles, clipkit::testing::nearest_surface(
+                                     scene(triangles).vertices, scene(triangles).indices, kSize,
+                                     kSize, kSubpixelBits, clipkit::raster::TieRule::bottom_left))
+             .first;
+  return it->second;
 }
 
 // Pixels (not exactly tied) where fb does not show the nearest surface's colour.
-std::size_t wrong_pixels(const Framebuffer& fb, std::size_t* checked) {
-  const auto& ns = oracle();
-  const Scene& s = scene();
+std::size_t wrong_pixels(const Framebuffer& fb, std::size_t triangles, std::size_t* checked) {
+  const auto& ns = oracle(triangles);
+  const Scene& s = scene(triangles);
   std::size_t wrong = 0, n = 0;
   for (std::size_t p = 0; p < ns.nearest.size(); ++p) {
     if (ns.tied[p]) continue;
@@ -156,29 +172,32 @@ struct Prepared {
   bool is_clipkit = false;
 };
 
-Prepared clipkit_impl() {
+Prepared clipkit_impl(std::size_t triangles, bool index) {
   Prepared p;
   p.is_clipkit = true;
-  p.pass = [] {
-    const Scene& s = scene();
+  clipkit::raster::DepthSortOptions so;
+  so.spatial_index = index;
+  p.pass = [triangles, so] {
+    const Scene& s = scene(triangles);
     std::vector<PainterPiece> pieces =
-        clipkit::raster::depth_sort(s.vertices, s.indices, kSubpixelBits);
+        clipkit::raster::depth_sort(s.vertices, s.indices, kSubpixelBits, nullptr, so);
     benchmark::DoNotOptimize(pieces.data());
   };
-  p.check = [] {
-    const Scene& s = scene();
+  p.check = [triangles, so] {
+    const Scene& s = scene(triangles);
     Verdict v;
     const std::vector<PainterPiece> pieces =
-        clipkit::raster::depth_sort(s.vertices, s.indices, kSubpixelBits, &v.stats);
+        clipkit::raster::depth_sort(s.vertices, s.indices, kSubpixelBits, &v.stats, so);
     Framebuffer fb(kSize, kSize);
     clipkit::raster::draw_depth_sorted(fb, s.vertices, s.indices, pieces, draw_options());
     std::size_t checked = 0;
-    v.wrong = wrong_pixels(fb, &checked);
+    v.wrong = wrong_pixels(fb, triangles, &checked);
     v.ok = v.wrong == 0;
     std::ostringstream os;
-    os << "pipeline/painter/clipkit_exact_depth_sort: " << kTriangles << " triangles -> "
-       << v.stats.output << " pieces (" << v.stats.splits << " splits, " << v.stats.cycles
-       << " from cycles, " << v.stats.swaps << " swaps, " << v.stats.comparisons
+    os << "pipeline/painter/clipkit_exact_depth_sort" << (so.spatial_index ? "" : "_scan") << "/"
+       << triangles << ": " << triangles << " triangles -> " << v.stats.output << " pieces ("
+       << v.stats.splits << " splits, " << v.stats.cycles << " from cycles, " << v.stats.swaps
+       << " swaps, " << v.stats.comparisons
        << " comparisons); painted, against the exact nearest surface at " << checked
        << " untied pixels: " << v.wrong << " wrong (must be 0)" << (v.ok ? ": ok" : ": MISMATCH");
     v.message = os.str();
@@ -190,7 +209,7 @@ Prepared clipkit_impl() {
 // Triangle indices, farthest max z first (ties by index).
 std::vector<std::uint32_t> sort_by_max_z(const Scene& s, std::vector<std::uint32_t> order,
                                          std::vector<float>& key) {
-  for (std::size_t t = 0; t < kTriangles; ++t)
+  for (std::size_t t = 0; t < key.size(); ++t)
     key[t] = std::max({s.vertices[s.indices[3 * t]].z, s.vertices[s.indices[3 * t + 1]].z,
                        s.vertices[s.indices[3 * t + 2]].z});
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -199,17 +218,17 @@ std::vector<std::uint32_t> sort_by_max_z(const Scene& s, std::vector<std::uint32
   return order;
 }
 
-Prepared naive_impl() {
+Prepared naive_impl(std::size_t triangles) {
   Prepared p;
-  auto order = std::make_shared<std::vector<std::uint32_t>>(kTriangles);
-  auto key = std::make_shared<std::vector<float>>(kTriangles);
+  auto order = std::make_shared<std::vector<std::uint32_t>>(triangles);
+  auto key = std::make_shared<std::vector<float>>(triangles);
   std::iota(order->begin(), order->end(), 0u);
-  p.pass = [order, key] {
-    std::vector<std::uint32_t> sorted = sort_by_max_z(scene(), *order, *key);
+  p.pass = [order, key, triangles] {
+    std::vector<std::uint32_t> sorted = sort_by_max_z(scene(triangles), *order, *key);
     benchmark::DoNotOptimize(sorted.data());
   };
-  p.check = [order, key] {
-    const Scene& s = scene();
+  p.check = [order, key, triangles] {
+    const Scene& s = scene(triangles);
     const std::vector<std::uint32_t> sorted = sort_by_max_z(s, *order, *key);
     std::vector<std::uint32_t> idx;
     for (const std::uint32_t t : sorted)
@@ -220,9 +239,10 @@ Prepared naive_impl() {
     clipkit::raster::draw_triangles(fb, s.vertices, idx, o);
     Verdict v;
     std::size_t checked = 0;
-    v.wrong = wrong_pixels(fb, &checked);
+    v.wrong = wrong_pixels(fb, triangles, &checked);
     std::ostringstream os;
-    os << "pipeline/painter/naive_sort_max_z: painted in max-z order, against the exact nearest "
+    os << "pipeline/painter/naive_sort_max_z/" << triangles
+       << ": painted in max-z order, against the exact nearest "
           "surface at "
        << checked << " untied pixels: " << v.wrong << " wrong (reported, not a failure)";
     v.message = os.str();
@@ -232,15 +252,23 @@ Prepared naive_impl() {
 }
 
 struct Impl {
-  const char* name;
+  std::string name;
+  std::size_t triangles;
   std::function<Prepared()> prepare;
 };
 
 const std::vector<Impl>& impls() {
-  static const std::vector<Impl> v = {
-      {"clipkit_exact_depth_sort", [] { return clipkit_impl(); }},
-      {"naive_sort_max_z", [] { return naive_impl(); }},
-  };
+  static const std::vector<Impl> v = [] {
+    std::vector<Impl> r;
+    for (const std::size_t n : {std::size_t{10'000}, std::size_t{100'000}}) {
+      const std::string suffix = "/" + std::to_string(n);
+      r.push_back({"clipkit_exact_depth_sort" + suffix, n, [n] { return clipkit_impl(n, true); }});
+      r.push_back(
+          {"clipkit_exact_depth_sort_scan" + suffix, n, [n] { return clipkit_impl(n, false); }});
+      r.push_back({"naive_sort_max_z" + suffix, n, [n] { return naive_impl(n); }});
+    }
+    return r;
+  }();
   return v;
 }
 
@@ -251,7 +279,7 @@ void run(benchmark::State& bstate, const Impl& impl) {
                                               [&] { return impl.prepare(); });
   if (!run_checked(bstate, s, [&] { s.prepared.pass(); })) return;
   bstate.SetItemsProcessed(static_cast<std::int64_t>(bstate.iterations()) *
-                           static_cast<std::int64_t>(kTriangles));
+                           static_cast<std::int64_t>(impl.triangles));
   bstate.counters["per_sort"] = benchmark::Counter(
       1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   bstate.counters["wrong"] = static_cast<double>(s.verdict.wrong);

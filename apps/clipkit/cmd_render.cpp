@@ -62,6 +62,13 @@ options:
   --stats             print one line of pipeline counts:
                       polygons=P clipped_away=C culled=U degenerate=D triangles=T
                       and with --hsr painter also pieces=N swaps=S splits=K cycles=Y
+                      comparisons=C
+  --max-pieces N      with --hsr painter: fail (exit 2) when the depth order
+                      needs more than N pieces (default 16 per triangle +
+                      65536; interpenetrating triangles are split, and a soup
+                      of large ones needs about n^2 pieces)
+  --max-comparisons N with --hsr painter: fail when the sort needs more than N
+                      polygon comparisons (default 2048 per triangle + 2^28)
   -h, --help          this text
 
 Colour of a vertex or face: base * (ambient + diffuse * max(0, n . l)),
@@ -90,6 +97,7 @@ struct RenderSettings {
   raster::ShadeOptions shade;
   raster::Rgba8 background{255, 255, 255, 255};
   bool stats = false;
+  raster::DepthSortOptions sort;
 };
 
 // Comma-separated numbers (exact decimals or p/q), each rounded to the
@@ -231,6 +239,12 @@ RenderSettings parse_settings(const ParsedArgs& a) {
         throw CliError{"--color", "component " + format_double(c) + " is not in [0, 1]"};
   }
   if (a.has("background")) s.background = parse_background(a.get("background", ""));
+  if (a.has("max-pieces"))
+    s.sort.max_pieces =
+        static_cast<std::size_t>(parse_count("--max-pieces", a.get("max-pieces", ""), 1, 1L << 40));
+  if (a.has("max-comparisons"))
+    s.sort.max_comparisons = static_cast<std::uint64_t>(
+        parse_count("--max-comparisons", a.get("max-comparisons", ""), 1, 1L << 62));
   s.stats = a.flag("stats");
   return s;
 }
@@ -282,6 +296,8 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
                                    {"diffuse", true},
                                    {"color", true},
                                    {"background", true},
+                                   {"max-pieces", true},
+                                   {"max-comparisons", true},
                                    {"stats", false}});
   if (a.help) {
     out = kRenderHelp;
@@ -369,7 +385,7 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
       const raster::AssembledTriangles tri =
           raster::assemble_triangles(shaded.positions, shaded.colors, shaded.polygons, po);
       st = tri.stats;
-      raster::draw_painter(fb, tri.vertices, tri.indices, po.draw, &sort);
+      raster::draw_painter(fb, tri.vertices, tri.indices, po.draw, &sort, s.sort);
     } else {
       st = raster::draw_polygons(fb, shaded.positions, shaded.colors, shaded.polygons, po);
     }
@@ -389,7 +405,8 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
           (s.hsr == HiddenSurface::painter
                ? " pieces=" + std::to_string(sort.output) + " swaps=" + std::to_string(sort.swaps) +
                      " splits=" + std::to_string(sort.splits) +
-                     " cycles=" + std::to_string(sort.cycles)
+                     " cycles=" + std::to_string(sort.cycles) +
+                     " comparisons=" + std::to_string(sort.comparisons)
                : std::string()) +
           "\n";
   return 0;

@@ -161,8 +161,8 @@ void scene_section(Report& r, const DemoOptions& opt, const std::string& n) {
       "algorithm (depth sort far to near with the seed's five tests, exact, then painted "
       "with no depth test). Depth sort: " +
       std::to_string(s.stats.comparisons) +
-      " comparisons of overlapping z-extents, decided by "
-      "tests 1&ndash;5: " +
+      " comparisons (pairs sharing a screen-space bin with overlapping z-extents), decided "
+      "by tests 1&ndash;5: " +
       std::to_string(s.stats.passed_by_test[0]) + ", " + std::to_string(s.stats.passed_by_test[1]) +
       ", " + std::to_string(s.stats.passed_by_test[2]) + ", " +
       std::to_string(s.stats.passed_by_test[3]) + ", " + std::to_string(s.stats.passed_by_test[4]) +

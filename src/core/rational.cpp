@@ -130,6 +130,44 @@ std::string format_double(double v) {
   return std::string(buf, res.ptr);
 }
 
+namespace {
+
+// |v| (nonzero) as d.ddddddddddddddddeE: 17 significant digits, the nearest
+// (ties away from zero), or the exact p/q when |E| > kMaxDecimalExponent.
+std::string scientific_or_exact(const Rational& v) {
+  const mpz_class num = abs(v.get_num()), den = v.get_den();
+  // e = floor(log10 |v|): the digit counts give it within one; adjust.
+  long e = static_cast<long>(mpz_sizeinbase(num.get_mpz_t(), 10)) -
+           static_cast<long>(mpz_sizeinbase(den.get_mpz_t(), 10));
+  auto at_least_pow10 = [&](long k) {  // |v| >= 10^k
+    return k >= 0 ? num >= den * pow10(static_cast<unsigned long>(k))
+                  : num * pow10(static_cast<unsigned long>(-k)) >= den;
+  };
+  while (!at_least_pow10(e)) --e;
+  while (at_least_pow10(e + 1)) ++e;
+  if (e > kMaxDecimalExponent || e < -kMaxDecimalExponent) return to_string(v);
+  // q = round(|v| 10^(16 - e)), in [10^16, 10^17].
+  const long shift = 16 - e;
+  mpz_class n = num, d = den;
+  if (shift >= 0)
+    n *= pow10(static_cast<unsigned long>(shift));
+  else
+    d *= pow10(static_cast<unsigned long>(-shift));
+  mpz_class q = (2 * n + d) / (2 * d);
+  if (q == pow10(17)) {
+    q = pow10(16);
+    ++e;
+  }
+  std::string digits = q.get_str();
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  std::string out = sgn(v) < 0 ? "-" : "";
+  out += digits[0];
+  if (digits.size() > 1) out += "." + digits.substr(1);
+  return out + "e" + std::to_string(e);
+}
+
+}  // namespace
+
 std::string to_decimal_string(const Rational& v) {
   if (v.get_den() == 1) return v.get_num().get_str();
   // A terminating decimal is printed exactly; otherwise the nearest double.
@@ -156,7 +194,14 @@ std::string to_decimal_string(const Rational& v) {
     if (s.back() == '.') s.pop_back();
     return neg ? "-" + s : s;
   }
-  return format_double(round_to_double(v));
+  const double nearest = round_to_double(v);
+  // Within the normal double range the nearest double's shortest decimal
+  // reads back as that double. Outside it (inf, 0 or a subnormal for a value
+  // that is not), 17 significant digits, rounded exactly; beyond the exponent
+  // the reader takes, the exact p/q.
+  if (std::isfinite(nearest) && std::fabs(nearest) >= std::numeric_limits<double>::min())
+    return format_double(nearest);
+  return scientific_or_exact(v);
 }
 
 Rational rational_from_double(double v) {

@@ -56,10 +56,17 @@ int sign_of(const Rational& r) {
   return (s > 0) - (s < 0);
 }
 
+constexpr std::uint32_t kNoPlane = std::numeric_limits<std::uint32_t>::max();
+
 struct Vert {
   Point3R p;
   std::array<double, 3> d{};  // nearest doubles
   bool ok = false;            // the filters apply (see above)
+  // Planes the vertex lies on exactly, whose side tests would otherwise go
+  // to rationals every time: for a split's new vertex, the cutting plane and
+  // a plane its edge lay in (both ends on it: an earlier cut's edge).
+  std::array<std::uint32_t, 2> on_plane{kNoPlane, kNoPlane};
+  bool on(std::uint32_t plane) const { return on_plane[0] == plane || on_plane[1] == plane; }
 };
 
 Vert make_vert(Point3R p) {
@@ -198,18 +205,145 @@ int depth_side(const Vert& v, const Plane& pl, const Poly& src) {
   return pl.orient * sign_of(plane_det(v, pl, src));
 }
 
+// ---- screen-space bins -----------------------------------------------------------
+//
+// A uniform grid over the input's (x, y) extent. Each piece is registered in
+// every cell its double bounding box meets. The cell of a coordinate is
+// floor((x - x0) * scale), clamped: monotone in x (each step rounds
+// monotonically), so two pieces whose exact boxes overlap with positive
+// length on both axes (then their double boxes overlap or touch) share a
+// cell. Cells hold singly linked lists of piece ids in one node pool; the
+// nodes of pieces that are gone are unlinked while a list is walked and
+// reused.
+class BinGrid {
+ public:
+  using Box = std::array<double, 3>;
+
+  // Sizes the cells for these boxes: about the average box's width and
+  // height, at most 2n + 16 cells.
+  void size_for(std::span<const Box> lo, std::span<const Box> hi) {
+    const std::size_t n = lo.size();
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    double sum_w = 0, sum_h = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      x0 = std::min(x0, lo[i][0]);
+      y0 = std::min(y0, lo[i][1]);
+      x1 = std::max(x1, hi[i][0]);
+      y1 = std::max(y1, hi[i][1]);
+      sum_w += hi[i][0] - lo[i][0];
+      sum_h += hi[i][1] - lo[i][1];
+    }
+    if (n == 0) return;
+    x0_ = x0;
+    y0_ = y0;
+    const double w = x1 - x0, h = y1 - y0;
+    double nx = sum_w > 0 ? w / (sum_w / double(n)) : 1,
+           ny = sum_h > 0 ? h / (sum_h / double(n)) : 1;
+    nx = std::clamp(nx, 1.0, 4096.0);
+    ny = std::clamp(ny, 1.0, 4096.0);
+    const double cap = 2.0 * double(n) + 16;
+    if (nx * ny > cap) {
+      const double f = std::sqrt(cap / (nx * ny));
+      nx = std::max(1.0, nx * f);
+      ny = std::max(1.0, ny * f);
+    }
+    nx_ = static_cast<int>(nx);
+    ny_ = static_cast<int>(ny);
+    sx_ = w > 0 ? nx_ / w : 0;
+    sy_ = h > 0 ? ny_ / h : 0;
+    head_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), kNone);
+    nodes_.clear();
+    nodes_.reserve(4 * n);
+    free_ = kNone;
+  }
+
+  void add(std::uint32_t id, const Box& lo, const Box& hi) {
+    const int c0 = col(lo[0]), c1 = col(hi[0]), r0 = row(lo[1]), r1 = row(hi[1]);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        std::uint32_t& head = head_[cell(c, r)];
+        std::uint32_t node = free_;
+        if (node != kNone) {
+          free_ = nodes_[node].next;
+          nodes_[node] = {id, head};
+        } else {
+          node = static_cast<std::uint32_t>(nodes_.size());
+          nodes_.push_back({id, head});
+        }
+        head = node;
+      }
+  }
+
+  std::size_t cells() const { return head_.size(); }
+  std::size_t cells_met(const Box& lo, const Box& hi) const {
+    return static_cast<std::size_t>(col(hi[0]) - col(lo[0]) + 1) *
+           static_cast<std::size_t>(row(hi[1]) - row(lo[1]) + 1);
+  }
+
+  // visit(id) for every live id in the cells the box meets (an id once per
+  // cell it is in); ids with alive(id) false are unlinked.
+  template <class Alive, class Visit>
+  void for_each_in(const Box& lo, const Box& hi, Alive alive, Visit visit) {
+    const int c0 = col(lo[0]), c1 = col(hi[0]), r0 = row(lo[1]), r1 = row(hi[1]);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        std::uint32_t* link = &head_[cell(c, r)];
+        while (*link != kNone) {
+          Node& nd = nodes_[*link];
+          if (!alive(nd.id)) {
+            const std::uint32_t dead = *link;
+            *link = nd.next;
+            nd.next = free_;
+            free_ = dead;
+            continue;
+          }
+          visit(nd.id);
+          link = &nd.next;
+        }
+      }
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  struct Node {
+    std::uint32_t id, next;
+  };
+  int col(double x) const { return index(x, x0_, sx_, nx_); }
+  int row(double y) const { return index(y, y0_, sy_, ny_); }
+  static int index(double v, double v0, double scale, int n) {
+    const double t = std::floor((v - v0) * scale);
+    return t <= 0 ? 0 : (t >= n - 1 ? n - 1 : static_cast<int>(t));
+  }
+  std::size_t cell(int c, int r) const {
+    return static_cast<std::size_t>(r) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(c);
+  }
+
+  double x0_ = 0, y0_ = 0, sx_ = 0, sy_ = 0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> head_{kNone};
+  std::vector<Node> nodes_;
+  std::uint32_t free_ = kNone;
+};
+
 // ---- the depth sort -----------------------------------------------------------------
 
 class DepthSorter {
  public:
-  DepthSorter(std::vector<Poly> polys, std::vector<Plane> planes, DepthSortStats& stats)
-      : polys_(std::move(polys)), planes_(std::move(planes)), st_(stats) {
+  DepthSorter(const char* who, std::vector<Poly> polys, std::vector<Plane> planes,
+              DepthSortStats& stats, const DepthSortOptions& options)
+      : who_(who), polys_(std::move(polys)), planes_(std::move(planes)), st_(stats) {
     // The pieces of a polygon are unions of the cells that the other m
     // planes' lines cut it into, at most 1 + m + m (m - 1) / 2, and every
     // split makes one more: a bound that only a bug could exceed (it turns
     // a broken termination argument into an error instead of a hang).
     const std::size_t m = planes_.empty() ? 0 : planes_.size() - 1;
     split_budget_ = polys_.size() * (m + m * (m - 1) / 2);
+    use_grid_ = options.spatial_index;
+    max_pieces_ = options.max_pieces != 0 ? options.max_pieces : 16 * st_.input + 65536;
+    max_comparisons_ = options.max_comparisons != 0
+                           ? options.max_comparisons
+                           : 2048 * std::uint64_t{st_.input} + (std::uint64_t{1} << 28);
   }
 
   std::vector<PainterPiece> run();
@@ -229,6 +363,16 @@ class DepthSorter {
   };
 
   Entry entry_of(std::uint32_t id) const;
+  // How Q's z-extent meets P's: -1 Q is nowhere farther than P is anywhere
+  // (nor is any later Q in list order), 0 they only touch and it cannot
+  // matter, 1 they overlap: compare.
+  int z_relation(const Entry& ep, const Entry& eq) const;
+  // Compares head P with Q; true when Q blocks P (then the swap or split is
+  // done).
+  bool blocks(std::uint32_t p, const Entry& ep, const Entry& eq);
+  // The candidates for head P from the bins, in list order, into cand_.
+  void gather(std::uint32_t p, const Entry& ep);
+  void add_piece(std::uint32_t id);
   // The list order: farthest z (max z) first; ties by id.
   bool farther_first(const Entry& a, const Entry& b) const;
   void sort_by_farthest_z();
@@ -237,7 +381,7 @@ class DepthSorter {
   bool next_head();
   // max_k(a) <= min_k(b): a lies (weakly) before b along axis k.
   bool before_on_axis(const Entry& a, const Entry& b, int k) const;
-  Sides sides_of(const Poly& x, const Plane& pl) const;
+  Sides sides_of(const Poly& x, std::uint32_t plane) const;
   // Tests 1..5 in order; the first that shows P can be painted before Q, or 0.
   int first_passing_test(const Entry& ep, const Entry& eq, Sides& pq, Sides& qp) const;
   // Tests 3' and 4' (after 1..5 failed): Q can be painted before P.
@@ -251,6 +395,7 @@ class DepthSorter {
   void output(std::uint32_t p);
   void insert_listed(std::uint32_t id);
 
+  const char* who_;          // the public function, for messages
   std::vector<Poly> polys_;  // never shrinks: planes refer to vertices of the originals
   std::vector<Plane> planes_;
   std::vector<Mark> mark_;
@@ -260,6 +405,14 @@ class DepthSorter {
   std::vector<std::uint32_t> chain_;  // the moved polygons, in order of moving; P last
   std::vector<std::uint32_t> out_;    // painting order
   std::size_t split_budget_ = 0;
+  bool use_grid_ = true;
+  std::size_t max_pieces_ = 0;
+  std::uint64_t max_comparisons_ = 0;
+  std::vector<Entry> entries_;  // by id
+  BinGrid grid_;
+  std::vector<std::uint32_t> stamp_;  // by id: the query that last saw it
+  std::uint32_t query_ = 0;
+  std::vector<Entry> cand_;
   DepthSortStats& st_;
 };
 
@@ -282,12 +435,92 @@ bool DepthSorter::farther_first(const Entry& a, const Entry& b) const {
 }
 
 void DepthSorter::sort_by_farthest_z() {
-  order_.resize(polys_.size());
-  for (std::uint32_t i = 0; i < polys_.size(); ++i) order_[i] = entry_of(i);
+  const std::size_t n = polys_.size();
+  entries_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) entries_[i] = entry_of(i);
+  order_ = entries_;
   std::sort(order_.begin(), order_.end(),
             [this](const Entry& a, const Entry& b) { return farther_first(a, b); });
-  mark_.assign(polys_.size(), Mark::listed);
-  live_ = polys_.size();
+  mark_.assign(n, Mark::listed);
+  live_ = n;
+  if (!use_grid_) return;
+  std::vector<BinGrid::Box> lo(n), hi(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = entries_[i].lo;
+    hi[i] = entries_[i].hi;
+  }
+  grid_.size_for(lo, hi);
+  stamp_.assign(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) grid_.add(i, entries_[i].lo, entries_[i].hi);
+}
+
+void DepthSorter::add_piece(std::uint32_t id) {
+  entries_.push_back(entry_of(id));
+  mark_.push_back(Mark::listed);
+  ++live_;
+  if (use_grid_) {
+    stamp_.push_back(0);
+    grid_.add(id, entries_[id].lo, entries_[id].hi);
+  }
+  insert_listed(id);
+}
+
+int DepthSorter::z_relation(const Entry& ep, const Entry& eq) const {
+  // Where the extents only touch, a tie is possible, and it matters (the
+  // index rule) only for two polygons in one plane: both of constant depth.
+  if (eq.hi[2] < ep.lo[2]) return -1;
+  if (eq.hi[2] > ep.lo[2]) return 1;
+  const Poly &pp = polys_[ep.id], &pq = polys_[eq.id];
+  const int zc = compare_coord(pq.hi_vert(2), pp.lo_vert(2), 2, pq.exact && pp.exact);
+  return zc != 0 ? zc : (pp.flat && pq.flat ? 1 : 0);
+}
+
+void DepthSorter::gather(std::uint32_t p, const Entry& ep) {
+  cand_.clear();
+  if (++query_ == 0) {  // wrapped: no stamp may look current
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    query_ = 1;
+  }
+  stamp_[p] = query_;
+  grid_.for_each_in(
+      ep.lo, ep.hi, [this](std::uint32_t q) { return mark_[q] != Mark::gone; },
+      [&](std::uint32_t q) {
+        if (stamp_[q] == query_) return;
+        stamp_[q] = query_;
+        const Entry& eq = entries_[q];
+        if (z_relation(ep, eq) > 0) cand_.push_back(eq);
+      });
+  // A heap with the first in list order on top: the scan usually stops
+  // after a few (linear set-up, log per candidate taken).
+  std::make_heap(cand_.begin(), cand_.end(),
+                 [this](const Entry& a, const Entry& b) { return farther_first(b, a); });
+}
+
+bool DepthSorter::blocks(std::uint32_t p, const Entry& ep, const Entry& eq) {
+  if (++st_.comparisons > max_comparisons_)
+    throw LimitExceeded(std::string(who_) + ": the depth order needs more than " +
+                        std::to_string(max_comparisons_) +
+                        " comparisons (DepthSortOptions::max_comparisons; default 2048 per "
+                        "triangle + 2^28): the triangles overlap in depth and on screen too "
+                        "often for the painter's algorithm; use the z-buffer or raise the limit");
+  const std::uint32_t q = eq.id;
+  Sides pq, qp;
+  const int t = first_passing_test(ep, eq, pq, qp);
+  if (t != 0) {
+    ++st_.passed_by_test[static_cast<std::size_t>(t - 1)];
+    return false;
+  }
+  if (!reversed_test_passes(polys_[p], polys_[q], pq, qp)) {
+    split(p, q);  // P and Q each straddle the other's plane
+  } else if (mark_[q] == Mark::listed) {
+    mark_[q] = Mark::moved;  // Q moves ahead of P and becomes P
+    chain_.push_back(q);
+    ++st_.swaps;
+  } else {
+    const auto it = std::find(chain_.begin(), chain_.end(), q);
+    split_cycle(static_cast<std::size_t>(it - chain_.begin()));
+  }
+  return true;
 }
 
 bool DepthSorter::next_head() {
@@ -306,11 +539,12 @@ bool DepthSorter::before_on_axis(const Entry& a, const Entry& b, int k) const {
   return compare_coord(pa.hi_vert(k), pb.lo_vert(k), k, pa.exact && pb.exact) <= 0;
 }
 
-DepthSorter::Sides DepthSorter::sides_of(const Poly& x, const Plane& pl) const {
+DepthSorter::Sides DepthSorter::sides_of(const Poly& x, std::uint32_t plane) const {
   Sides s;
+  const Plane& pl = planes_[plane];
   const Poly& src = polys_[pl.poly];
   for (const Vert& v : x.v) {
-    const int d = depth_side(v, pl, src);
+    const int d = v.on(plane) ? 0 : depth_side(v, pl, src);
     s.far = s.far || d > 0;
     s.near = s.near || d < 0;
     if (s.far && s.near) break;
@@ -325,7 +559,7 @@ int DepthSorter::first_passing_test(const Entry& ep, const Entry& eq, Sides& pq,
   const Poly &p = polys_[ep.id], &q = polys_[eq.id];
   // Pieces of one polygon tile it: their interiors are disjoint (test 5).
   if (p.plane == q.plane) return 5;
-  pq = sides_of(p, planes_[q.plane]);
+  pq = sides_of(p, q.plane);
   if (pq.coplanar()) {
     // One plane: the lower source index is painted last (it wins the tie).
     if (p.source > q.source) return 3;  // and test 4 is the same question
@@ -333,7 +567,7 @@ int DepthSorter::first_passing_test(const Entry& ep, const Entry& eq, Sides& pq,
     // 3: no vertex of P strictly nearer than Q's plane.
     if (!pq.near) return 3;
     // 4: no vertex of Q strictly farther than P's plane.
-    qp = sides_of(q, planes_[p.plane]);
+    qp = sides_of(q, p.plane);
     if (!qp.far) return 4;
   }
   // 5: the projections do not overlap.
@@ -375,6 +609,13 @@ bool DepthSorter::separated_by_an_edge_of(const Poly& a, const Poly& b) const {
 void DepthSorter::split(std::uint32_t x, std::uint32_t y) {
   if (st_.splits == split_budget_)
     throw std::logic_error("depth_sort: more splits than the arrangement bound");
+  if (polys_.size() - st_.splits >= max_pieces_)  // pieces: the originals + one per split
+    throw LimitExceeded(std::string(who_) + ": the depth order needs more than " +
+                        std::to_string(max_pieces_) +
+                        " pieces (DepthSortOptions::max_pieces; default 16 per triangle + "
+                        "65,536): the triangles interpenetrate or overlap cyclically so often "
+                        "that splitting them grows without bound; use the z-buffer or raise the "
+                        "limit");
   const Plane& pl = planes_[polys_[y].plane];
   const Poly& px = polys_[x];
   const std::size_t n = px.v.size();
@@ -383,7 +624,9 @@ void DepthSorter::split(std::uint32_t x, std::uint32_t y) {
   // are strictly on both sides is at t = det_i / (det_i - det_j).
   std::vector<Rational> det(n);
   std::vector<int> side(n);
+  const std::uint32_t cut = polys_[y].plane;
   for (std::size_t i = 0; i < n; ++i) {
+    if (px.v[i].on(cut)) continue;  // det 0, side 0
     det[i] = plane_det(px.v[i], pl, polys_[pl.poly]);
     side[i] = pl.orient * sign_of(det[i]);
   }
@@ -397,6 +640,9 @@ void DepthSorter::split(std::uint32_t x, std::uint32_t y) {
       Point3R c;
       for (int k = 0; k < 3; ++k) c[k] = px.v[i].p[k] + t * (px.v[j].p[k] - px.v[i].p[k]);
       Vert cv = make_vert(std::move(c));
+      cv.on_plane[0] = cut;
+      for (const std::uint32_t e : px.v[i].on_plane)
+        if (e != kNoPlane && px.v[j].on(e)) cv.on_plane[1] = e;
       a.v.push_back(cv);
       b.v.push_back(std::move(cv));
     }
@@ -424,9 +670,7 @@ void DepthSorter::split(std::uint32_t x, std::uint32_t y) {
   for (Poly* piece : {&a, &b}) {
     const auto id = static_cast<std::uint32_t>(polys_.size());
     polys_.push_back(std::move(*piece));
-    mark_.push_back(Mark::listed);
-    ++live_;
-    insert_listed(id);
+    add_piece(id);
   }
 }
 
@@ -438,7 +682,7 @@ void DepthSorter::split_cycle(std::size_t from) {
     for (std::size_t j = chain_.size(); j-- > from;) {
       const std::uint32_t x = chain_[i], y = chain_[j];
       if (polys_[x].plane == polys_[y].plane) continue;
-      const Sides s = sides_of(polys_[x], planes_[polys_[y].plane]);
+      const Sides s = sides_of(polys_[x], polys_[y].plane);
       if (s.far && s.near) {
         split(x, y);
         return;
@@ -479,39 +723,35 @@ std::vector<PainterPiece> DepthSorter::run() {
   sort_by_farthest_z();
   while (next_head()) {
     const std::uint32_t p = chain_.back();
-    const Entry ep = entry_of(p);
-    const Poly& pp = polys_[p];
+    const Entry ep = entries_[p];
     bool blocked = false;
-    for (std::size_t k = first_; k < order_.size() && !blocked; ++k) {
-      const Entry& eq = order_[k];
-      const std::uint32_t q = eq.id;
-      if (q == p || mark_[q] == Mark::gone) continue;
-      // The list is in farthest-z order: from here on Q is nowhere farther
-      // than P is anywhere, so P can be painted before it. Where the
-      // extents only touch, a tie is possible, and it matters (the index
-      // rule) only for two polygons in one plane: both of constant depth.
-      int zc = eq.hi[2] < ep.lo[2] ? -1 : (eq.hi[2] > ep.lo[2] ? 1 : 2);
-      if (zc == 2)
-        zc = compare_coord(polys_[q].hi_vert(2), pp.lo_vert(2), 2, polys_[q].exact && pp.exact);
-      if (zc < 0) break;
-      if (zc == 0 && !(pp.flat && polys_[q].flat)) continue;
-      ++st_.comparisons;
-      Sides pq, qp;
-      const int t = first_passing_test(ep, eq, pq, qp);
-      if (t != 0) {
-        ++st_.passed_by_test[static_cast<std::size_t>(t - 1)];
-        continue;
+    if (use_grid_ && grid_.cells_met(ep.lo, ep.hi) * 16 <= grid_.cells()) {
+      // Only pieces sharing a bin can fail tests 1 and 2; taken in list
+      // order, the first that blocks P is the one the full scan finds. (P
+      // meeting a sixteenth of the bins or more: the scan, which stops at the
+      // first blocking Q, is cheaper than gathering.)
+      gather(p, ep);
+      const auto after = [this](const Entry& a, const Entry& b) { return farther_first(b, a); };
+      for (auto end = cand_.end(); end != cand_.begin(); --end) {
+        std::pop_heap(cand_.begin(), end, after);
+        if (blocks(p, ep, end[-1])) {
+          blocked = true;
+          break;
+        }
       }
-      blocked = true;
-      if (!reversed_test_passes(pp, polys_[q], pq, qp)) {
-        split(p, q);  // P and Q each straddle the other's plane
-      } else if (mark_[q] == Mark::listed) {
-        mark_[q] = Mark::moved;  // Q moves ahead of P and becomes P
-        chain_.push_back(q);
-        ++st_.swaps;
-      } else {
-        const auto it = std::find(chain_.begin(), chain_.end(), q);
-        split_cycle(static_cast<std::size_t>(it - chain_.begin()));
+    } else {
+      for (std::size_t k = first_; k < order_.size(); ++k) {
+        const Entry& eq = order_[k];
+        if (eq.id == p || mark_[eq.id] == Mark::gone) continue;
+        // The list is in farthest-z order: from here on Q is nowhere
+        // farther than P is anywhere, so P can be painted before it.
+        const int z = z_relation(ep, eq);
+        if (z < 0) break;
+        if (z == 0) continue;
+        if (blocks(p, ep, eq)) {
+          blocked = true;
+          break;
+        }
       }
     }
     if (!blocked) output(p);
@@ -579,9 +819,9 @@ Vert grid_vert(const Vertex& v, int bits) {
   return r;
 }
 
-std::vector<PainterPiece> sort_unchecked(std::span<const Vertex> vertices,
+std::vector<PainterPiece> sort_unchecked(const char* who, std::span<const Vertex> vertices,
                                          std::span<const std::uint32_t> indices, int bits,
-                                         DepthSortStats& st) {
+                                         DepthSortStats& st, const DepthSortOptions& options) {
   std::vector<Poly> polys;
   std::vector<Plane> planes;
   const std::size_t n = indices.size() / 3;
@@ -608,7 +848,7 @@ std::vector<PainterPiece> sort_unchecked(std::span<const Vertex> vertices,
     planes.push_back(make_plane(p, static_cast<std::uint32_t>(polys.size()), {0, 1, 2}, p.orient));
     polys.push_back(std::move(p));
   }
-  return DepthSorter(std::move(polys), std::move(planes), st).run();
+  return DepthSorter(who, std::move(polys), std::move(planes), st, options).run();
 }
 
 std::string describe(const Point3R& p) {
@@ -698,17 +938,18 @@ void check_pieces(std::span<const PainterPiece> pieces, std::size_t triangles) {
 
 std::vector<PainterPiece> depth_sort(std::span<const Vertex> vertices,
                                      std::span<const std::uint32_t> indices, int subpixel_bits,
-                                     DepthSortStats* stats) {
+                                     DepthSortStats* stats, const DepthSortOptions& options) {
   check_subpixel_bits("depth_sort", subpixel_bits);
   check_triangles("depth_sort", vertices, indices, false);
   DepthSortStats local;
   DepthSortStats& st = stats != nullptr ? *stats : local;
   st = DepthSortStats{};
-  return sort_unchecked(vertices, indices, subpixel_bits, st);
+  return sort_unchecked("depth_sort", vertices, indices, subpixel_bits, st, options);
 }
 
 std::vector<PainterPiece> depth_sort_polygons(std::span<const std::vector<Point3R>> polygons,
-                                              DepthSortStats* stats) {
+                                              DepthSortStats* stats,
+                                              const DepthSortOptions& options) {
   DepthSortStats local;
   DepthSortStats& st = stats != nullptr ? *stats : local;
   DepthSortStats counts;
@@ -773,7 +1014,7 @@ std::vector<PainterPiece> depth_sort_polygons(std::span<const std::vector<Point3
     polys.push_back(std::move(p));
   }
   st = counts;
-  return DepthSorter(std::move(polys), std::move(planes), st).run();
+  return DepthSorter("depth_sort_polygons", std::move(polys), std::move(planes), st, options).run();
 }
 
 void draw_depth_sorted(Framebuffer& fb, std::span<const Vertex> vertices,
@@ -787,14 +1028,14 @@ void draw_depth_sorted(Framebuffer& fb, std::span<const Vertex> vertices,
 
 void draw_painter(Framebuffer& fb, std::span<const Vertex> vertices,
                   std::span<const std::uint32_t> indices, const DrawOptions& options,
-                  DepthSortStats* stats) {
+                  DepthSortStats* stats, const DepthSortOptions& sort_options) {
   detail::check_raster_args(fb.width(), fb.height(), options.subpixel_bits);
   check_triangles("draw_painter", vertices, indices, true);
   DepthSortStats local;
   DepthSortStats& st = stats != nullptr ? *stats : local;
   st = DepthSortStats{};
   const std::vector<PainterPiece> pieces =
-      sort_unchecked(vertices, indices, options.subpixel_bits, st);
+      sort_unchecked("draw_painter", vertices, indices, options.subpixel_bits, st, sort_options);
   draw_unchecked(fb, vertices, indices, pieces, options);
 }
 

@@ -114,4 +114,57 @@ expect_raster "5: 200 lines of 2^31 pixels" 10 "raster: 8x8, 200 geometries, 160
   --size 8x8 -o "$WORK/many.pbm"
 expect_image "5: 200 lines of 2^31 pixels" "$WORK/many.pbm"
 
+# ---- 6. the painter's algorithm on a soup: bounded, an error past its limits ----
+# soup N SCALE: N triangles with centres uniform in [-1, 1]^3 and corners up to
+# SCALE away (SCALE 1: corners anywhere, the issue's random soup; large
+# triangles that interpenetrate need about N^2 pieces).
+soup() {
+  python3 - "$1" "$2" <<'EOF'
+import random, sys
+n, s = int(sys.argv[1]), float(sys.argv[2])
+rng = random.Random(17)
+for t in range(n):
+    c = [rng.uniform(-1, 1) for _ in range(3)]
+    for k in range(3):
+        print("v %.6f %.6f %.6f" % tuple(c[i] + rng.uniform(-s, s) for i in range(3)))
+for t in range(n):
+    print("f %d %d %d" % (3 * t + 1, 3 * t + 2, 3 * t + 3))
+EOF
+}
+# expect_render_in NAME SECONDS RC STDERR_PATTERN ARGS...
+expect_render_in() {
+  local name=$1 seconds=$2 want=$3 pattern=$4
+  shift 4
+  checks=$((checks + 1))
+  local rc=0
+  timeout "$seconds" "$CLIPKIT" render "$@" >"$WORK/out" 2>"$WORK/err" || rc=$?
+  if [[ $rc -ne $want ]]; then
+    fail "$name: exit status $rc, expected $want (124: timed out after ${seconds}s); stderr: $(head -c 300 "$WORK/err")"
+  elif [[ -n $pattern ]] && ! grep -Eq -- "$pattern" "$WORK/err"; then
+    fail "$name: stderr does not match '$pattern': $(head -c 300 "$WORK/err")"
+  elif [[ -z $pattern && -s "$WORK/err" ]]; then
+    fail "$name: stderr not empty: $(head -c 300 "$WORK/err")"
+  fi
+}
+soup 3000 1 >"$WORK/soup.obj"
+rm -f "$WORK/soup.png"
+expect_render_in "6: 3,000-triangle random soup, painter" 60 2 \
+  '^clipkit: error: .*soup.obj: draw_painter: the depth order needs more than [0-9]+ (pieces|comparisons) \(DepthSortOptions::max_(pieces|comparisons)' \
+  "$WORK/soup.obj" --hsr painter --cull none -o "$WORK/soup.png"
+checks=$((checks + 1))
+[[ ! -e "$WORK/soup.png" && ! -s "$WORK/out" ]] || fail "6: soup: an image or stdout was written"
+expect_render_in "6: the same soup, --max-pieces 5000" 60 2 \
+  'needs more than 5000 pieces \(DepthSortOptions::max_pieces' \
+  "$WORK/soup.obj" --hsr painter --cull none --max-pieces 5000 -o "$WORK/soup.png"
+expect_render_in "6: the same soup, z-buffer" 60 0 '' "$WORK/soup.obj" --cull none -o "$WORK/soup.png"
+# 3,000 small triangles (corners within 0.1) sort well within the limits.
+soup 3000 0.1 >"$WORK/small.obj"
+expect_render_in "6: 3,000 small random triangles, painter" 60 0 '' \
+  "$WORK/small.obj" --hsr painter --cull none --stats -o "$WORK/small.png"
+checks=$((checks + 1))
+[[ $(cat "$WORK/out") =~ ^polygons=3000\ .*\ pieces=[0-9]+\ swaps=[0-9]+\ splits=[1-9][0-9]*\ cycles=[0-9]+\ comparisons=[0-9]+$ ]] ||
+  fail "6: small soup --stats: $(cat "$WORK/out")"
+expect_render_in "6: --max-comparisons 0 is rejected" 10 2 '--max-comparisons' \
+  "$WORK/small.obj" --hsr painter --max-comparisons 0 -o "$WORK/small.png"
+
 finish

@@ -129,7 +129,7 @@ n=$(distinct_colours "$WORK/front.ppm")
 checks=$((checks + 1))
 run '' render "$WORK/cube.obj" --size 64x64 --shading flat --cull none --hsr painter --stats \
   -o "$WORK/painter.ppm"
-[[ $rc -eq 0 && $(cat "$WORK/out") =~ ^polygons=6\ clipped_away=0\ culled=0\ degenerate=0\ triangles=12\ pieces=1[2-9]\ swaps=[0-9]+\ splits=[0-9]+\ cycles=[0-9]+$ ]] ||
+[[ $rc -eq 0 && $(cat "$WORK/out") =~ ^polygons=6\ clipped_away=0\ culled=0\ degenerate=0\ triangles=12\ pieces=1[2-9]\ swaps=[0-9]+\ splits=[0-9]+\ cycles=[0-9]+\ comparisons=[0-9]+$ ]] ||
   fail "painter --stats: rc $rc, stdout '$(cat "$WORK/out")', stderr '$(cat "$WORK/err")'"
 checks=$((checks + 1))
 cmp -s "$WORK/cube.ppm" "$WORK/painter.ppm" || fail "painter differs from the z-buffer on a cube"

@@ -301,6 +301,28 @@ RC_GTEST_PROP(RasterPainter, picture_does_not_depend_on_input_order, ()) {
               picture(b, s));
 }
 
+// The screen-space bins change nothing but the count of pairs tests 1 and 2
+// decide: the same pieces in the same order as the full scan.
+RC_GTEST_PROP(RasterPainter, spatial_index_gives_the_full_scans_pieces, ()) {
+  const Scene s = gen_scene();
+  ckr::DepthSortOptions scan;
+  scan.spatial_index = false;
+  ckr::DepthSortStats a, b;
+  const std::vector<ckr::PainterPiece> pa = ckr::depth_sort(s.v, s.idx, s.bits, &a);
+  const std::vector<ckr::PainterPiece> pb = ckr::depth_sort(s.v, s.idx, s.bits, &b, scan);
+  RC_ASSERT(pa.size() == pb.size());
+  for (std::size_t k = 0; k < pa.size(); ++k) {
+    RC_ASSERT(pa[k].source == pb[k].source);
+    RC_ASSERT(pa[k].whole == pb[k].whole);
+    RC_ASSERT(pa[k].v == pb[k].v);
+  }
+  RC_ASSERT(a.swaps == b.swaps && a.splits == b.splits && a.cycles == b.cycles);
+  for (std::size_t t = 2; t < 5; ++t) RC_ASSERT(a.passed_by_test[t] == b.passed_by_test[t]);
+  RC_ASSERT(a.comparisons <= b.comparisons);
+  RC_ASSERT(b.comparisons - a.comparisons ==
+            b.passed_by_test[0] + b.passed_by_test[1] - a.passed_by_test[0] - a.passed_by_test[1]);
+}
+
 RC_GTEST_PROP(RasterPainter, pieces_are_convex_planar_and_tile_their_triangle, ()) {
   const Scene s = gen_scene();
   const std::vector<ckr::PainterPiece> pieces = ckr::depth_sort(s.v, s.idx, s.bits);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,8 +31,10 @@ namespace {
 using clipkit::ExactKernel;
 using clipkit::FixedKernel;
 using clipkit::InvalidInput;
+using clipkit::LimitExceeded;
 using clipkit::Rational;
 using clipkit::Ring;
+using clipkit::raster::DepthSortOptions;
 using clipkit::raster::DepthSortStats;
 using clipkit::raster::DrawOptions;
 using clipkit::raster::Framebuffer;
@@ -102,10 +105,10 @@ DrawOptions options_for(const Scene& s, TieRule tie = TieRule::bottom_left) {
   return o;
 }
 
-Framebuffer paint(const Scene& s, DepthSortStats* st = nullptr,
-                  TieRule tie = TieRule::bottom_left) {
+Framebuffer paint(const Scene& s, DepthSortStats* st = nullptr, TieRule tie = TieRule::bottom_left,
+                  const DepthSortOptions& so = {}) {
   Framebuffer fb(kSize, kSize);
-  raster::draw_painter(fb, s.v, s.idx, options_for(s, tie), st);
+  raster::draw_painter(fb, s.v, s.idx, options_for(s, tie), st, so);
   return fb;
 }
 
@@ -234,9 +237,13 @@ struct OneComparison {
   std::size_t mismatches = 0;
 };
 
+// The classic scan (no bins), so the counters show which test decided each
+// pair, test 1 and 2 included.
 OneComparison sort_two(const Scene& s) {
   OneComparison r;
-  const Framebuffer fb = paint(s, &r.st);
+  DepthSortOptions scan;
+  scan.spatial_index = false;
+  const Framebuffer fb = paint(s, &r.st, TieRule::bottom_left, scan);
   std::string pic;
   r.mismatches = oracle_mismatches(fb, s, nullptr, &pic);
   EXPECT_EQ(r.mismatches, 0u) << pic;
@@ -432,6 +439,107 @@ TEST(RasterPainter, interpenetrating_triangles_are_split) {
     // piece of a split triangle is never split again here.
     for (const PainterPiece& p : pieces) EXPECT_TRUE(p.v.size() >= 3u);
   }
+}
+
+// ---- the spatial index and the limits ----
+
+// Random triangles in the 32 x 32 window: `count` of them, sides up to
+// `size` pixels (large ones interpenetrate and force splits and cycles).
+Scene random_scene(std::uint64_t seed, int count, double size) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> pos(0, kSize), off(-size / 2, size / 2), depth(0.05, 0.95),
+      dz(-0.3, 0.3);
+  Scene s;
+  for (int k = 0; k < count; ++k) {
+    const double cx = pos(rng), cy = pos(rng), z = depth(rng);
+    std::array<std::array<double, 3>, 3> t;
+    for (auto& q : t)
+      q = {std::clamp(cx + off(rng), 0.0, double(kSize)),
+           std::clamp(cy + off(rng), 0.0, double(kSize)), std::clamp(z + dz(rng), 0.0, 1.0)};
+    s.tri(t[0], t[1], t[2], k);
+  }
+  return s;
+}
+
+// The bins only skip pairs that tests 1 and 2 decide: the pieces (sources,
+// exact vertices, order), swaps, splits and cycles are the full scan's, the
+// pairs decided by tests 3 .. 5 are the same, and the comparisons saved are
+// exactly the test 1 and 2 decisions saved.
+TEST(RasterPainter, spatial_index_gives_the_full_scans_pieces) {
+  std::size_t saved = 0, splits = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const int count = seed % 3 == 0 ? 12 : 120;
+    const double size = seed % 3 == 0 ? 30 : (seed % 3 == 1 ? 3 : 8);
+    Scene s = random_scene(seed, count, size);
+    DepthSortOptions scan;
+    scan.spatial_index = false;
+    DepthSortStats a, b;
+    const std::vector<PainterPiece> pa = raster::depth_sort(s.v, s.idx, s.bits, &a);
+    const std::vector<PainterPiece> pb = raster::depth_sort(s.v, s.idx, s.bits, &b, scan);
+    ASSERT_EQ(pa.size(), pb.size()) << "seed " << seed;
+    for (std::size_t k = 0; k < pa.size(); ++k) {
+      EXPECT_EQ(pa[k].source, pb[k].source) << "seed " << seed << " piece " << k;
+      EXPECT_EQ(pa[k].whole, pb[k].whole);
+      EXPECT_TRUE(pa[k].v == pb[k].v) << "seed " << seed << " piece " << k;
+    }
+    EXPECT_EQ(a.swaps, b.swaps);
+    EXPECT_EQ(a.splits, b.splits);
+    EXPECT_EQ(a.cycles, b.cycles);
+    for (std::size_t t = 2; t < 5; ++t) EXPECT_EQ(a.passed_by_test[t], b.passed_by_test[t]);
+    const std::size_t by12a = a.passed_by_test[0] + a.passed_by_test[1];
+    const std::size_t by12b = b.passed_by_test[0] + b.passed_by_test[1];
+    ASSERT_LE(a.comparisons, b.comparisons);
+    EXPECT_EQ(b.comparisons - a.comparisons, by12b - by12a) << "seed " << seed;
+    saved += b.comparisons - a.comparisons;
+    splits += a.splits;
+    if (count == 12) {
+      std::string pic;
+      EXPECT_EQ(oracle_mismatches(paint(s), s, nullptr, &pic), 0u) << "seed " << seed << pic;
+    }
+  }
+  EXPECT_GT(saved, 0u);   // the bins did skip pairs
+  EXPECT_GT(splits, 0u);  // and the scenes were not trivial
+}
+
+// A soup of large triangles needs many pieces: past the limit the sort
+// stops with LimitExceeded (a kind of InvalidInput) naming the limit, and
+// draw_painter draws nothing.
+TEST(RasterPainter, piece_and_comparison_limits_are_errors_naming_the_limit) {
+  const Scene s = random_scene(3, 30, 30);
+  DepthSortStats full;
+  raster::depth_sort(s.v, s.idx, s.bits, &full);
+  ASSERT_GT(full.output, 60u);
+  ASSERT_GT(full.comparisons, 200u);
+  const Framebuffer blank(kSize, kSize);
+  auto expect_limit = [&](const DepthSortOptions& o, const std::string& needle) {
+    Framebuffer fb(kSize, kSize);
+    try {
+      raster::draw_painter(fb, s.v, s.idx, options_for(s), nullptr, o);
+      ADD_FAILURE() << "no exception for " << needle;
+    } catch (const LimitExceeded& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("draw_painter"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fb == blank);
+  };
+  DepthSortOptions pieces;
+  pieces.max_pieces = 60;
+  expect_limit(pieces, "more than 60 pieces (DepthSortOptions::max_pieces");
+  DepthSortOptions comparisons;
+  comparisons.max_comparisons = 200;
+  expect_limit(comparisons, "more than 200 comparisons (DepthSortOptions::max_comparisons");
+  // At the exact need, both pass.
+  DepthSortOptions exact;
+  exact.max_pieces = full.output;
+  exact.max_comparisons = full.comparisons;
+  DepthSortStats st;
+  EXPECT_EQ(raster::depth_sort(s.v, s.idx, s.bits, &st, exact).size(), full.output);
+  EXPECT_EQ(st.comparisons, full.comparisons);
+  exact.max_pieces = full.output - 1;
+  EXPECT_THROW(raster::depth_sort(s.v, s.idx, s.bits, &st, exact), LimitExceeded);
+  exact.max_pieces = full.output;
+  exact.max_comparisons = full.comparisons - 1;
+  EXPECT_THROW(raster::depth_sort(s.v, s.idx, s.bits, &st, exact), LimitExceeded);
 }
 
 // ---- ties, degenerate input, errors ----

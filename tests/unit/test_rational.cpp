@@ -108,3 +108,38 @@ TEST(FloatConversion, RejectsNonFiniteAndOutOfDomain) {
   EXPECT_EQ(FloatKernel::from_rational(Rational(1, 10), 0), 0.1);
   EXPECT_THROW(FloatKernel::from_rational(Rational(1, 10), 0, "x", true), clipkit::InvalidInput);
 }
+
+// --decimal output beyond the double range used to be "inf" or "0", which do
+// not read back (or read back as another value): now 17 significant digits,
+// exactly rounded, or p/q beyond the reader's exponent range.
+TEST(DecimalString, OutsideTheDoubleRangeReadsBack) {
+  using clipkit::parse_rational;
+  using clipkit::to_decimal_string;
+  auto p10 = [](unsigned long e) {
+    mpz_class r;
+    mpz_ui_pow_ui(r.get_mpz_t(), 10, e);
+    return Rational(r);
+  };
+  const Rational big = p10(400) / 3;
+  EXPECT_EQ(to_decimal_string(big), "3.3333333333333333e399");
+  EXPECT_EQ(to_decimal_string(Rational(-2 * big)), "-6.6666666666666667e399");
+  const Rational tiny = 1 / (3 * p10(400));
+  EXPECT_EQ(to_decimal_string(tiny), "3.3333333333333333e-401");
+  // 2^-1030 / 3 ~ 2.9e-311: a subnormal double, so 17 digits too.
+  Rational sub(1, 3);
+  mpq_div_2exp(sub.get_mpq_t(), sub.get_mpq_t(), 1030);
+  EXPECT_NE(to_decimal_string(sub).find("e-311"), std::string::npos) << to_decimal_string(sub);
+  for (const Rational& v : {big, Rational(-2 * big), tiny, sub, Rational(big * big / 7)}) {
+    const std::string text = to_decimal_string(v);
+    EXPECT_EQ(text.find("inf"), std::string::npos) << text;
+    const Rational back = parse_rational(text);
+    EXPECT_LE(abs(back - v) * p10(16), abs(v)) << text;
+  }
+  // Beyond 10^1000, the reader's exponent limit: the exact p/q.
+  const Rational huge = p10(1200) / 7;
+  EXPECT_EQ(to_decimal_string(huge), clipkit::to_string(huge));
+  EXPECT_TRUE(parse_rational(to_decimal_string(huge)) == huge);
+  // Inside the range nothing changed: the nearest double's shortest form.
+  EXPECT_EQ(to_decimal_string(Rational(1, 3)), "0.3333333333333333");
+  EXPECT_EQ(to_decimal_string(Rational(5, 4)), "1.25");
+}

@@ -17,6 +17,15 @@ class InvalidInput : public std::invalid_argument {
   explicit InvalidInput(const std::string& what) : std::invalid_argument(what) {}
 };
 
+// Thrown when valid input needs more work or memory than a documented,
+// caller-adjustable limit allows (the message names the limit, its value and
+// the option that raises it). A kind of InvalidInput, so one catch serves both;
+// nothing is half-written when it is thrown.
+class LimitExceeded : public InvalidInput {
+ public:
+  explicit LimitExceeded(const std::string& what) : InvalidInput(what) {}
+};
+
 // Input text quoted in an error message: at most `max_bytes` bytes of it, each
 // control byte, DEL and byte >= 0x80 written as \xNN (so a message is one
 // printable line, never cut short by a NUL), and "..." when the text was

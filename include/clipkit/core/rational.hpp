@@ -41,7 +41,13 @@ Rational parse_rational(std::string_view text, std::string_view where = {});
 // "p/q" for non-integers, "p" for integers (canonical, lowest terms).
 std::string to_string(const Rational& v);
 
-// Shortest decimal that round-trips through round_to_double: for --decimal output.
+// For --decimal output: a terminating decimal (at most 400 digits after the
+// point) exactly; otherwise the shortest decimal of the nearest double, which
+// reads back as that double; for a value outside the normal double range
+// (where the nearest double is inf, 0 or subnormal) 17 significant digits in
+// scientific notation, rounded exactly (relative error <= 5e-17), or the exact
+// p/q when its decimal exponent is beyond +-kMaxDecimalExponent. Every result
+// reads back with parse_rational.
 std::string to_decimal_string(const Rational& v);
 
 // num / den in lowest terms (den != 0). gmpxx's two-argument constructor

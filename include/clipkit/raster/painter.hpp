@@ -47,6 +47,22 @@
 // painter shows is unspecified (no order of whole polygons can always honour
 // a per-pixel rule there).
 //
+// INDEX. P is compared only with the pieces that share a screen-space bin
+// with it (a uniform grid over the input's (x, y) extent, cells about the size
+// of an average triangle's bounding box; a piece is registered in every cell
+// its box meets). A piece in no common cell has an x- or y-extent disjoint
+// from P's, so test 1 or 2 would pass: the candidates are taken in list
+// order, and the pieces, swaps and splits are exactly those of the full scan
+// (DepthSortOptions::spatial_index = false; a test pins the equality). Only
+// the counters comparisons and passed_by_test[0..1] differ: they count the
+// candidates.
+//
+// LIMITS. The pieces a depth order needs can grow like the square of the
+// input or worse (interpenetrating triangles: a random soup of large
+// triangles needs about n^2 pieces), and each comparison costs exact
+// arithmetic. DepthSortOptions bounds the pieces and the comparisons;
+// beyond either, LimitExceeded names the limit (use the z-buffer, or raise it).
+//
 // EXACTNESS. Extents are compared as doubles (rounding is monotone) with an
 // exact comparison when the doubles are equal; plane sides and orientations
 // are evaluated in double with a derived forward error bound and decided by
@@ -81,6 +97,17 @@ struct DepthSortStats {
   std::array<std::size_t, 5> passed_by_test{};
 };
 
+struct DepthSortOptions {
+  // Compare P only with the pieces in P's screen-space bins (see INDEX).
+  bool spatial_index = true;
+  // Most pieces (the non-degenerate input plus one per split, the counter
+  // `output` at the end); 0: 16 * input + 65,536.
+  std::size_t max_pieces = 0;
+  // Most (P, Q) comparisons (the counter `comparisons`); 0: 2,048 * input +
+  // 2^28 (about 6 s). LimitExceeded when the sort needs more of either.
+  std::uint64_t max_comparisons = 0;
+};
+
 // A convex polygon in its source's plane (exactly), in window pixels and
 // depth, with no two consecutive vertices equal, the orientation of its source.
 struct PainterPiece {
@@ -95,7 +122,8 @@ struct PainterPiece {
 // InvalidInput naming the item.
 std::vector<PainterPiece> depth_sort(std::span<const Vertex> vertices,
                                      std::span<const std::uint32_t> indices, int subpixel_bits,
-                                     DepthSortStats* stats = nullptr);
+                                     DepthSortStats* stats = nullptr,
+                                     const DepthSortOptions& options = {});
 
 // The same for planar convex polygons with exact coordinates (x, y in pixels,
 // z any rational): consecutive repeated vertices are dropped; polygons with
@@ -103,7 +131,8 @@ std::vector<PainterPiece> depth_sort(std::span<const Vertex> vertices,
 // degenerate); InvalidInput if a polygon is not planar or its projection is
 // not convex (a reflex turn, a spike, or winding more than once).
 std::vector<PainterPiece> depth_sort_polygons(std::span<const std::vector<Point3R>> polygons,
-                                              DepthSortStats* stats = nullptr);
+                                              DepthSortStats* stats = nullptr,
+                                              const DepthSortOptions& options = {});
 
 // Paints the pieces (depth_sort's output for these triangles, with
 // options.subpixel_bits) in order, with no depth test. Pixels: a whole piece
@@ -122,9 +151,10 @@ void draw_depth_sorted(Framebuffer& fb, std::span<const Vertex> vertices,
                        std::span<const std::uint32_t> indices, std::span<const PainterPiece> pieces,
                        const DrawOptions& options = {});
 
-// depth_sort with options.subpixel_bits, then draw_depth_sorted.
+// depth_sort with options.subpixel_bits, then draw_depth_sorted (nothing is
+// drawn when the sort throws).
 void draw_painter(Framebuffer& fb, std::span<const Vertex> vertices,
                   std::span<const std::uint32_t> indices, const DrawOptions& options = {},
-                  DepthSortStats* stats = nullptr);
+                  DepthSortStats* stats = nullptr, const DepthSortOptions& sort_options = {});
 
 }  // namespace clipkit::raster
