@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(clipkit VERSION 0.1.0 DESCRIPTION "Robust clipping, tessellation and rasterization"
-        LANGUAGES CXX)
+        LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +16,7 @@ option(CLIPKIT_BUILD_BENCH "Build bench/clipkit_bench (needs Google Benchmark an
 option(CLIPKIT_BUILD_FUZZ "Build libFuzzer harnesses (clang only)" OFF)
 option(CLIPKIT_INSTALL "Generate install rules" ON)
 option(CLIPKIT_WITH_IO "Build the io module (WKT, images); the CLI needs it" ON)
+option(CLIPKIT_BUILD_C_API "Build libclipkit.so, the C API (include/clipkit/clipkit.h)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -60,6 +61,31 @@ endif()
 clipkit_warnings(clipkit)
 target_compile_features(clipkit PUBLIC cxx_std_20)
 set_target_properties(clipkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- the C API: libclipkit.so (SONAME libclipkit.so.0), only ck_* exported ----
+# The static C++ library goes in whole behind a version script, so no C++
+# symbol (clipkit's, GMP's C++ wrappers', the standard library's template
+# instances) leaks into the ABI.
+if(CLIPKIT_BUILD_C_API)
+  add_library(clipkit_c SHARED src/capi/capi.cpp)
+  add_library(clipkit::c ALIAS clipkit_c)
+  target_link_libraries(clipkit_c PRIVATE clipkit)
+  target_include_directories(clipkit_c PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(clipkit_c PROPERTIES
+    OUTPUT_NAME clipkit VERSION ${PROJECT_VERSION} SOVERSION 0
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/capi/clipkit.map)
+  target_link_options(clipkit_c PRIVATE
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/capi/clipkit.map -Wl,--exclude-libs,ALL)
+  # Every symbol resolved at link time, except in sanitizer builds, where the
+  # runtime comes with the executable.
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" OR CMAKE_SHARED_LINKER_FLAGS MATCHES "-fsanitize")
+    target_link_options(clipkit_c PRIVATE -Wl,--no-undefined)
+  endif()
+  clipkit_warnings(clipkit_c)
+endif()
 
 # ---- testing helpers (header-only, over RapidCheck) ----
 find_package(rapidcheck QUIET)

@@ -13,6 +13,10 @@ if(TARGET clipkit_oracle)
   set_target_properties(clipkit_oracle PROPERTIES EXPORT_NAME oracle)  # clipkit::oracle
   install(DIRECTORY oracle/include/clipkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
+if(TARGET clipkit_c)
+  list(APPEND _clipkit_targets clipkit_c)
+  set_target_properties(clipkit_c PROPERTIES EXPORT_NAME c)  # clipkit::c
+endif()
 install(TARGETS ${_clipkit_targets} EXPORT clipkitTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -35,3 +39,7 @@ endif()
 file(RELATIVE_PATH CLIPKIT_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/clipkit.pc.in ${CMAKE_CURRENT_BINARY_DIR}/clipkit.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clipkit.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(TARGET clipkit_c)
+  configure_file(cmake/clipkit-c.pc.in ${CMAKE_CURRENT_BINARY_DIR}/clipkit-c.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clipkit-c.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

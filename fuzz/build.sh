@@ -22,8 +22,8 @@
 # uninitialized): with SANITIZER=memory, or CLIPKIT_GMP_FROM_SOURCE=1, GMP is
 # built from Debian's source package (`apt-get source gmp`, through a
 # temporary deb-src list, into $WORK/gmp) with $CC/$CXX and the same flags,
-# --disable-assembly (sanitizers cannot see into hand-written assembly), and
-# linked instead; CLIPKIT_GMP_SOURCE=DIR uses an unpacked GMP source tree.
+# --disable-assembly (sanitizers cannot see into hand-written assembly; needs
+# m4), and linked instead; CLIPKIT_GMP_SOURCE=DIR uses an unpacked GMP source tree.
 # (MSan also needs an MSan-built C++ standard library, which OSS-Fuzz's
 # base-builder has and Debian does not.)
 #
@@ -60,6 +60,10 @@ read -r -a engine <<<"$LIB_FUZZING_ENGINE"
 build_gmp() {  # build_gmp <source dir>: an instrumented static GMP in $WORK/gmp
   local src=$1 prefix=$WORK/gmp
   if [ -f "$prefix/lib/libgmp.a" ]; then return; fi
+  if ! command -v m4 >/dev/null; then
+    echo "build.sh: building GMP needs m4 (apt-get install m4)" >&2
+    exit 1
+  fi
   echo "build.sh: building GMP from $src with $CC"
   local build=$WORK/gmp-build
   rm -rf "$build"
@@ -79,15 +83,25 @@ gmp_source() {  # Debian's GMP source package, unpacked in $WORK, printed
     local codename
     codename=$(. /etc/os-release && echo "$VERSION_CODENAME")
     echo "deb-src http://deb.debian.org/debian $codename main" >"$list"
-    (cd "$WORK" &&
-      apt-get -q -o Dir::Etc::sourcelist="$list" -o Dir::Etc::sourceparts=- update >/dev/null &&
-      apt-get -q -o Dir::Etc::sourcelist="$list" -o Dir::Etc::sourceparts=- source \
-        --download-only gmp >/dev/null 2>&1) || {
+    # Its own source list, package lists and cache: the system's apt state
+    # is not touched.
+    mkdir -p "$WORK/apt/lists/partial" "$WORK/apt/cache/archives/partial"
+    local apt=(apt-get -q -o Dir::Etc::sourcelist="$list" -o Dir::Etc::sourceparts=-
+      -o Dir::State::Lists="$WORK/apt/lists" -o Dir::Cache="$WORK/apt/cache")
+    (cd "$WORK" && "${apt[@]}" update >/dev/null &&
+      "${apt[@]}" source --download-only gmp >/dev/null 2>&1) || {
       echo "build.sh: apt-get source gmp failed (deb-src for $codename reachable?)" >&2
       exit 1
     }
     mkdir -p "$dir"
     tar -xf "$WORK"/gmp_*.orig.tar.* -C "$dir" --strip-components=1
+    # Debian's +dfsg tarball drops the manual (doc/), which configure still
+    # lists: an empty doc/Makefile.in stands in for it.
+    if [ ! -f "$dir/doc/Makefile.in" ]; then
+      mkdir -p "$dir/doc"
+      printf 'all install install-data install-exec check clean distclean uninstall:\n\t@:\n' \
+        >"$dir/doc/Makefile.in"
+    fi
   fi
   echo "$dir"
 }

@@ -48,3 +48,18 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND TARGET clipkit_cli)
   add_subdirectory(cli)
 endif()
+
+# The C API, compiled as C99 against the shared library.
+if(TARGET clipkit_c)
+  add_executable(clipkit_c_api_test c/test_capi.c)
+  set_target_properties(clipkit_c_api_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                      C_EXTENSIONS OFF)
+  target_compile_options(clipkit_c_api_test PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${CLIPKIT_WERROR}>:-Werror>)
+  target_link_libraries(clipkit_c_api_test PRIVATE clipkit_c m)
+  add_test(NAME c_api COMMAND clipkit_c_api_test)
+endif()
+if(TARGET clipkit_c)
+  add_test(NAME c_api_exports COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c/check_exports.sh
+                                      $<TARGET_FILE:clipkit_c>)
+endif()
