@@ -1,12 +1,40 @@
-// clipkit: robust clipping, tessellation and rasterization. The one header to include.
+// clipkit: robust clipping, tessellation and rasterization. The one header to
+// include: every public module (not clipkit/testing/, which needs RapidCheck,
+// nor the C API, clipkit/clipkit.h), and the one-line calls of
+// clipkit/facade.hpp (clipkit::intersection(a, b), clipkit::triangulate(p),
+// clipkit::rasterize(p, w, h), clipkit::clip(p, box), ...).
 #pragma once
 
+#include "clipkit/clip/boolean.hpp"
+#include "clipkit/clip/cohen_sutherland.hpp"
+#include "clipkit/clip/cyrus_beck.hpp"
+#include "clipkit/clip/homogeneous.hpp"
+#include "clipkit/clip/liang_barsky.hpp"
 #include "clipkit/clip/line_clip.hpp"
+#include "clipkit/clip/line_result.hpp"
 #include "clipkit/clip/polygon_clip.hpp"
 #include "clipkit/clip/polygon_homogeneous.hpp"
+#include "clipkit/clip/rect_hit.hpp"
+#include "clipkit/clip/simple_rings.hpp"
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/expansion.hpp"
+#include "clipkit/core/fill_rule.hpp"
 #include "clipkit/core/geometry.hpp"
+#include "clipkit/core/gmp_memory.hpp"
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"
 #include "clipkit/core/workspace.hpp"
+#include "clipkit/facade.hpp"
+#include "clipkit/io/image.hpp"
+#include "clipkit/io/wkt.hpp"
+#include "clipkit/raster/bitmap.hpp"
+#include "clipkit/raster/fill.hpp"
+#include "clipkit/raster/framebuffer.hpp"
+#include "clipkit/raster/line.hpp"
+#include "clipkit/raster/painter.hpp"
+#include "clipkit/raster/pipeline.hpp"
+#include "clipkit/raster/scene.hpp"
+#include "clipkit/raster/triangle.hpp"
+#include "clipkit/raster/viewport.hpp"
+#include "clipkit/tess/triangulate.hpp"

@@ -44,6 +44,7 @@
 
 #include "clipkit/core/rational.hpp"
 #include "clipkit/raster/framebuffer.hpp"
+#include "clipkit/raster/viewport.hpp"
 
 namespace clipkit::raster {
 
@@ -52,10 +53,8 @@ struct Ortho2D {
   double left = -1, right = 1, bottom = -1, top = 1;
 };
 
-// glViewport(x, y, width, height): width, height >= 0.
-struct Viewport {
-  int x = 0, y = 0, width = 0, height = 0;
-};
+// glViewport(x, y, width, height): width, height >= 0 (Viewport is
+// raster/viewport.hpp's; its depth range plays no part here).
 
 // glPixelStorei(GL_UNPACK_ALIGNMENT / GL_UNPACK_LSB_FIRST, ...).
 struct PixelStore {

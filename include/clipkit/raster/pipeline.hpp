@@ -26,6 +26,7 @@
 #include "clipkit/core/geometry.hpp"
 #include "clipkit/raster/framebuffer.hpp"
 #include "clipkit/raster/triangle.hpp"
+#include "clipkit/raster/viewport.hpp"
 
 namespace clipkit::raster {
 
@@ -54,10 +55,7 @@ Mat4 rotate(double angle_degrees, double x, double y, double z);           // gl
 Mat4 look_at(const std::array<double, 3>& eye, const std::array<double, 3>& centre,
              const std::array<double, 3>& up);  // gluLookAt
 
-struct Viewport {
-  int x = 0, y = 0, width = 1, height = 1;  // glViewport
-  double near = 0.0, far = 1.0;             // glDepthRange, each in [0, 1]
-};
+// Viewport (glViewport, glDepthRange): raster/viewport.hpp.
 
 enum class FrontFace : std::uint8_t { ccw, cw };
 enum class CullMode : std::uint8_t { none, back, front, both };
