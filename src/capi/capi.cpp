@@ -85,21 +85,14 @@ Config read_config(const ck_config* c) {
   return r;
 }
 
+// The C enumerations are the C++ ones in order: a table lookup after a range check.
 FillRule read_fill(int f, const char* what) {
-  switch (f) {
-    case CK_FILL_EVEN_ODD:
-      return FillRule::even_odd;
-    case CK_FILL_NONZERO:
-      return FillRule::nonzero;
-    case CK_FILL_POSITIVE:
-      return FillRule::positive;
-    case CK_FILL_NEGATIVE:
-      return FillRule::negative;
-    case CK_FILL_ABS_GEQ_TWO:
-      return FillRule::abs_geq_two;
-  }
-  throw InvalidInput(std::string(what) + ": fill rule " + std::to_string(f) +
-                     " is not one of CK_FILL_EVEN_ODD .. CK_FILL_ABS_GEQ_TWO");
+  constexpr FillRule kRules[] = {FillRule::even_odd, FillRule::nonzero, FillRule::positive,
+                                 FillRule::negative, FillRule::abs_geq_two};
+  if (f < CK_FILL_EVEN_ODD || f > CK_FILL_ABS_GEQ_TWO)
+    throw InvalidInput(std::string(what) + ": fill rule " + std::to_string(f) +
+                       " is not one of CK_FILL_EVEN_ODD .. CK_FILL_ABS_GEQ_TWO");
+  return kRules[f];
 }
 
 template <Kernel K>
@@ -304,24 +297,12 @@ template <Kernel K>
 void boolean(const Config& c, int op, const ck_polygons* a, int fa, const ck_polygons* bb, int fb,
              ck_geometry* out) {
   require_out(out);
-  BooleanOp o;
-  switch (op) {
-    case CK_OP_INTERSECTION:
-      o = BooleanOp::intersection;
-      break;
-    case CK_OP_UNION:
-      o = BooleanOp::union_;
-      break;
-    case CK_OP_DIFFERENCE:
-      o = BooleanOp::difference;
-      break;
-    case CK_OP_XOR:
-      o = BooleanOp::xor_;
-      break;
-    default:
-      throw InvalidInput("op " + std::to_string(op) +
-                         " is not one of CK_OP_INTERSECTION .. CK_OP_XOR");
-  }
+  constexpr BooleanOp kOps[] = {BooleanOp::intersection, BooleanOp::union_, BooleanOp::difference,
+                                BooleanOp::xor_};
+  if (op < CK_OP_INTERSECTION || op > CK_OP_XOR)
+    throw InvalidInput("op " + std::to_string(op) +
+                       " is not one of CK_OP_INTERSECTION .. CK_OP_XOR");
+  const BooleanOp o = kOps[op];
   BooleanOptions opts;
   opts.fill = read_fill(fa, "fill_a");
   opts.clip_fill = read_fill(fb, "fill_b");
