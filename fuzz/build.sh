@@ -11,6 +11,8 @@
 #                        (default build/fuzz-out)
 #   $WORK                scratch directory for objects (default: a temporary one)
 #   $JOBS                parallel compilations (default: nproc)
+#   $CLIPKIT_CCACHE      compile through ccache when it is installed (default
+#                        1; 0 turns it off). Links are not cached.
 # The harnesses are self-contained: GMP is linked statically, so they run on
 # a machine without libgmp (OSS-Fuzz's base-runner).
 #
@@ -50,6 +52,16 @@ if [ -n "${WORK:-}" ]; then
 else
   WORK=$(mktemp -d)
   trap 'rm -rf "$WORK"' EXIT
+fi
+
+launcher=()
+if [ "${CLIPKIT_CCACHE:-1}" = 1 ] && command -v ccache >/dev/null; then
+  launcher=(ccache)
+  # Paths below the source tree hash as relative ones, so another clone of
+  # the repository (CI's clean clone) hits the same cache entries.
+  : "${CCACHE_BASEDIR:=$SRC}"
+  : "${CCACHE_NOHASHDIR:=1}"
+  export CCACHE_BASEDIR CCACHE_NOHASHDIR
 fi
 
 read -r -a cflags <<<"$CFLAGS"
@@ -142,7 +154,7 @@ compile() {
   shift 2
   throttle
   echo "build.sh: $CXX ${src#"$SRC"/}"
-  ("$CXX" "${common[@]}" "$@" -c "$src" -o "$obj" || touch "$WORK/failed") &
+  ("${launcher[@]}" "$CXX" "${common[@]}" "$@" -c "$src" -o "$obj" || touch "$WORK/failed") &
 }
 wait_all() {
   wait
