@@ -63,3 +63,18 @@ if(TARGET clipkit_c)
   add_test(NAME c_api_exports COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c/check_exports.sh
                                       $<TARGET_FILE:clipkit_c>)
 endif()
+
+# The Python module (python/): pytest + Hypothesis over the package as built
+# (PYTHONPATH the build tree's python/), CLIPKIT_PROPERTY_CASES / 40 cases
+# per Hypothesis property.
+if(TARGET clipkit_python)
+  math(EXPR CLIPKIT_PY_CASES "${CLIPKIT_PROPERTY_CASES} / 40")
+  if(CLIPKIT_PY_CASES LESS 50)
+    set(CLIPKIT_PY_CASES 50)
+  endif()
+  add_test(NAME python
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CLIPKIT_PY_CASES=${CLIPKIT_PY_CASES};PYTHONDONTWRITEBYTECODE=1")
+endif()
