@@ -48,6 +48,7 @@ add_library(clipkit
   src/core/gmp_memory.cpp
   src/core/expansion.cpp
   src/core/kernel.cpp
+  src/core/parallel.cpp
   ${CLIPKIT_CLIP_SOURCES}
   ${CLIPKIT_RASTER_SOURCES}
   ${CLIPKIT_TESS_SOURCES}
@@ -56,7 +57,8 @@ add_library(clipkit::clipkit ALIAS clipkit)
 target_include_directories(clipkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(clipkit PUBLIC PkgConfig::CLIPKIT_GMP)
+find_package(Threads REQUIRED)  # core/parallel: batch calls
+target_link_libraries(clipkit PUBLIC PkgConfig::CLIPKIT_GMP Threads::Threads)
 if(CLIPKIT_WITH_IO)
   target_link_libraries(clipkit PRIVATE PNG::PNG)
 endif()

@@ -55,13 +55,15 @@ add_executable(clipkit_bench
   pipeline_mesh.cpp
   tessellate.cpp
   boolean.cpp
+  batch.cpp
+  capi.cpp
   boolean_anchors.cpp
   boolean_anchors_boost.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor
 # libraries' headers are exempt from -Wall -Wextra -Wpedantic -Werror.
 target_link_libraries(clipkit_bench PRIVATE clipkit_bench_cgal clipkit_bench_raster_anchors
                       clipkit clipkit_oracle benchmark::benchmark Boost::headers GEOS::geos_c
-                      PkgConfig::POLYCLIPPING)
+                      PkgConfig::POLYCLIPPING clipkit_c)
 clipkit_warnings(clipkit_bench)
 # Boost 1.74's geometry headers include a deprecated Boost header (a #pragma message).
 set_source_files_properties(polygon_anchors_boost.cpp boolean_anchors_boost.cpp PROPERTIES

@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include "clipkit/core/parallel.hpp"
+
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -173,6 +175,11 @@ long parse_count(std::string_view option, std::string_view text, long min, long 
 
 int parse_frac_bits(std::string_view text) {
   return static_cast<int>(parse_count("--frac-bits", text, 0, FixedKernel::kMaxFracBits));
+}
+
+unsigned parse_jobs(const ParsedArgs& a) {
+  if (!a.has("jobs")) return 0;
+  return static_cast<unsigned>(parse_count("--jobs", a.get("jobs", ""), 0, kMaxJobs));
 }
 
 Settings common_settings(const ParsedArgs& a) {

@@ -63,6 +63,9 @@ enum class KernelId { float_kernel, fixed_kernel, exact_kernel };
 KernelId parse_kernel(std::string_view name);  // throws CliError{"--kernel", ...}
 std::string_view kernel_name(KernelId k);
 int parse_frac_bits(std::string_view text);  // throws CliError{"--frac-bits", ...}
+// --jobs N (0: every hardware thread, the default when absent): the threads
+// of a batch; throws CliError{"--jobs", ...}.
+unsigned parse_jobs(const ParsedArgs& a);
 long parse_count(std::string_view option, std::string_view text, long min, long max);
 
 // The options every geometry verb shares: --kernel, --frac-bits, --decimal.

@@ -14,6 +14,7 @@
 #include "clipkit/clip/boolean.hpp"
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/fill_rule.hpp"
+#include "clipkit/core/parallel.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "commands.hpp"
 
@@ -24,7 +25,7 @@ constexpr const char* kBooleanHelp =
     R"(usage: clipkit boolean --op intersection|union|difference|xor [--fill RULE]
                        [--clip-fill RULE] [--kernel K] [--frac-bits F] [--decimal]
                        [--stats] A B
-       clipkit boolean --op OP [options] --batch FILE|-
+       clipkit boolean --op OP [options] [--jobs N] --batch FILE|-
        clipkit boolean --lines [--outside] [--fill RULE] [options] A B
 
 Computes op(A, B) of two polygon sets and writes it as one canonical
@@ -53,7 +54,8 @@ Rings may self-intersect, overlap, touch, repeat or line up vertices.
 Batch. --batch FILE (or '-' for stdin) reads one case per line, 'A<TAB>B'
 (two WKT texts, split at the first tab), and writes one line per case, in
 order. Empty and '#' lines are skipped and give no output. A bad line N is an
-error naming line N, and then nothing is written.
+error naming line N, and then nothing is written. The lines are computed in
+parallel (--jobs); output and errors are those of reading them in order.
 
 Lines. With --lines, A is a LINESTRING, a MULTILINESTRING or a
 GEOMETRYCOLLECTION of those, B a polygon set; the output is one
@@ -74,6 +76,8 @@ options:
   --frac-bits F      fractional bits of the fixed kernel, 0..24 (default 8)
   --decimal          write fixed and exact coordinates as decimals instead of
                      exact p/q tokens
+  --jobs N           --batch: compute the lines on N threads (default, and 0:
+                     every hardware thread); the output is the same for any N
   --stats            after a successful run, one line per case on stderr:
                      'boolean: [line N: ]path=P polygons=N holes=H vertices=V
                      area=A' (--lines: 'parts=N vertices=V'), then
@@ -356,7 +360,8 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
                                    {"kernel", true},
                                    {"frac-bits", true},
                                    {"decimal", false},
-                                   {"stats", false}});
+                                   {"stats", false},
+                                   {"jobs", true}});
   if (a.help) {
     out = kBooleanHelp;
     return 0;
@@ -387,13 +392,14 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
   const io::MemberKinds want_a = s.lines ? io::MemberKinds::lines : io::MemberKinds::polygons;
   const bool stats = a.flag("stats");
 
+  const unsigned jobs = parse_jobs(a);
   std::string result, stats_text;
   auto run = [&](const std::vector<Part>& pa, const std::vector<Part>& pb, const std::string& where,
-                 const std::string& stats_prefix) {
+                 const std::string& stats_prefix, std::string& res, std::string& st) {
     std::string line_stats;
-    result += with_kernel(s.common.kernel,
-                          [&]<Kernel K>() { return run_case<K>(pa, pb, s, where, line_stats); });
-    if (stats) stats_text += "boolean: " + stats_prefix + line_stats + peak_memory_field() + "\n";
+    res = with_kernel(s.common.kernel,
+                      [&]<Kernel K>() { return run_case<K>(pa, pb, s, where, line_stats); });
+    if (stats) st = "boolean: " + stats_prefix + line_stats + peak_memory_field() + "\n";
   };
 
   if (a.has("batch")) {
@@ -402,8 +408,11 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
                                     "'" + see};
     const std::string text = read_input(a.get("batch", "-"));
     const auto lines = split_lines(text);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      if (skip_line(lines[i])) continue;
+    // Each line read and computed on its own, on --jobs threads; the output
+    // and the error (the first bad line's) are those of the lines in order.
+    std::vector<std::string> res(lines.size()), st(lines.size());
+    parallel_for(lines.size(), jobs, [&](std::size_t i) {
+      if (skip_line(lines[i])) return;
       const std::string where = input_line_where(i + 1);
       std::vector<Part> pa, pb;
       try {
@@ -413,7 +422,11 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
       } catch (const InvalidInput& ex) {
         throw CliError{where, ex.what()};
       }
-      run(pa, pb, where, where + ": ");
+      run(pa, pb, where, where + ": ", res[i], st[i]);
+    });
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      result += res[i];
+      stats_text += st[i];
     }
   } else {
     if (a.positional.size() != 2)
@@ -423,7 +436,7 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
       throw CliError{"boolean", "only one operand can be '-' (stdin)"};
     const auto pa = read_operand(a.positional[0], "A", want_a);
     const auto pb = read_operand(a.positional[1], "B", io::MemberKinds::polygons);
-    run(pa, pb, "boolean", "");
+    run(pa, pb, "boolean", "", result, stats_text);
   }
   out = std::move(result);
   if (!stats_text.empty()) std::fputs(stats_text.c_str(), stderr);

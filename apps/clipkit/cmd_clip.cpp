@@ -6,6 +6,7 @@
 #include "cli.hpp"
 #include "clipkit/clip/line_clip.hpp"
 #include "clipkit/clip/polygon_clip.hpp"
+#include "clipkit/core/parallel.hpp"
 #include "commands.hpp"
 
 namespace clipkit::cli {
@@ -42,6 +43,8 @@ options:
   --raw            polygons: the pipeline's output, not split into pieces
   --kernel K       float (default) | fixed | exact
   --frac-bits F    fractional bits of the fixed kernel, 0..24 (default 8)
+  --jobs N         clip the lines on N threads (default, and 0: every
+                   hardware thread); the output is the same for any N
   --decimal        write fixed and exact coordinates as decimals instead of
                    exact p/q tokens (exact for terminating decimals; others
                    are written as the shortest decimal of the nearest double)
@@ -176,7 +179,7 @@ std::string clip_polygon_line(const io::Geometry& g, const std::optional<Box2<ty
 
 template <Kernel K>
 void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& spec,
-                LineAlgorithm alg, bool raw, const Settings& st, std::string& out) {
+                LineAlgorithm alg, bool raw, const Settings& st, unsigned jobs, std::string& out) {
   using FT = typename K::FT;
   const int F = st.frac_bits;
   std::optional<Box2<FT>> box;
@@ -204,14 +207,18 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
     }
     convex = ConvexWindow<K>::make(std::move(ring), "--window");
   }
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (skip_line(lines[i])) continue;
+  // Each line read, clipped and written on its own, on `jobs` threads; the
+  // output and the error (the first bad line's) are those of the lines in order.
+  std::vector<std::string> res(lines.size());
+  parallel_for(lines.size(), jobs, [&](std::size_t i) {
+    if (skip_line(lines[i])) return;
     const std::string where = input_line_where(i + 1);
+    std::string& line_out = res[i];
     try {
       const io::Geometry g = io::parse_wkt(lines[i]);
       if (g.type == io::GeometryType::polygon || g.type == io::GeometryType::multipolygon) {
-        out += clip_polygon_line<K>(g, box, convex, raw, st);
-        continue;
+        line_out = clip_polygon_line<K>(g, box, convex, raw, st);
+        return;
       }
       if (g.type != io::GeometryType::linestring || g.points.size() != 2)
         throw InvalidInput(
@@ -227,18 +234,19 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
              K::from_rational(g.points[1].y, F, "point 2")};
       const LineClipResult<K> r = box ? clip<FT, K>(s, *box, alg) : clip<FT, K>(s, *convex);
       if (r.status == ClipStatus::rejected) {
-        out += "LINESTRING EMPTY\n";
-        continue;
+        line_out = "LINESTRING EMPTY\n";
+        return;
       }
-      out += "LINESTRING(";
-      out += format_coord<K>(r.segment.a.x, F, st.style) + " " +
-             format_coord<K>(r.segment.a.y, F, st.style) + ", ";
-      out += format_coord<K>(r.segment.b.x, F, st.style) + " " +
-             format_coord<K>(r.segment.b.y, F, st.style) + ")\n";
+      line_out = "LINESTRING(";
+      line_out += format_coord<K>(r.segment.a.x, F, st.style) + " " +
+                  format_coord<K>(r.segment.a.y, F, st.style) + ", ";
+      line_out += format_coord<K>(r.segment.b.x, F, st.style) + " " +
+                  format_coord<K>(r.segment.b.y, F, st.style) + ")\n";
     } catch (const InvalidInput& e) {
       throw CliError{where, e.what()};
     }
-  }
+  });
+  for (const auto& r : res) out += r;
 }
 
 }  // namespace
@@ -250,7 +258,8 @@ int run_clip(const std::vector<std::string>& args, std::string& out) {
                                    {"kernel", true},
                                    {"frac-bits", true},
                                    {"raw", false},
-                                   {"decimal", false}});
+                                   {"decimal", false},
+                                   {"jobs", true}});
   if (a.help) {
     out = kClipHelp;
     return 0;
@@ -274,11 +283,12 @@ int run_clip(const std::vector<std::string>& args, std::string& out) {
       throw CliError{"--algorithm", "a POLYGON window is clipped by cyrus-beck only (got " +
                                         std::string(to_string(alg)) + ")"};
   }
+  const unsigned jobs = parse_jobs(a);
   const std::string text = read_input(input_path("clip", a));
   const auto lines = split_lines(text);
   with_kernel(st.kernel, [&]<Kernel K>() {
     try {
-      clip_lines<K>(lines, window, alg, a.flag("raw"), st, out);
+      clip_lines<K>(lines, window, alg, a.flag("raw"), st, jobs, out);
     } catch (const InvalidInput& e) {
       throw error_at("--window", e);  // window conversion and validation
     }

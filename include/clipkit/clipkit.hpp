@@ -5,6 +5,7 @@
 // clipkit::rasterize(p, w, h), clipkit::clip(p, box), ...).
 #pragma once
 
+#include "clipkit/clip/batch.hpp"
 #include "clipkit/clip/boolean.hpp"
 #include "clipkit/clip/cohen_sutherland.hpp"
 #include "clipkit/clip/cyrus_beck.hpp"
@@ -22,6 +23,7 @@
 #include "clipkit/core/geometry.hpp"
 #include "clipkit/core/gmp_memory.hpp"
 #include "clipkit/core/kernel.hpp"
+#include "clipkit/core/parallel.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"
 #include "clipkit/core/workspace.hpp"

@@ -96,7 +96,7 @@ FillRule read_fill(int f, const char* what) {
 }
 
 template <Kernel K>
-typename K::FT coord(double v, const Config& c, const std::string& where) {
+typename K::FT coord(double v, const Config& c, std::string_view where) {
   return K::from_double(v, c.frac_bits, where);
 }
 
@@ -147,9 +147,18 @@ std::vector<std::vector<Ring<typename K::FT>>> read_polygons(const ck_polygons* 
       const std::size_t b = in->ring_offsets[r], e = in->ring_offsets[r + 1];
       ring.reserve(e - b);
       for (std::size_t i = b; i < e; ++i) {
-        const std::string at = who + " point " + std::to_string(i);
-        ring.push_back(
-            {coord<K>(in->xy[2 * i], c, at + " x"), coord<K>(in->xy[2 * i + 1], c, at + " y")});
+        // The message names the point only when there is an error (no
+        // string per point on the way).
+        typename K::FT v[2];
+        for (int k = 0; k < 2; ++k) {
+          try {
+            v[k] = coord<K>(in->xy[2 * i + static_cast<std::size_t>(k)], c, {});
+          } catch (const InvalidInput& ex) {
+            throw InvalidInput(who + " point " + std::to_string(i) + (k ? " y: " : " x: ") +
+                               ex.what());
+          }
+        }
+        ring.push_back({v[0], v[1]});
       }
       if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();  // closed as in WKT
       out[p].push_back(std::move(ring));

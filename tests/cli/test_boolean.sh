@@ -285,4 +285,27 @@ run '' boolean --help
 checks=$((checks + 1))
 run '' --help
 grep -q '^  boolean ' "$WORK/out" || fail "clipkit --help does not list boolean"
+# --jobs: the same output and the same (first) error for any number of threads.
+many=""
+for k in $(seq 1 40); do
+  many+=$(printf 'POLYGON((0 0, %d 0, %d %d, 0 %d, 0 0))\tPOLYGON((1 1, 3 %d, %d 5, 1 1))' \
+    "$k" "$k" "$k" "$k" "$((k % 7))" "$((k % 5 + 2))")$'\n'
+done
+run "$many" boolean --op xor --batch - --jobs 1
+cp "$WORK/out" "$WORK/jobs1"
+for j in 2 3 0; do
+  checks=$((checks + 1))
+  run "$many" boolean --op xor --batch - --jobs "$j"
+  [[ $rc -eq 0 ]] && cmp -s "$WORK/out" "$WORK/jobs1" || fail "boolean --batch --jobs $j differs from --jobs 1"
+done
+[[ $(wc -l <"$WORK/jobs1") -eq 40 ]] || fail "boolean --batch --jobs 1: expected 40 lines"
+bad=$(printf '%s\n%s\tPOLYGON EMPTY\nPOLYGON((0 0, 1e999 0, 0 1, 0 0))\tPOLYGON EMPTY\n%s' "$many" "$A" "$many")
+bad=$(printf '%s\nPOLYGON((0 0,\tPOLYGON EMPTY\n%s' "$bad" "$many")
+for j in 1 2 4; do
+  expect_error "batch --jobs $j: the first bad line" "$bad" \
+    "clipkit: error: line 43: A: ring 1 point 2: coordinate ~1e+999 exceeds" boolean --op union --batch - --jobs "$j"
+done
+expect_error "--jobs not a number" "" "clipkit: error: --jobs:" boolean --op union --batch - --jobs x
+expect_error "--jobs too many" "" "clipkit: error: --jobs:" boolean --op union --batch - --jobs 100000
+
 finish

@@ -47,4 +47,24 @@ expect_error "fixed range" 'POLYGON((0 0, 1 0, 99999999999 1, 0 0))' \
   "clipkit: error: line 1: ring 1 point 3: coordinate" clip --window 0,0,1,1 --kernel fixed
 expect_error "nothing half-written" 'POLYGON((0 0, 1 0, 1 1, 0 0))
 POLYGON((0 0, 1 0, 1 1))' "clipkit: error: line 2:" clip --window 0,0,1,1
+# --jobs: the same output and the same (first) error for any number of threads.
+lines=""
+for k in $(seq 1 60); do
+  lines+="POLYGON((-1 -1, $k -1, $((k % 9)) 7, -1 $((k % 4 + 1)), -1 -1))"$'\n'
+  lines+="LINESTRING(-3 $((k % 5)), 9 $((k % 3)))"$'\n'
+done
+run "$lines" clip --window 0,0,5,5 --jobs 1
+cp "$WORK/out" "$WORK/jobs1"
+[[ $(wc -l <"$WORK/jobs1") -eq 120 ]] || fail "clip --jobs 1: expected 120 lines"
+for j in 2 0; do
+  checks=$((checks + 1))
+  run "$lines" clip --window 0,0,5,5 --jobs "$j"
+  [[ $rc -eq 0 ]] && cmp -s "$WORK/out" "$WORK/jobs1" || fail "clip --jobs $j differs from --jobs 1"
+done
+bad=$(printf '%sLINESTRING(0 0)\n%sPOLYGON((0 0, nan 1, 1 0, 0 0))\n' "$lines" "$lines")
+for j in 1 3; do
+  expect_error "clip --jobs $j: the first bad line" "$bad" "clipkit: error: line 121: column 11: a LINESTRING needs at least 2 points" \
+    clip --window 0,0,5,5 --jobs "$j"
+done
+
 finish
