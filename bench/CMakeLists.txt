@@ -57,6 +57,7 @@ add_executable(clipkit_bench
   boolean.cpp
   batch.cpp
   capi.cpp
+  boolean_offgrid.cpp
   boolean_anchors.cpp
   boolean_anchors_boost.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor

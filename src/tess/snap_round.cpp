@@ -4,9 +4,14 @@
 // crossing pixels from a long double estimate checked and corrected exactly
 // in int128 (|v| <= 2^40) or in 256-bit integers (|v| <= 2^53). Original
 // segments off the grid (GridGraph::orig): orientations by the float
-// kernel's exact predicate, crossing pixels and pixel membership in GMP
-// rationals. Doubles only choose which bucket cells to look in, with a
-// margin that covers their rounding.
+// kernel's exact predicate; their end points in grid units are exact doubles
+// (v * 2^shift), so pixel membership is decided by exact sign tests of
+// products of differences of doubles (fp::diff_det_sign), and crossing pixels
+// come from a long double estimate, accepted when it is far from a rounding
+// boundary and otherwise checked and corrected by exact expansions; GMP
+// rationals only beyond 2^51 grid units (and as the reference arithmetic for
+// tests). Doubles only choose which bucket cells to look in, with a margin
+// that covers their rounding.
 #include "snap_round.hpp"
 
 #include <gmpxx.h>
@@ -271,6 +276,129 @@ GridPoint crossing_pixel(const OrigPoint& p0, const OrigPoint& q0, const OrigPoi
   return {floor_half_up(p[0] + t * dx), floor_half_up(p[1] + t * dy)};
 }
 
+// ---- the same without GMP: original end points as exact doubles in grid units ----
+
+using GridUnits = std::array<double, 2>;
+
+thread_local bool t_reference_arithmetic = false;
+
+// v * 2^shift exactly: |v * 2^shift| <= 2^53 (the grid's range) and the float
+// kernel's values are at least 2^-200, so the result is a normal double.
+GridUnits grid_units(const OrigPoint& p, int shift) {
+  return {std::ldexp(p[0], shift), std::ldexp(p[1], shift)};
+}
+
+// A bound on the segment parameter, (n0 - n1) / (d0 - d1) with d0 > d1.
+struct DBound {
+  double n0, n1, d0, d1;
+  bool closed;
+};
+// sign(a - b) = sign((a.n0 - a.n1)(b.d0 - b.d1) - (b.n0 - b.n1)(a.d0 - a.d1)), exactly.
+int compare(const DBound& a, const DBound& b) {
+  return fp::diff_det_sign(a.n0, a.n1, b.d0, b.d1, b.n0, b.n1, a.d0, a.d1);
+}
+
+constexpr double kExactHalfLimit = 0x1p51;  // |c| below it: c +- 1/2 is an exact double
+
+// meets_pixel for an original segment off the grid (p, q in grid units):
+// the same comparisons, each exact. Pixel sides c +- 1/2 are exact doubles
+// for |c| < 2^51; beyond, the rational version.
+bool meets_pixel_off(const GridUnits& p, const GridUnits& q, const GridPoint& c) {
+  if (t_reference_arithmetic || std::fabs(double(c[0])) >= kExactHalfLimit ||
+      std::fabs(double(c[1])) >= kExactHalfLimit) {
+    // p and q are exact: their rationals are the originals in grid units.
+    const std::array<mpq_class, 2> op{mpq_class(p[0]), mpq_class(p[1])};
+    const std::array<mpq_class, 2> oq{mpq_class(q[0]), mpq_class(q[1])};
+    return meets_pixel<mpq_class>(op, oq, c);
+  }
+  DBound lo{0, 0, 1, 0, true}, hi{1, 0, 1, 0, true};
+  auto tighten_lo = [&](const DBound& b) {
+    const int s = compare(b, lo);
+    if (s > 0 || (s == 0 && !b.closed)) lo = b;
+  };
+  auto tighten_hi = [&](const DBound& b) {
+    const int s = compare(b, hi);
+    if (s < 0 || (s == 0 && !b.closed)) hi = b;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const double P = p[k], Q = q[k];
+    const double L = double(c[k]) - 0.5, H = double(c[k]) + 0.5;
+    if (Q == P) {
+      if (P < L || P >= H) return false;
+    } else if (Q > P) {
+      tighten_lo({L, P, Q, P, true});
+      tighten_hi({H, P, Q, P, false});
+    } else {
+      tighten_hi({P, L, P, Q, true});
+      tighten_lo({P, H, P, Q, false});
+    }
+  }
+  const int s = compare(lo, hi);
+  return s < 0 || (s == 0 && lo.closed && hi.closed);
+}
+
+// sign((p - c) D + N dx) for exact expansions D > 0, N and doubles p, c, dx = q - p:
+// the sign of D (x - c), x = p + (N / D) dx the crossing's coordinate.
+int side_of_crossing(const fp::Expansion& D, const fp::Expansion& N, double p, double q, double c) {
+  double eh, el, dh, dl;
+  fp::two_diff(p, c, eh, el);
+  fp::two_diff(q, p, dh, dl);
+  fp::Expansion g = fp::exact_mul(D, eh, el);
+  g.add(fp::exact_mul(N, dh, dl));
+  return g.sign();
+}
+
+// One coordinate of the hot pixel of a crossing: floor(x + 1/2) for
+// x = p + (N / D) (q - p), D > 0. The long double estimate v = x + 1/2 is
+// off by at most 2^-61 (|p| + |q - p| + 1) (N and D to 2^-64 relative, the
+// quotient, the difference, the product and the two sums each one rounding
+// of 2^-64 relative, |t| <= 1, |x| <= |p| + |q - p|); 2^-56 of that leaves a
+// factor 32. Farther than that from an integer, floor(v) is floor(x + 1/2);
+// otherwise X is checked, x in [X - 1/2, X + 1/2), and moved exactly.
+bool crossing_coordinate(const fp::Expansion& D, const fp::Expansion& N, long double t, double p,
+                         double q, i64& X) {
+  const long double lp = p, dx = static_cast<long double>(q) - lp;
+  const long double v = lp + t * dx + 0.5L;
+  const long double f = std::floor(v);
+  if (!(std::fabs(f) < kExactHalfLimit)) return false;
+  X = static_cast<i64>(f);
+  const long double bound = 0x1p-56L * (std::fabs(lp) + std::fabs(dx) + 1);
+  if (v - f > bound && f + 1 - v > bound) return true;
+  for (int guard = 0; guard < 4; ++guard) {
+    if (side_of_crossing(D, N, p, q, double(X) + 0.5) >= 0) {  // x >= X + 1/2
+      ++X;
+    } else if (side_of_crossing(D, N, p, q, double(X) - 0.5) < 0) {  // x < X - 1/2
+      --X;
+    } else {
+      return std::fabs(double(X)) < kExactHalfLimit;
+    }
+  }
+  return false;  // not reached: the estimate is off by less than one unit
+}
+
+// The hot pixel of the crossing of original segments pq and ab (crossing
+// properly), exactly, without GMP when the coordinates allow.
+GridPoint crossing_pixel_off(const OrigPoint& p0, const OrigPoint& q0, const OrigPoint& a0,
+                             const OrigPoint& b0, int shift) {
+  if (!t_reference_arithmetic) {
+    const GridUnits p = grid_units(p0, shift), q = grid_units(q0, shift);
+    const GridUnits a = grid_units(a0, shift), b = grid_units(b0, shift);
+    // t = N / D: D = cross(q - p, b - a), N = cross(a - p, b - a).
+    fp::Expansion D = fp::diff_det_expansion(q[0], p[0], b[1], a[1], q[1], p[1], b[0], a[0]);
+    fp::Expansion N = fp::diff_det_expansion(a[0], p[0], b[1], a[1], a[1], p[1], b[0], a[0]);
+    if (D.sign() < 0) D = D.negated(), N = N.negated();
+    double nh, nl, dh, dl;
+    N.approx(nh, nl);
+    D.approx(dh, dl);
+    const long double t = (static_cast<long double>(nh) + nl) / (static_cast<long double>(dh) + dl);
+    GridPoint r;
+    if (D.sign() > 0 && crossing_coordinate(D, N, t, p[0], q[0], r[0]) &&
+        crossing_coordinate(D, N, t, p[1], q[1], r[1]))
+      return r;
+  }
+  return crossing_pixel(p0, q0, a0, b0, shift);
+}
+
 // A piece of edge `src`'s snapped path.
 struct Fragment {
   std::uint32_t a, b;
@@ -291,7 +419,6 @@ struct SnapRoundSpace {
   std::vector<ActiveEdge> active_edges;
   std::vector<Fragment> frags, sorted;
   std::vector<std::pair<int128, std::uint32_t>> hits;
-  std::array<mpq_class, 2> op, oq;
 };
 
 SnapRoundSpace& snap_round_space() {
@@ -300,6 +427,10 @@ SnapRoundSpace& snap_round_space() {
 }
 
 }  // namespace
+
+void set_snap_round_reference_arithmetic(bool on) {
+  t_reference_arithmetic = on;
+}
 
 void trim_snap_round_space(std::size_t& budget) {
   SnapRoundSpace& ws = snap_round_space();
@@ -365,7 +496,7 @@ void snap_round(const GridGraph& in, GridGraph& out) {
         if (off(i) || off(j)) {
           const OrigPoint op = orig_a(i), oq = orig_b(i), oa = orig_a(j), ob = orig_b(j);
           if (properly_cross(op, oq, oa, ob))
-            hot.push_back(crossing_pixel(op, oq, oa, ob, in.shift));
+            hot.push_back(crossing_pixel_off(op, oq, oa, ob, in.shift));
           continue;
         }
         const GridPoint& a = P[E[j].a];
@@ -421,14 +552,14 @@ void snap_round(const GridGraph& in, GridGraph& out) {
   frags.reserve(E.size() + 2 * (hot.size() - P.size()) + E.size() / 8);  // a crossing: two
   std::vector<std::pair<int128, std::uint32_t>>& hits = ws.hits;
   const int shift = in.shift;
-  std::array<mpq_class, 2>&op = ws.op, &oq = ws.oq;  // an original off the grid, in grid units
   for (std::uint32_t ei = 0; ei < E.size(); ++ei) {
     const GraphEdge& e = E[ei];
     const GridPoint& p = P[e.a];
     const GridPoint& q = P[e.b];
     const bool is_off = off(ei);
     const i64 w = is_off ? 1 : 0;  // an original off the grid: one more unit around
-    if (is_off) op = in_grid_units(orig_a(ei), shift), oq = in_grid_units(orig_b(ei), shift);
+    GridUnits opd{}, oqd{};
+    if (is_off) opd = grid_units(orig_a(ei), shift), oqd = grid_units(orig_b(ei), shift);
     const i64 dx = q[0] - p[0], dy = q[1] - p[1];  // dx >= 0 (a < b)
     const i64 l1 = dx + (dy < 0 ? -dy : dy), ylo = std::min(p[1], q[1]), yhi = std::max(p[1], q[1]);
     const double ddx = double(dx), ddy = double(dy);
@@ -484,7 +615,7 @@ void snap_round(const GridGraph& in, GridGraph& out) {
           const int128 cr = int128(dx) * (h[1] - p[1]) - int128(dy) * (h[0] - p[0]);
           met = 2 * (cr < 0 ? -cr : cr) < int128(l1);
         }
-        if (!met && (is_off ? !meets_pixel<mpq_class>(op, oq, h) : !meets_pixel<int128>(p, q, h)))
+        if (!met && (is_off ? !meets_pixel_off(opd, oqd, h) : !meets_pixel<int128>(p, q, h)))
           continue;
         const int128 key = int128(h[0] - p[0]) * dx + int128(h[1] - p[1]) * dy;
         hits.emplace_back(key, cell_items[k]);

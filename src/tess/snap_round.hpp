@@ -53,6 +53,10 @@ GridGraph snap_round(const GridGraph& in);
 // The same into `out` (its capacity reused). Working storage is kept per
 // thread between calls.
 void snap_round(const GridGraph& in, GridGraph& out);
+// Tests only: while on (per thread), original segments off the grid use GMP
+// rationals for crossing pixels and pixel meets (the reference arithmetic)
+// instead of exact doubles and expansions; the output must be identical.
+void set_snap_round_reference_arithmetic(bool on);
 // Releases the calling thread's snap-rounding storage beyond what fits into
 // `budget` bytes (and charges what is kept).
 void trim_snap_round_space(std::size_t& budget);
