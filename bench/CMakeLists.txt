@@ -58,6 +58,7 @@ add_executable(clipkit_bench
   batch.cpp
   capi.cpp
   boolean_offgrid.cpp
+  io_wkt.cpp
   boolean_anchors.cpp
   boolean_anchors_boost.cpp)
 # Imported targets: their include directories are SYSTEM, so the anchor

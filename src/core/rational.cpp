@@ -1,5 +1,6 @@
 #include "clipkit/core/rational.hpp"
 
+#include <bit>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -49,7 +50,54 @@ mpz_class pow10(unsigned long e) {
 
 }  // namespace
 
+bool parse_short_decimal(std::string_view text, Rational& out) {
+  // [+-]digits[.digits], at most 19 digits: the value is m / 10^k with m and
+  // 10^k in 64 bits. The common factors (only 2s and 5s can be common) come
+  // out by shifts and divisions by 5, so m / den is in lowest terms without
+  // a gcd.
+  std::size_t i = 0;
+  const bool negative = !text.empty() && text[0] == '-';
+  if (!text.empty() && (text[0] == '-' || text[0] == '+')) i = 1;
+  std::uint64_t m = 0;
+  int digits = 0, k = 0;
+  bool dot = false;
+  for (; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c >= '0' && c <= '9') {
+      if (++digits > 19) return false;
+      m = m * 10 + static_cast<std::uint64_t>(c - '0');
+      k += dot;
+    } else if (c == '.' && !dot) {
+      dot = true;
+    } else {
+      return false;  // an exponent, p/q or anything else: the general parser
+    }
+  }
+  if (digits == 0) return false;
+  if (m == 0) {
+    out = 0;
+    return true;
+  }
+  int twos = k, fives = k;  // den = 2^twos 5^fives
+  const int z = std::countr_zero(m);
+  const int a = z < twos ? z : twos;
+  m >>= a;
+  twos -= a;
+  while (fives > 0 && m % 5 == 0) {
+    m /= 5;
+    --fives;
+  }
+  std::uint64_t den = std::uint64_t(1) << twos;
+  for (int f = 0; f < fives; ++f) den *= 5;
+  static_assert(sizeof(unsigned long) == 8, "mpq_set_ui takes 64-bit values here");
+  mpq_set_ui(out.get_mpq_t(), static_cast<unsigned long>(m), static_cast<unsigned long>(den));
+  if (negative) mpq_neg(out.get_mpq_t(), out.get_mpq_t());
+  gmp_memory::check();  // GMP ran out of memory: std::bad_alloc
+  return true;
+}
+
 Rational parse_rational(std::string_view text, std::string_view where) {
+  if (Rational r; parse_short_decimal(text, r)) return r;
   std::string_view s = text;
   if (s.empty()) bad_number(text, where, "empty");
   bool negative = false;

@@ -244,6 +244,7 @@ class Reader {
     const std::size_t b = pos_;
     while (pos_ < s_.size() && !is_delim(s_[pos_])) ++pos_;
     if (pos_ == b) fail(b, "expected a number" + found());
+    if (Rational r; parse_short_decimal(s_.substr(b, pos_ - b), r)) return r;
     const std::string where = prefix(b);
     // parse_rational prefixes "<where>: "; drop our trailing ": ".
     return parse_rational(s_.substr(b, pos_ - b),

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <string>
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/kernel.hpp"
@@ -142,4 +144,36 @@ TEST(DecimalString, OutsideTheDoubleRangeReadsBack) {
   // Inside the range nothing changed: the nearest double's shortest form.
   EXPECT_EQ(to_decimal_string(Rational(1, 3)), "0.3333333333333333");
   EXPECT_EQ(to_decimal_string(Rational(5, 4)), "1.25");
+}
+
+// parse_short_decimal (the reader's fast path) gives exactly the value of
+// the decimal, in lowest terms, and declines everything else.
+TEST(ShortDecimal, ExactValueInLowestTerms) {
+  std::mt19937_64 rng(99);
+  for (int i = 0; i < 20000; ++i) {
+    const int n = 1 + static_cast<int>(rng() % 19);
+    std::string digits;
+    for (int d = 0; d < n; ++d) digits += static_cast<char>('0' + rng() % 10);
+    if (rng() % 4 == 0) digits += "000";  // trailing zeros (may exceed 19 digits)
+    const std::size_t dot = rng() % (digits.size() + 1);
+    std::string text = (rng() % 2 ? "-" : "") + digits.substr(0, dot) +
+                       (dot < digits.size() || rng() % 2 ? "." : "") + digits.substr(dot);
+    clipkit::Rational got;
+    const bool fast = clipkit::parse_short_decimal(text, got);
+    ASSERT_EQ(fast, digits.size() <= 19) << text;
+    if (!fast) continue;
+    const std::size_t k = digits.size() - dot;
+    mpz_class den;
+    mpz_ui_pow_ui(den.get_mpz_t(), 10, k);
+    clipkit::Rational want(mpz_class(digits, 10), den);
+    want.canonicalize();
+    if (text[0] == '-') want = -want;
+    ASSERT_EQ(got, want) << text;
+    ASSERT_EQ(mpz_class(gcd(got.get_num(), got.get_den())), 1) << text << " not in lowest terms";
+    ASSERT_EQ(clipkit::parse_rational(text), want) << text;
+  }
+  clipkit::Rational r(7);
+  for (const char* t : {"", "-", ".", "1e5", "1/3", "1.2.3", "12a", "+", "0x10"})
+    EXPECT_FALSE(clipkit::parse_short_decimal(t, r)) << t;
+  EXPECT_EQ(r, 7);
 }

@@ -37,6 +37,11 @@ using Rational = mpq_class;
 inline constexpr std::size_t kMaxNumberDigits = 10000;
 inline constexpr long kMaxDecimalExponent = 1000;
 Rational parse_rational(std::string_view text, std::string_view where = {});
+// The common case of parse_rational without its error reporting: a decimal
+// [+-]digits[.digits] of at most 19 digits, no exponent. True and `out` set
+// (exactly, in lowest terms) when `text` is one; false otherwise (`out`
+// unchanged; parse_rational then reads it or reports the error).
+bool parse_short_decimal(std::string_view text, Rational& out);
 
 // "p/q" for non-integers, "p" for integers (canonical, lowest terms).
 std::string to_string(const Rational& v);
