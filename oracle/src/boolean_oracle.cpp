@@ -27,10 +27,13 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include "cgal_exact.hpp"
+#include "magnitude.hpp"
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cstddef>
+#include <initializer_list>
 #include <iterator>
 #include <map>
 #include <numeric>
@@ -364,6 +367,12 @@ std::string pair_message(const std::vector<RingRef>& refs, int i, int j, const c
 Rational reference_boolean_area(BooleanOp op, const std::vector<Ring<Rational>>& a,
                                 const std::vector<Ring<Rational>>& b, FillRule fill_a,
                                 FillRule fill_b) {
+  if (const long s = detail::scale_shift({&a, &b}); s > 0) {  // magnitude.hpp
+    Rational r =
+        reference_boolean_area(op, detail::scaled(a, -s), detail::scaled(b, -s), fill_a, fill_b);
+    detail::scale(r, 2 * s);
+    return r;
+  }
   const BooleanArrangement ba(op, a, b, fill_a, fill_b);
   const std::vector<RPoint> pts = ba.vertex_points();
   // The boundary halfedges bound the kept faces; the edges between two kept
@@ -381,6 +390,9 @@ Rational reference_boolean_area(BooleanOp op, const std::vector<Ring<Rational>>&
 MultiPolygon<Rational> reference_boolean(BooleanOp op, const std::vector<Ring<Rational>>& a,
                                          const std::vector<Ring<Rational>>& b, FillRule fill_a,
                                          FillRule fill_b) {
+  if (const long s = detail::scale_shift({&a, &b}); s > 0)  // magnitude.hpp
+    return detail::scaled(
+        reference_boolean(op, detail::scaled(a, -s), detail::scaled(b, -s), fill_a, fill_b), s);
   const BooleanArrangement ba(op, a, b, fill_a, fill_b);
   const std::vector<RPoint> pts = ba.vertex_points();
   const std::size_t nh = ba.ix.halfedges.size();
@@ -439,6 +451,11 @@ std::optional<MultiPolygon<Rational>> cgal_boolean_set_operation(BooleanOp op,
                                                                  const MultiPolygon<Rational>& a,
                                                                  const MultiPolygon<Rational>& b) {
   if (!ogc_invalidity(a).empty() || !ogc_invalidity(b).empty()) return std::nullopt;
+  if (const long s = std::max(detail::scale_shift(a), detail::scale_shift(b)); s > 0) {
+    auto r = cgal_boolean_set_operation(op, detail::scaled(a, -s), detail::scaled(b, -s));
+    if (r) *r = detail::scaled(*r, s);
+    return r;
+  }
   PSet sa = polygon_set(a);
   const PSet sb = polygon_set(b);
   switch (op) {
@@ -515,6 +532,8 @@ std::optional<MultiPolygon<Rational>> cgal_boolean_set_operation(BooleanOp op,
 // ---------------------------------------------------------------------------
 
 std::string ogc_invalidity(const MultiPolygon<Rational>& mp) {
+  if (const long s = detail::scale_shift(mp); s > 0)  // magnitude.hpp
+    return ogc_invalidity(detail::scaled(mp, -s));
   // 1. Every ring on its own.
   std::vector<RingRef> refs;
   std::vector<int> shell_of(mp.size());

@@ -11,6 +11,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include "cgal_exact.hpp"
+#include "magnitude.hpp"
 
 #include <algorithm>
 #include <array>
@@ -203,6 +204,15 @@ class WindingCounter {
 }  // namespace
 
 TessReference reference_tessellation(const std::vector<Ring<Rational>>& rings, FillRule rule) {
+  // Magnitudes beyond Epeck's interval filters: scaled by 2^-s and back
+  // (magnitude.hpp); the triangle count does not change.
+  if (const long s = detail::scale_shift({&rings}); s > 0) {
+    TessReference r = reference_tessellation(detail::scaled(rings, -s), rule);
+    detail::scale(r.area, 2 * s);
+    for (auto& seg : r.boundary)
+      for (auto& q : seg) detail::scale(q, s);
+    return r;
+  }
   // Input points (repeats included: CGAL merges them into one vertex) and
   // edges as index pairs; zero-length edges carry no winding and are dropped.
   std::vector<Pt> points;

@@ -14,10 +14,12 @@
 #include <cstddef>
 #include <initializer_list>
 #include <random>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "clipkit/clip/boolean.hpp"
 #include "clipkit/oracle/polygon_oracle.hpp"
 
 namespace clipkit::oracle {
@@ -494,6 +496,42 @@ TEST(BooleanOracle, OgcAgreesWithNormalizationOnRandomPolygons) {
   // Both outcomes are exercised.
   EXPECT_GT(valid, 20);
   EXPECT_GT(invalid, 100);
+}
+
+// Coordinates beyond what CGAL's double-interval filters take (the fuzz
+// finding fuzz_polygon_clip-crash-0eeba442: one near 3.2e178 next to others
+// of 1e12 made CGAL's arrangement assert or crash): the oracle scales by a
+// power of two and back. Its answer equals clipkit's exact Boolean operation,
+// and scaling every input by 2^600 or 2^-600 scales the answer exactly.
+TEST(BooleanOracle, HugeCoordinatesAreScaledAndTheAnswerIsExact) {
+  const Rational huge(mpz_class(
+      "32418090321499858970447478002660091728354488615906005064872581207318525089253032731812300"
+      "35597240026735830046115060848620050304690386284127325489848665781102913045834690465890304"
+      "0"));
+  Rational x3(mpz_class("322678000000000000"), mpz_class(322681));
+  Rational y3(mpz_class("-933695000000000000"), mpz_class(262153));
+  x3.canonicalize();
+  y3.canonicalize();
+  const Rings a{Ring<Rational>{P{0, -2}, P{0, -2}, P{-3, huge}, P{x3, y3}},
+                R({{0, 3}, {-3, 3}, {3, -2}})};
+  const Rings b{box(-3, -2, 3, 3)};
+  const MP ref = reference_boolean(kInter, a, b, kEvenOdd, kEvenOdd);
+  ASSERT_FALSE(ref.empty());
+  const auto mine = boolean_op<ExactKernel>(kInter, std::span<const Ring<Rational>>(a),
+                                            std::span<const Ring<Rational>>(b), BooleanOptions{});
+  EXPECT_EQ(ref, mine.polygons);
+  EXPECT_EQ(reference_boolean_area(kInter, a, b, kEvenOdd, kEvenOdd),
+            area<ExactKernel>(mine.polygons));
+  for (const long s : {600L, -600L}) {
+    const Rational f = s > 0 ? Rational(mpz_class(1) << s) : 1 / Rational(mpz_class(1) << -s);
+    auto scale_rings = [&f](Rings rs) {
+      for (auto& r : rs)
+        for (auto& q : r) q.x *= f, q.y *= f;
+      return rs;
+    };
+    const MP big = reference_boolean(kInter, scale_rings(a), scale_rings(b), kEvenOdd, kEvenOdd);
+    EXPECT_EQ(oracle::rings_of(big), scale_rings(oracle::rings_of(ref))) << "scale 2^" << s;
+  }
 }
 
 }  // namespace

@@ -310,5 +310,40 @@ TEST(TessOracle, AgreesWithTheArrangementOracle) {
   }
 }
 
+// Coordinates beyond CGAL's double-interval filters (oracle/src/magnitude.hpp):
+// scaling the input by 2^700 scales the area by 2^1400 and the boundary by
+// 2^700, with the same triangles.
+TEST(TessOracle, HugeCoordinatesScaleExactly) {
+  const Rings rings{{P{0, 0}, P{7, 1}, P{3, 5}, P{Rational(1, 3), 2}}, {P{1, 1}, P{6, 4}, P{2, 4}}};
+  const Rational f(mpz_class(1) << 700);
+  Rings big = rings;
+  for (auto& r : big)
+    for (auto& q : r) q.x *= f, q.y *= f;
+  for (FillRule rule : {FillRule::even_odd, FillRule::nonzero}) {
+    const TessReference small = reference_tessellation(rings, rule);
+    const TessReference large = reference_tessellation(big, rule);
+    ASSERT_GT(small.triangles, 0u);
+    EXPECT_EQ(large.triangles, small.triangles);
+    EXPECT_EQ(large.area, small.area * f * f);
+    std::vector<Seg> expect = small.boundary;
+    for (auto& seg : expect)
+      for (auto& q : seg) q.x *= f, q.y *= f;
+    auto key = [](std::vector<Seg> v) {
+      for (auto& seg : v)
+        if (seg[1].x < seg[0].x || (seg[1].x == seg[0].x && seg[1].y < seg[0].y))
+          std::swap(seg[0], seg[1]);
+      std::sort(v.begin(), v.end(), [](const Seg& a, const Seg& b) {
+        for (int k = 0; k < 2; ++k) {
+          if (a[k].x != b[k].x) return a[k].x < b[k].x;
+          if (a[k].y != b[k].y) return a[k].y < b[k].y;
+        }
+        return false;
+      });
+      return v;
+    };
+    EXPECT_EQ(key(large.boundary), key(expect));
+  }
+}
+
 }  // namespace
 }  // namespace clipkit::oracle
