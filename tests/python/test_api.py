@@ -196,10 +196,15 @@ def _random_ring(n, seed):
 
 
 def test_the_gil_is_released_during_a_long_call():
-    a, b = _random_ring(600, 1), _random_ring(600, 2)
+    a, b = _random_ring(300, 1), _random_ring(300, 2)
     t0 = time.perf_counter()
     clipkit.intersection(a, b, fill="nonzero")
     single = time.perf_counter() - t0
+    # How far this thread counts in that time with the GIL to itself.
+    solo = 0
+    t0 = time.perf_counter()
+    while time.perf_counter() - t0 < single:
+        solo += 1
     counter = [0]
     inside = []
     done = threading.Event()
@@ -214,8 +219,10 @@ def test_the_gil_is_released_during_a_long_call():
     th.start()
     while not done.is_set():
         counter[0] += 1
+        time.perf_counter()  # the same work per step as the solo loop
     th.join()
-    # With the GIL held for the whole call this thread could not count while
-    # the worker was inside it (only around its entry and exit).
-    assert single > 0.01, "the call is too short to tell"
-    assert inside[0] > 100000 * single, (inside[0], single)
+    # Released: this thread counts through most of the worker's call (two
+    # cores). Held for the whole call: it could count only around the call's
+    # entry and exit, a few switch intervals (5 ms each) out of `single`.
+    assert single > 0.1, "the call is too short to tell"
+    assert inside[0] > 0.3 * solo, (inside[0], solo, single)
