@@ -691,6 +691,20 @@ double time_cpp_intersection(const py::handle& a, const py::handle& b, int repea
   return best;
 }
 
+// The operands of the Boolean oracles, read exactly (GIL held).
+struct OracleCase {
+  BooleanOp op;
+  FillRule fill_a, fill_b;
+  Rings<ExactKernel> a, b;
+};
+OracleCase read_oracle_case(const std::string& op, const py::handle& a, const py::handle& b,
+                            const std::string& fa, const std::string& fb) {
+  const Config c{KernelName::exact_kernel, 0};
+  return {read_op(op), read_fill(fa, "fill_a"), read_fill(fb, "fill_b"),
+          all_rings<ExactKernel>(read_polygons<ExactKernel>(a, c, "a")),
+          all_rings<ExactKernel>(read_polygons<ExactKernel>(b, c, "b"))};
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_clipkit, m) {
@@ -775,28 +789,22 @@ PYBIND11_MODULE(_clipkit, m) {
       "reference_boolean",
       [](const std::string& op, const py::handle& a, const py::handle& b, const std::string& fa,
          const std::string& fb) {
-        const BooleanOp bop = read_op(op);
-        const FillRule ra = read_fill(fa, "fill_a"), rb = read_fill(fb, "fill_b");
-        const Config c{KernelName::exact_kernel, 0};
-        const auto xa = all_rings<ExactKernel>(read_polygons<ExactKernel>(a, c, "a"));
-        const auto xb = all_rings<ExactKernel>(read_polygons<ExactKernel>(b, c, "b"));
+        const OracleCase oc = read_oracle_case(op, a, b, fa, fb);
         py::gil_scoped_release nogil;
-        return polygons_of<ExactKernel>(c, oracle::reference_boolean(bop, xa, xb, ra, rb));
+        return polygons_of<ExactKernel>(
+            Config{KernelName::exact_kernel, 0},
+            oracle::reference_boolean(oc.op, oc.a, oc.b, oc.fill_a, oc.fill_b));
       },
       py::arg("op"), py::arg("a"), py::arg("b"), py::arg("fill_a"), py::arg("fill_b"));
   o.def(
       "reference_boolean_area",
       [](const std::string& op, const py::handle& a, const py::handle& b, const std::string& fa,
          const std::string& fb) {
-        const BooleanOp bop = read_op(op);
-        const FillRule ra = read_fill(fa, "fill_a"), rb = read_fill(fb, "fill_b");
-        const Config c{KernelName::exact_kernel, 0};
-        const auto xa = all_rings<ExactKernel>(read_polygons<ExactKernel>(a, c, "a"));
-        const auto xb = all_rings<ExactKernel>(read_polygons<ExactKernel>(b, c, "b"));
+        const OracleCase oc = read_oracle_case(op, a, b, fa, fb);
         Rational area;
         {
           py::gil_scoped_release nogil;
-          area = oracle::reference_boolean_area(bop, xa, xb, ra, rb);
+          area = oracle::reference_boolean_area(oc.op, oc.a, oc.b, oc.fill_a, oc.fill_b);
         }
         return fraction(area);
       },

@@ -268,10 +268,17 @@ void clip_segments(const Config& c, const double* seg, std::size_t n, const doub
   validate_window<K>(w);
   std::vector<LineClipResult<K>> res(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string at = "segment " + std::to_string(i);
-    const Segment2<typename K::FT> s{
-        {coord<K>(seg[4 * i], c, at + " x0"), coord<K>(seg[4 * i + 1], c, at + " y0")},
-        {coord<K>(seg[4 * i + 2], c, at + " x1"), coord<K>(seg[4 * i + 3], c, at + " y1")}};
+    // The location is spelled out only for a bad value (no string per segment).
+    typename K::FT v[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+      try {
+        v[k] = coord<K>(seg[4 * i + k], c, {});
+      } catch (const InvalidInput& ex) {
+        static constexpr const char* kNames[4] = {" x0: ", " y0: ", " x1: ", " y1: "};
+        throw InvalidInput("segment " + std::to_string(i) + kNames[k] + ex.what());
+      }
+    }
+    const Segment2<typename K::FT> s{{v[0], v[1]}, {v[2], v[3]}};
     res[i] = clip<typename K::FT, K>(s, w);
   }
   // Only now the caller's buffers (out may alias seg).
