@@ -69,15 +69,16 @@ void fuzz_window(ckt::ByteReader& bytes, const Window& w) {
     }
     if constexpr (std::is_same_v<K, ck::ExactKernel>) {
       if (mode == PolygonClipMode::split) {
-        // Valid input: the same pieces. Invalid input keeps its region but
-        // not necessarily its representation where it touches itself (a
-        // vertex on another edge is a pinch only the second clip sees).
+        // Valid input: the same pieces. Invalid input (or members merged
+        // by the union) keeps its region but not necessarily its
+        // representation where it touches itself (a vertex on another edge
+        // is a pinch only the second clip sees).
         const auto again = run<K>(fast, w, mode, true);
-        const bool same = oracle.valid() ? again == fast : ckt::same_even_odd_region(again, fast);
-        check.expect_true(
-            same, oracle.valid() ? "split idempotence" : "split idempotence (region)", [&] {
-              return "once " + ckt::text_of(fast) + "\n        twice " + ckt::text_of(again);
-            });
+        const bool strict = oracle.valid() && !oracle.merged();
+        const bool same = strict ? again == fast : ckt::same_even_odd_region(again, fast);
+        check.expect_true(same, strict ? "split idempotence" : "split idempotence (region)", [&] {
+          return "once " + ckt::text_of(fast) + "\n        twice " + ckt::text_of(again);
+        });
       }
     }
   }

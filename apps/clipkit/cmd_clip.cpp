@@ -27,8 +27,10 @@ line per geometry:
     polygon whose rings cross, touch, overlap or nest wrongly inside the
     window (a bow-tie) is clipped as the Boolean intersection of its even-odd
     region with the window instead (see 'clipkit boolean'; fixed and float
-    then snap round). Members of a MULTIPOLYGON are clipped one by one
-    (overlapping members give overlapping pieces). With --raw: per input polygon the
+    then snap round). Members of a MULTIPOLYGON are clipped one by one;
+    members that overlap or touch inside the window are merged into their
+    union (the Boolean union of their pieces), so the output is valid
+    for any input. With --raw: per input polygon the
     pipeline's single polygon, which may run along the window edge with
     overlapping "bridge" edges (rings of fewer than 3 vertices are omitted).
 Empty lines and lines whose first non-blank character is '#' are skipped

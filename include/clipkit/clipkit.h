@@ -137,7 +137,9 @@ CK_API ck_status ck_clip_segments(const ck_config* config, const double* seg, si
 
 /* Each polygon clipped against the window {xmin, ymin, xmax, ymax}: valid
  * polygons (holes included), concave ones split into their pieces (see
- * docs/ALGORITHMS.md, polygon clipping); out receives the pieces. */
+ * docs/ALGORITHMS.md, polygon clipping); out receives the pieces of all
+ * polygons in canonical order, always a valid polygon set: polygons that
+ * overlap or touch inside the window are merged (their union). */
 CK_API ck_status ck_clip_polygons(const ck_config* config, const ck_polygons* in,
                                   const double window[4], ck_geometry* out, ck_error* err);
 

@@ -299,13 +299,14 @@ void clip_polygons(const Config& c, const ck_polygons* in, const double window[4
   require_out(out);
   auto polys = read_polygons<K>(in, c, "in");
   const Box2<typename K::FT> w = read_window<K>(window, c);
-  Builder<K> b(c);
+  MultiPolygon<typename K::FT> mp;
   for (auto& rings : polys) {
     Ring<typename K::FT> outer = std::move(rings.front());
     rings.erase(rings.begin());
-    const Polygon<typename K::FT> p(std::move(outer), std::move(rings));
-    for (const auto& piece : clip_polygon<K>(p, w)) b.polygon(piece);
+    mp.emplace_back(std::move(outer), std::move(rings));
   }
+  Builder<K> b(c);
+  for (const auto& piece : clip<typename K::FT, K>(mp, w)) b.polygon(piece);
   b.emit(out);
 }
 

@@ -1171,6 +1171,19 @@ void validate_polygon(const Polygon<typename K::FT>& p, std::string_view where) 
 }
 
 template <Kernel K>
+MultiPolygon<typename K::FT> union_of_pieces(const MultiPolygon<typename K::FT>& pieces) {
+  using FT = typename K::FT;
+  std::vector<Ring<FT>> rings;
+  for (const auto& p : pieces)
+    for (std::size_t r = 0; r < p.num_rings(); ++r) rings.push_back(p.ring(r));
+  BooleanOptions o;
+  o.fill = FillRule::nonzero;
+  return boolean_op<K>(BooleanOp::union_, std::span<const Ring<FT>>(rings),
+                       std::span<const Ring<FT>>(), o)
+      .polygons;
+}
+
+template <Kernel K>
 MultiPolygon<typename K::FT> clip_polygon(const Polygon<typename K::FT>& p,
                                           const Box2<typename K::FT>& window,
                                           const PolygonClipOptions& opt) {
@@ -1239,7 +1252,8 @@ std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename 
   template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,          \
                                                                  const Box2<K::FT>&);         \
   template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,          \
-                                                                 const ConvexWindow<K>&);
+                                                                 const ConvexWindow<K>&);     \
+  template MultiPolygon<K::FT> union_of_pieces<K>(const MultiPolygon<K::FT>&);
 CLIPKIT_INSTANTIATE_POLYGON_CLIP(FloatKernel)
 CLIPKIT_INSTANTIATE_POLYGON_CLIP(FixedKernel)
 CLIPKIT_INSTANTIATE_POLYGON_CLIP(ExactKernel)

@@ -4,6 +4,7 @@
 #include "clipkit/clip/simple_rings.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -53,7 +54,17 @@ struct SimpleScratch {
     bool started = false;
     bool ccw = false;
     std::uint32_t parent = ~std::uint32_t(0);
+    std::uint32_t first = 0, count = 0;  // its vertices pts[first, first + count)
   };
+  // The grid decision (arithmetic coordinates): an edge's extent and the
+  // cell of its lower-left corner; the edges of each cell.
+  struct EdgeBox {
+    FT xl, xh, yl, yh;
+    std::uint32_t cx, cy;
+  };
+  std::vector<EdgeBox> boxes;
+  std::vector<std::uint32_t> cell_start, cell_edges, cell_range;
+  std::vector<std::uint64_t> inside_of;
   std::vector<std::uint32_t> prev, next, lo, hi, order, pos, ring_of;
   std::vector<RingInfo> rings;
   std::vector<Slot> status;
@@ -64,13 +75,15 @@ struct SimpleScratch {
   };
   std::vector<DKey> dkeys;  // rationals: events sorted by their nearest doubles first
   void trim() {
-    const std::size_t bytes = pts.capacity() * sizeof(const P*) + refs.capacity() * sizeof(Ref) +
-                              keys.capacity() * sizeof(Key) + dkeys.capacity() * sizeof(DKey) +
-                              status.capacity() * sizeof(Slot) +
-                              rings.capacity() * sizeof(RingInfo) +
-                              (prev.capacity() + next.capacity() + lo.capacity() + hi.capacity() +
-                               order.capacity() + pos.capacity() + ring_of.capacity()) *
-                                  sizeof(std::uint32_t);
+    const std::size_t bytes =
+        pts.capacity() * sizeof(const P*) + refs.capacity() * sizeof(Ref) +
+        keys.capacity() * sizeof(Key) + dkeys.capacity() * sizeof(DKey) +
+        status.capacity() * sizeof(Slot) + rings.capacity() * sizeof(RingInfo) +
+        boxes.capacity() * sizeof(EdgeBox) + inside_of.capacity() * sizeof(std::uint64_t) +
+        (prev.capacity() + next.capacity() + lo.capacity() + hi.capacity() + order.capacity() +
+         pos.capacity() + ring_of.capacity() + cell_start.capacity() + cell_edges.capacity() +
+         cell_range.capacity()) *
+            sizeof(std::uint32_t);
     if (bytes > workspace_budget() / 4) *this = SimpleScratch{};
   }
 };
@@ -91,8 +104,15 @@ class SimpleTest {
 
   // for_each(f) calls f(ring, polygon index, is a hole) for every ring.
   template <class ForEach>
-  bool run(ForEach&& for_each) {
-    return collect(for_each) && no_spikes() && sorted_distinct_events() && sweep();
+  bool run(ForEach&& for_each, SimpleRingsMethod method) {
+    if (!collect(for_each) || !no_spikes()) return false;
+    if constexpr (std::is_arithmetic_v<FT>) {
+      if (method == SimpleRingsMethod::automatic) {
+        const int g = grid_decision();
+        if (g >= 0) return g == 1;
+      }
+    }
+    return sorted_distinct_events() && sweep();
   }
 
  private:
@@ -207,6 +227,8 @@ class SimpleTest {
       if (strict_) {
         s_.ring_of.resize(pts_.size(), static_cast<std::uint32_t>(s_.rings.size()));
         s_.rings.push_back({static_cast<std::uint32_t>(poly), hole});
+        s_.rings.back().first = first;
+        s_.rings.back().count = m;
       }
     });
     if (bad) return false;
@@ -245,6 +267,20 @@ class SimpleTest {
       s_.lo[e] = fwd ? e : w;
       s_.hi[e] = fwd ? w : e;
     }
+    if constexpr (std::is_arithmetic_v<FT>) {
+      // For the grid decision: the extent, and the sum of the edges' extent
+      // areas.
+      ext_ = {HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, 0};
+      for (std::uint32_t e = 0; e < n; ++e) {
+        const double x = static_cast<double>(rv(e).x), y = static_cast<double>(rv(e).y);
+        const Ref& u = rv(s_.next[e]);
+        ext_.x0 = std::min(ext_.x0, x);
+        ext_.x1 = std::max(ext_.x1, x);
+        ext_.y0 = std::min(ext_.y0, y);
+        ext_.y1 = std::max(ext_.y1, y);
+        ext_.area += std::fabs((static_cast<double>(u.x) - x) * (static_cast<double>(u.y) - y));
+      }
+    }
     if constexpr (std::is_same_v<K, FixedKernel>) {
       constexpr std::int32_t kSmall = std::int32_t(1) << 30;
       small_ = true;
@@ -252,6 +288,178 @@ class SimpleTest {
         small_ &= (c.x > -kSmall) & (c.x < kSmall) & (c.y > -kSmall) & (c.y < kSmall);
     }
     return true;
+  }
+
+  // ---- the grid decision (docs/ALGORITHMS.md section 7) ----
+  // Most sets the clipper tests are a few rings of short edges. The edges go
+  // into a uniform grid of about 2n cells by their extents; two edges can
+  // only meet when their extents overlap, and then both are in the cell of
+  // the overlap's lower-left corner (the cell map is monotone), where the
+  // pair is tested, once. Nesting (strict mode) follows from one vertex of
+  // each ring tested against the other rings: with no contact anywhere, the
+  // rings are disjoint, so containment is a tree and one vertex decides it.
+  // Every decision is the exact predicate's; the grid only chooses pairs.
+  // Returns 1 (no contact, nesting right), 0 (a contact or a wrong nesting)
+  // or -1 when the work would exceed a small multiple of n (long edges over
+  // many cells, crowded cells, many rings): the sweep decides then, in
+  // O(n log n).
+  int grid_decision() {
+    const auto n = static_cast<std::uint32_t>(pts_.size());
+    if (n == 0) return 1;
+    const double x0 = ext_.x0, x1 = ext_.x1, y0 = ext_.y0, y1 = ext_.y1, area = ext_.area;
+    const double w = x1 - x0, h = y1 - y0;
+    if (!(w < HUGE_VAL && h < HUGE_VAL)) return -1;  // the extent overflows doubles
+    // About 2n cells, shaped like the extent.
+    const double cells = 2.0 * n;
+    std::uint32_t kx = 1, ky = 1;
+    if (w > 0 && h > 0) {
+      const double r = std::sqrt(cells * w / h);
+      kx = static_cast<std::uint32_t>(std::clamp(r, 1.0, cells));
+      ky = static_cast<std::uint32_t>(std::clamp(cells / kx, 1.0, cells));
+    } else if (w > 0) {
+      kx = static_cast<std::uint32_t>(cells);
+    } else if (h > 0) {
+      ky = static_cast<std::uint32_t>(cells);
+    }
+    const double sx = w > 0 ? kx / w : 0, sy = h > 0 ? ky / h : 0;
+    // An edge covers at least (|dx| sx) (|dy| sy) cells: give up early when
+    // the edges' extents alone exceed the budget of entries below.
+    const std::uint64_t max_entries = 6 * std::uint64_t(n) + 64;
+    if (area * sx * sy > static_cast<double>(max_entries)) return -1;
+    // Monotone in x (a difference, a product and a clamp, each monotone).
+    auto cell_x = [&](double x) {
+      return std::min(kx - 1, static_cast<std::uint32_t>((x - x0) * sx));
+    };
+    auto cell_y = [&](double y) {
+      return std::min(ky - 1, static_cast<std::uint32_t>((y - y0) * sy));
+    };
+    auto& boxes = s_.boxes;
+    auto& range = s_.cell_range;  // per edge: last cell x, last cell y
+    boxes.resize(n);
+    range.resize(2 * std::size_t(n));
+    std::uint64_t entries = 0;
+    for (std::uint32_t e = 0; e < n; ++e) {
+      const Ref& a = rv(s_.lo[e]);
+      const Ref& b = rv(s_.hi[e]);
+      auto& bx = boxes[e];
+      bx.xl = a.x;
+      bx.xh = b.x;
+      bx.yl = std::min(a.y, b.y);
+      bx.yh = std::max(a.y, b.y);
+      bx.cx = cell_x(static_cast<double>(bx.xl));
+      bx.cy = cell_y(static_cast<double>(bx.yl));
+      range[2 * e] = cell_x(static_cast<double>(bx.xh));
+      range[2 * e + 1] = cell_y(static_cast<double>(bx.yh));
+      entries += std::uint64_t(range[2 * e] - bx.cx + 1) * (range[2 * e + 1] - bx.cy + 1);
+      if (entries > max_entries) return -1;
+    }
+    // The edges of each cell (a counting sort by cell).
+    const std::size_t ncell = std::size_t(kx) * ky;
+    auto& start = s_.cell_start;
+    start.assign(ncell + 1, 0);
+    for (std::uint32_t e = 0; e < n; ++e)
+      for (std::uint32_t cy = boxes[e].cy; cy <= range[2 * e + 1]; ++cy)
+        for (std::uint32_t cx = boxes[e].cx; cx <= range[2 * e]; ++cx) ++start[cy * kx + cx + 1];
+    std::uint64_t pairs = 0;
+    for (std::size_t c = 0; c < ncell; ++c) {
+      pairs += std::uint64_t(start[c + 1]) * (start[c + 1] - 1) / 2;
+      start[c + 1] += start[c];
+    }
+    if (pairs > 16 * std::uint64_t(n) + 256) return -1;
+    auto& items = s_.cell_edges;
+    items.resize(entries);
+    for (std::uint32_t e = 0; e < n; ++e)
+      for (std::uint32_t cy = boxes[e].cy; cy <= range[2 * e + 1]; ++cy)
+        for (std::uint32_t cx = boxes[e].cx; cx <= range[2 * e]; ++cx)
+          items[start[cy * kx + cx]++] = e;  // start[c] becomes the end of cell c
+    for (std::size_t c = 0; c < ncell; ++c) {
+      const std::uint32_t b = c == 0 ? 0 : start[c - 1], end = start[c];
+      if (end - b < 2) continue;
+      const auto cx = static_cast<std::uint32_t>(c % kx), cy = static_cast<std::uint32_t>(c / kx);
+      for (std::uint32_t i = b; i < end; ++i) {
+        const std::uint32_t e = items[i];
+        const auto& be = boxes[e];
+        for (std::uint32_t j = i + 1; j < end; ++j) {
+          const std::uint32_t f = items[j];
+          const auto& bf = boxes[f];
+          if (be.xl > bf.xh || bf.xl > be.xh || be.yl > bf.yh || bf.yl > be.yh) continue;
+          if (std::max(be.cx, bf.cx) != cx || std::max(be.cy, bf.cy) != cy) continue;
+          if (share_vertex(e, f)) continue;
+          if (meet(rv(s_.lo[e]), rv(s_.hi[e]), rv(s_.lo[f]), rv(s_.hi[f]))) return 0;
+        }
+      }
+    }
+    return strict_ ? grid_nesting(n) : 1;
+  }
+
+  // Strict mode after the grid found no contact: ring i is inside ring j
+  // when one vertex of i is (no vertex lies on another ring). inside_of[i]
+  // holds the rings containing i (at most 64 rings; more go to the sweep).
+  int grid_nesting(std::uint32_t n) {
+    auto& rings = s_.rings;
+    const std::size_t m = rings.size();
+    if (m <= 1) return 1;  // one outer ring (strict: ring 0 of a polygon is outer)
+    if (m > 64) return -1;
+    struct Extent {
+      FT xl, xh, yl, yh;
+    };
+    Extent ext[64];
+    for (std::size_t j = 0; j < m; ++j) {
+      const Ref& a = rv(rings[j].first);
+      Extent x{a.x, a.x, a.y, a.y};
+      for (std::uint32_t k = 1; k < rings[j].count; ++k) {
+        const Ref& q = rv(rings[j].first + k);
+        x.xl = std::min(x.xl, q.x);
+        x.xh = std::max(x.xh, q.x);
+        x.yl = std::min(x.yl, q.y);
+        x.yh = std::max(x.yh, q.y);
+      }
+      ext[j] = x;
+    }
+    auto& inside = s_.inside_of;
+    inside.assign(m, 0);
+    std::uint64_t work = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Ref& p = rv(rings[i].first);
+      for (std::size_t j = 0; j < m; ++j) {
+        if (j == i) continue;
+        const Extent& x = ext[j];
+        if (p.x < x.xl || p.x > x.xh || p.y < x.yl || p.y > x.yh) continue;
+        work += rings[j].count;
+        if (work > 8 * std::uint64_t(n) + 256) return -1;
+        if (ring_contains(rings[j], p)) inside[i] |= std::uint64_t(1) << j;
+      }
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      // The containers form a chain; the immediate one has one fewer.
+      const int depth = std::popcount(inside[i]);
+      std::uint32_t parent = ~std::uint32_t(0);
+      for (std::size_t j = 0; j < m; ++j)
+        if ((inside[i] >> j & 1) && std::popcount(inside[j]) == depth - 1)
+          parent = static_cast<std::uint32_t>(j);
+      const bool top = parent == ~std::uint32_t(0);
+      if (top && depth > 0) return -1;  // not a chain: cannot be, the sweep decides
+      if (rings[i].hole) {
+        if (top || rings[parent].hole || rings[parent].poly != rings[i].poly) return 0;
+      } else if (!top && !rings[parent].hole) {
+        return 0;
+      }
+    }
+    return 1;
+  }
+
+  // Point p (on no edge of ring r) inside ring r: the parity of the edges
+  // crossing the ray to the right of p (half-open in y).
+  bool ring_contains(const typename SimpleScratch<P>::RingInfo& r, const Ref& p) const {
+    bool in = false;
+    for (std::uint32_t k = 0; k < r.count; ++k) {
+      const std::uint32_t u = r.first + k;
+      const Ref& a = rv(u);
+      const Ref& b = rv(s_.next[u]);
+      const bool ua = a.y > p.y, ub = b.y > p.y;
+      if (ua != ub && (orient3(a, b, p) > 0) == ub) in = !in;
+    }
+    return in;
   }
 
   // Consecutive edges of a ring overlap when they are collinear and go back.
@@ -450,13 +658,18 @@ class SimpleTest {
   std::vector<const P*>& pts_;
   bool strict_;
   bool small_ = false;  // fixed kernel: every coordinate below 2^30 in magnitude
+  struct {
+    double x0, x1, y0, y1, area;
+  } ext_{};  // arithmetic coordinates: see collect()
 };
+
+thread_local SimpleRingsMethod t_method = SimpleRingsMethod::automatic;
 
 template <Kernel K, class ForEach>
 bool simple(bool strict, ForEach&& for_each) {
   thread_local SimpleScratch<typename K::Point> scratch;
   SimpleTest<K> t(scratch, strict);
-  const bool ok = t.run(for_each);
+  const bool ok = t.run(for_each, t_method);
   scratch.trim();
   return ok;
 }
@@ -470,6 +683,10 @@ bool simple_multipolygon(const MultiPolygon<typename K::FT>& mp, bool strict) {
 }
 
 }  // namespace
+
+void set_simple_rings_method(SimpleRingsMethod m) {
+  t_method = m;
+}
 
 template <Kernel K>
 bool rings_are_simple(std::span<const Ring<typename K::FT>> rings) {

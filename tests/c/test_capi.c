@@ -106,6 +106,27 @@ static void test_clip_polygons(void) {
   }
 }
 
+/* Two polygons that overlap inside the window: merged into their union (one
+ * polygon of area 7), never two overlapping pieces. */
+static void test_clip_polygons_merges_overlaps(void) {
+  const double sq[16] = {0, 0, 2, 0, 2, 2, 0, 2, 1, 1, 3, 1, 3, 3, 1, 3};
+  const size_t r[3] = {0, 4, 8};
+  const ck_polygons in = {sq, 8, r, 2, NULL, 0};
+  const double window[4] = {0, 0, 4, 4};
+  ck_kernel k;
+  for (k = CK_KERNEL_FLOAT; k <= CK_KERNEL_EXACT; ++k) {
+    ck_config c = kernel(k);
+    ck_geometry g;
+    memset(&g, 0, sizeof g);
+    CHECK(ck_clip_polygons(&c, &in, window, &g, NULL) == CK_OK);
+    CHECK(g.num_polygons == 1);
+    CHECK(g.num_rings == 1);
+    CHECK(g.num_points == 8);
+    CHECK(fabs(area(&g) - 7) == 0);
+    ck_geometry_free(&g);
+  }
+}
+
 static void test_boolean(void) {
   const double sq[16] = {0, 0, 2, 0, 2, 2, 0, 2, 1, 1, 3, 1, 3, 3, 1, 3};
   const size_t r[2] = {0, 4};
@@ -214,6 +235,7 @@ int main(void) {
   test_version();
   test_segments();
   test_clip_polygons();
+  test_clip_polygons_merges_overlaps();
   test_boolean();
   test_triangulate();
   test_scan_convert();

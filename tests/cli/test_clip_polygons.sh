@@ -40,6 +40,19 @@ expect_ok "polygons and segments mixed, convex window" 'POLYGON((0 0, 4 0, 4 4, 
 LINESTRING(-1 1, 5 1)' 'MULTIPOLYGON(((0 0, 4 0, 2 3, 0 0)))
 LINESTRING(2/3 1, 10/3 1)' clip --window 'POLYGON((0 0, 4 0, 2 3, 0 0))' --kernel exact
 expect_ok "empty polygon" 'POLYGON EMPTY' 'MULTIPOLYGON EMPTY' clip --window 0,0,1,1
+# Members that overlap, share an edge or touch inside the window: their union
+# (never overlapping pieces); members apart stay apart. Every kernel.
+for k in exact fixed float; do
+  expect_ok "overlapping members merged ($k)" \
+    'MULTIPOLYGON(((0 0, 2 0, 2 2, 0 2, 0 0)), ((1 1, 3 1, 3 3, 1 3, 1 1)))' \
+    'MULTIPOLYGON(((0 0, 2 0, 2 1, 3 1, 3 3, 1 3, 1 2, 0 2, 0 0)))' clip --window 0,0,4,4 --kernel "$k"
+  expect_ok "members sharing an edge merged ($k)" \
+    'MULTIPOLYGON(((0 0, 2 0, 2 2, 0 2, 0 0)), ((2 0, 4 0, 4 2, 2 2, 2 0)))' \
+    'MULTIPOLYGON(((1 0, 4 0, 4 1, 1 1, 1 0)))' clip --window 1,-1,5,1 --kernel "$k"
+  expect_ok "members apart kept apart ($k)" \
+    'MULTIPOLYGON(((0 0, 1 0, 1 1, 0 1, 0 0)), ((2 0, 3 0, 3 1, 2 1, 2 0)))' \
+    'MULTIPOLYGON(((0 0, 1 0, 1 1, 0 1, 0 0)), ((2 0, 3 0, 3 1, 2 1, 2 0)))' clip --window -1,-1,4,4 --kernel "$k"
+done
 
 expect_error "bad polygon coordinate names the ring and point" 'POLYGON((0 0, 1 0, 1e400 1, 0 0))' \
   "clipkit: error: line 1: ring 1 point 3: coordinate" clip --window 0,0,1,1 --kernel float

@@ -3,6 +3,8 @@
 // the arrangement even-odd / winding oracle for any input) and between
 // modes, paths, window types and kernels. Sized by RC_PARAMS=max_success=N
 // (see tests/CMakeLists.txt).
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -119,6 +121,26 @@ void crossing_rings_give_valid_pieces() {
   RC_ASSERT((path == ck::PolygonPath::boolean) == oracle.noded());
 }
 
+// Several members drawn independently around the same window, so they often
+// overlap, touch or share edges, and may cross themselves: the split result
+// is a valid polygon set (by the oracle's OGC checker), and meets the
+// contract: where the members' own results meet, the Boolean union of those
+// results (exact: the oracle's, vertex for vertex).
+template <ck::Kernel K, class WG>
+void overlapping_members_give_valid_union() {
+  const auto w = WG::template gen<K>();
+  const auto ring = ckt::exact_window<K>(w);
+  auto mp = *ckt::gen_any_polygons<K>(ring);
+  for (auto& p : *ckt::gen_polygons<K>(ring)) mp.push_back(std::move(p));
+  RC_PRE(mp.size() >= 2);
+  const auto oracle = ckt::make_polygon_oracle<K>(mp, w);
+  RC_TAG(oracle.merged() ? "merged" : "members apart");
+  const auto got = ck::clip<typename K::FT, K>(mp, w);
+  if (std::string why = ck::oracle::ogc_invalidity(ckt::exact_multipolygon<K>(got)); !why.empty())
+    RC_FAIL("invalid result: " + why + "\n  input: " + show(mp) + "\n  result: " + show(got));
+  if (auto bad = oracle.check(got, PolygonClipMode::split)) RC_FAIL(*bad);
+}
+
 // The simple-boundary test against the definition, pair by pair
 // (clip/simple_rings.hpp), on the exact coordinates.
 bool brute_force_simple(const std::vector<ck::Ring<ER>>& rings) {
@@ -233,6 +255,52 @@ void simple_rings_nesting_matches_oracle() {
             " against the oracle\n  set: " + show(mp));
 }
 
+// The grid decision of the simple-boundary test agrees with the sweep
+// (rounded kernels; the exact kernel always sweeps): larger sets of star
+// rings with integer vertices, so edges cross, touch, overlap and nest.
+template <ck::Kernel K>
+void simple_rings_grid_equals_sweep() {
+  using FT = typename K::FT;
+  const int m = *rc::gen::inRange(1, 6);
+  ck::MultiPolygon<FT> mp;
+  for (int i = 0; i < m; ++i) {
+    const int n = *rc::gen::inRange(3, 160);
+    const int cx = *rc::gen::inRange(0, 2000), cy = *rc::gen::inRange(0, 2000);
+    const int rmax = *rc::gen::inRange(2, 1000);
+    ck::Ring<FT> r;
+    for (int k = 0; k < n; ++k) {
+      const double a = 6.283185307179586 * k / n;
+      const int rad = *rc::gen::inRange(1, rmax + 1);
+      r.push_back(
+          {FT(cx + std::lround(rad * std::cos(a))), FT(cy + std::lround(rad * std::sin(a)))});
+    }
+    if (*rc::gen::arbitrary<bool>()) std::reverse(r.begin(), r.end());
+    if (mp.empty() || *rc::gen::inRange(0, 3) == 0) {
+      mp.emplace_back(std::move(r));
+    } else {
+      auto& q = mp[*rc::gen::inRange<std::size_t>(0, mp.size())];
+      std::vector<ck::Ring<FT>> holes;
+      for (std::size_t h = 1; h < q.num_rings(); ++h) holes.push_back(q.ring(h));
+      holes.push_back(std::move(r));
+      q = ck::Polygon<FT>(q.ring(0), std::move(holes));
+    }
+  }
+  struct Restore {
+    ~Restore() { ck::set_simple_rings_method(ck::SimpleRingsMethod::automatic); }
+  } restore;
+  ck::set_simple_rings_method(ck::SimpleRingsMethod::automatic);
+  const bool simple_grid = ck::rings_are_simple<K>(mp);
+  const bool valid_grid = ck::is_valid_polygon_set<K>(mp);
+  ck::set_simple_rings_method(ck::SimpleRingsMethod::sweep);
+  const bool simple_sweep = ck::rings_are_simple<K>(mp);
+  const bool valid_sweep = ck::is_valid_polygon_set<K>(mp);
+  RC_TAG(valid_sweep ? "valid" : simple_sweep ? "simple, nested wrongly" : "contact");
+  if (simple_grid != simple_sweep || valid_grid != valid_sweep)
+    RC_FAIL("grid (simple " + std::to_string(simple_grid) + ", valid " +
+            std::to_string(valid_grid) + ") != sweep (simple " + std::to_string(simple_sweep) +
+            ", valid " + std::to_string(valid_sweep) + ")\n  set: " + show(mp));
+}
+
 // ---- algebraic laws ----
 
 // Exact: splitting the raw result gives the split result (the raw rings'
@@ -339,7 +407,8 @@ void clip_is_idempotent() {
     // clipped again by the Boolean machinery, with its own contract.
     // A result of the Boolean route is snap rounded: its vertices may lie up
     // to g/2 outside the window, so clipping it again may move them.
-    if (ckt::some_member_noded<K>(p, w) || ckt::some_member_noded<K>(once, w)) {
+    if (ckt::some_member_noded<K>(p, w) || ckt::some_member_noded<K>(once, w) ||
+        ckt::members_merged<K>(p, w) || ckt::members_merged<K>(once, w)) {
       RC_TAG("a clip by the Boolean machinery");
       return;
     }
@@ -426,7 +495,8 @@ void kernels_agree_on_grid_input() {
       // meet; rounding that made pieces touch) goes through the Boolean
       // machinery there, with its own contract (crossing_rings_give_valid_pieces).
       if (ckt::some_member_noded<FK>(p, w) || ckt::some_member_noded<DK>(pd, wd) ||
-          ckt::some_member_noded<XK>(pe, we)) {
+          ckt::some_member_noded<XK>(pe, we) || ckt::members_merged<FK>(p, w) ||
+          ckt::members_merged<DK>(pd, wd) || ckt::members_merged<XK>(pe, we)) {
         RC_TAG("a kernel took the Boolean path");
         continue;
       }
@@ -501,6 +571,7 @@ void raw_is_the_pipeline() {
 
 CLIPKIT_POLYGON_PROPS(split_matches_oracle)
 CLIPKIT_POLYGON_PROPS(crossing_rings_give_valid_pieces)
+CLIPKIT_POLYGON_PROPS(overlapping_members_give_valid_union)
 CLIPKIT_POLYGON_PROPS(raw_matches_oracle)
 CLIPKIT_POLYGON_PROPS(fast_paths_change_nothing)
 CLIPKIT_POLYGON_PROPS(raw_is_the_pipeline)
@@ -519,6 +590,12 @@ CLIPKIT_POLYGON_PROPS(raw_is_the_pipeline)
 CLIPKIT_SIMPLE_RINGS_PROPS(matches_definition)
 CLIPKIT_SIMPLE_RINGS_PROPS(nesting_matches_oracle)
 #undef CLIPKIT_SIMPLE_RINGS_PROPS
+RC_GTEST_PROP(SimpleRings, float_grid_equals_sweep, ()) {
+  simple_rings_grid_equals_sweep<ck::FloatKernel>();
+}
+RC_GTEST_PROP(SimpleRings, fixed_grid_equals_sweep, ()) {
+  simple_rings_grid_equals_sweep<ck::FixedKernel>();
+}
 
 RC_GTEST_PROP(PolygonClipExact, any_rings_match_even_odd_oracle_box, ()) {
   any_rings_match_even_odd_oracle<ck::ExactKernel, BoxWindow>();

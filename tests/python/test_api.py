@@ -124,6 +124,15 @@ def test_clip_of_a_bow_tie_is_valid():
         assert r.exact_area() == 1
 
 
+def test_clip_merges_overlapping_members():
+    two = "MULTIPOLYGON(((0 0, 2 0, 2 2, 0 2, 0 0)), ((1 1, 3 1, 3 3, 1 3, 1 1)))"
+    for kernel in ["float", "fixed", "exact"]:
+        r = clipkit.clip(two, (0, 0, 4, 4), kernel=kernel)
+        assert clipkit.oracle.is_valid(r), r.wkt
+        assert r.wkt == "POLYGON((0 0,2 0,2 1,3 1,3 3,1 3,1 2,0 2,0 0))"
+        assert r.exact_area() == 7
+
+
 def test_clip_segments():
     seg = np.array([(0, 0, 4, 4), (5, 5, 6, 6), (1.5, 1.5, 2, 2)])
     r = clipkit.clip_segments(seg, (1, 1, 3, 3))

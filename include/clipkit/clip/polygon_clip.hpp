@@ -4,7 +4,8 @@
 //
 //   clip(polygon, box [, options])             rectangle window
 //   clip(polygon, convex_window [, options])   any strictly convex window
-//   clip(multipolygon, window [, options])     each member polygon in turn
+//   clip(multipolygon, window [, options])     each member polygon in turn;
+//                                              overlapping members merged
 //   sutherland_hodgman_stages(ring, window)    the pipeline, stage by stage
 //
 // Modes (PolygonClipOptions::mode):
@@ -55,9 +56,16 @@
 // their rings are simple and disjoint (a tiler clipping one valid polygon
 // against many tiles); on input that breaks that promise the pieces are
 // unspecified and may be invalid (never undefined behaviour).
-// Members of a multipolygon are clipped one by one (each member's pieces are
-// valid; members that overlap each other give overlapping pieces).
-// Raw mode is the pipeline's output for any input, with no test.
+// Members of a multipolygon are clipped one by one. The result stands for the
+// union of the members' regions: when the pieces of all members together are
+// not a valid set (members that overlap or touch inside the window), the
+// members' pieces are merged by the Boolean union (non-zero rule over the
+// pieces, whose winding number counts the members covering a point;
+// exact in the exact kernel, snap rounded in the rounded kernels with the
+// Boolean contract relative to those pieces). So split mode always returns
+// a valid polygon set, whatever the input.
+// Raw mode is the pipeline's output for any input, with no test (members'
+// raw polygons listed in input order, never merged).
 #pragma once
 
 #include <cstdint>
@@ -65,6 +73,7 @@
 #include <vector>
 
 #include "clipkit/clip/line_clip.hpp"
+#include "clipkit/clip/simple_rings.hpp"
 #include "clipkit/core/polygon.hpp"
 
 namespace clipkit {
@@ -116,7 +125,8 @@ MultiPolygon<T> clip(const Polygon<T>& p, const ConvexWindow<K>& window,
   return clip_polygon<K>(p, window, opt);
 }
 // Each member clipped on its own; the pieces of all members, in canonical
-// order (split mode) or in input order (raw mode). opt.path is not set.
+// order (split mode; merged by the union where members overlap or touch, see
+// "Members" above) or in input order (raw mode). opt.path is not set.
 template <class T, Kernel K = KernelFor_t<T>>
 MultiPolygon<T> clip(const MultiPolygon<T>& mp, const Box2<T>& window,
                      const PolygonClipOptions& opt = {});
@@ -135,6 +145,13 @@ template <Kernel K>
 std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename K::FT>& r,
                                                             const ConvexWindow<K>& window);
 
+// The union of polygon sets given as pieces (every piece valid, outer rings
+// counter-clockwise and holes clockwise, as clip returns them): the Boolean
+// union under the non-zero rule, in canonical form. Used by clip of a
+// multipolygon whose members' pieces overlap.
+template <Kernel K>
+MultiPolygon<typename K::FT> union_of_pieces(const MultiPolygon<typename K::FT>& pieces);
+
 // Compiled once in src/clip/polygon_clip.cpp for the three kernels.
 #define CLIPKIT_EXTERN_POLYGON_CLIP(K)                                                           \
   extern template void validate_polygon<K>(const Polygon<K::FT>&, std::string_view);             \
@@ -145,7 +162,8 @@ std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename 
   extern template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,      \
                                                                         const Box2<K::FT>&);     \
   extern template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,      \
-                                                                        const ConvexWindow<K>&);
+                                                                        const ConvexWindow<K>&); \
+  extern template MultiPolygon<K::FT> union_of_pieces<K>(const MultiPolygon<K::FT>&);
 CLIPKIT_EXTERN_POLYGON_CLIP(FloatKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(FixedKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(ExactKernel)
@@ -157,12 +175,27 @@ MultiPolygon<typename K::FT> clip_each(const MultiPolygon<typename K::FT>& mp, c
                                        const PolygonClipOptions& opt) {
   PolygonClipOptions o = opt;
   o.path = nullptr;
-  MultiPolygon<typename K::FT> out;
-  for (const auto& p : mp) {
-    auto r = clip_polygon<K>(p, window, o);
-    for (auto& q : r) out.push_back(std::move(q));
-  }
-  return opt.mode == PolygonClipMode::split ? canonical_order<K>(std::move(out)) : out;
+  auto each = [&] {
+    MultiPolygon<typename K::FT> out;
+    for (const auto& p : mp) {
+      auto r = clip_polygon<K>(p, window, o);
+      for (auto& q : r) out.push_back(std::move(q));
+    }
+    return out;
+  };
+  if (opt.mode == PolygonClipMode::raw) return each();
+  if (opt.assume_simple || mp.size() < 2) return canonical_order<K>(each());
+  // Every member's pieces and the members together tested by one sweep;
+  // only when that fails is each member tested on its own (and sent to the
+  // Boolean machinery if its own pieces fail), and the pieces merged when
+  // the members still meet.
+  o.assume_simple = true;
+  auto out = canonical_order<K>(each());
+  if (is_valid_polygon_set<K>(out)) return out;
+  o.assume_simple = false;
+  out = canonical_order<K>(each());
+  if (is_valid_polygon_set<K>(out)) return out;
+  return union_of_pieces<K>(out);
 }
 }  // namespace detail
 

@@ -14,6 +14,10 @@
 // overlap (no spike). A ring of two distinct vertices overlaps itself. A
 // vertex repeated anywhere else in its ring or in another ring is a contact.
 //
+// Method: a uniform grid of about 2n cells chooses the pairs of edges to
+// test when that is cheap (short edges, few rings: O(n) work), and a
+// Shamos-Hoey sweep decides otherwise; both decide with exact predicates and
+// give the same answer (a property test pins it).
 // Cost O(n log n) for n vertices, O(n) scratch memory held per thread up to
 // a quarter of the workspace budget (core/workspace.hpp).
 #pragma once
@@ -39,6 +43,11 @@ bool rings_are_simple(const MultiPolygon<typename K::FT>& mp);
 // the edge just below it), so the cost is that of rings_are_simple.
 template <Kernel K>
 bool is_valid_polygon_set(const MultiPolygon<typename K::FT>& mp);
+
+// Tests: which method decides, on this thread. automatic (the default): the
+// grid where cheap, the sweep otherwise; sweep: always the sweep.
+enum class SimpleRingsMethod : unsigned char { automatic, sweep };
+void set_simple_rings_method(SimpleRingsMethod m);
 
 #define CLIPKIT_EXTERN_SIMPLE_RINGS(K)                                    \
   extern template bool rings_are_simple<K>(std::span<const Ring<K::FT>>); \

@@ -34,6 +34,14 @@
 //   must match the oracle as above, and the rounded result must be that
 //   exact result rounded (fixed: exactly; float: within delta), since all
 //   three kernels take the same decisions.
+// Split mode, several members whose own results together are not a valid
+//   set (they overlap or touch inside the window): clip merges them. Each
+//   member's result meets its own contract (as a one-member input), and the
+//   result meets the Boolean contract (check_boolean_polygons) of the union
+//   of those results under the non-zero rule: exact = oracle::reference_boolean
+//   vertex for vertex; rounded = valid, canonical, on the snap grid, every
+//   vertex within g/2 of a vertex or crossing of the members' pieces, area
+//   within the snapping bound. (The checks below then do not apply.)
 // Split mode, exact kernel, any members: the result is in canonical form
 // (result == canonicalize(result)).
 // Split mode, any members (also the fallback for invalid ones):
@@ -437,6 +445,17 @@ class PolygonClipOracle {
   // Some member went through the Boolean machinery.
   bool noded() const { return noded_; }
 
+  // Several members whose pieces together are not a valid set: clip merges
+  // them by the union (clip/polygon_clip.hpp, "Members"). `pieces`: every
+  // member's own result, in canonical order; `failure`: the first member
+  // whose own result breaks its contract. Set by make_polygon_oracle.
+  void set_merged(MultiPolygon<FT> pieces, std::optional<std::string> failure) {
+    merged_ = true;
+    member_pieces_ = std::move(pieces);
+    member_failure_ = std::move(failure);
+  }
+  bool merged() const { return merged_; }
+
   bool valid() const { return valid_; }
   double magnitude() const { return m_; }
   const MultiPolygon<Rational>& exact_input() const { return input_; }
@@ -468,6 +487,20 @@ class PolygonClipOracle {
     if constexpr (std::is_same_v<K, ExactKernel>) {
       if (canonicalize<K>(result) != result)
         return "result is not in canonical form; canonical: " + text_of(canonicalize<K>(result));
+    }
+    if (merged_) {
+      // Each member to its own contract, and the result the Boolean union
+      // (non-zero rule) of the members' pieces, to the Boolean contract.
+      if (member_failure_) return "a member's own pieces: " + *member_failure_;
+      BooleanCase bc;
+      bc.a = oracle::rings_of(exact_multipolygon<K>(member_pieces_));
+      bc.op = BooleanOp::union_;
+      bc.fa = bc.fb = FillRule::nonzero;
+      bc.kind = "clip";
+      const MultiPolygon<Rational> ref = oracle::reference_boolean(bc.op, bc.a, bc.b, bc.fa, bc.fb);
+      if (auto bad = check_boolean_polygons<K>(bc, result, false, ref, "union"))
+        return "members meet inside the window, union of their pieces: " + *bad;
+      return std::nullopt;
     }
     if (noded_ && input_.size() == 1) {
       // The Boolean contract: intersection of the member's even-odd region
@@ -614,6 +647,9 @@ class PolygonClipOracle {
   MultiPolygon<Rational> input_;
   std::vector<Point2<Rational>> window_;
   bool noded_ = false;
+  bool merged_ = false;
+  MultiPolygon<FT> member_pieces_;
+  std::optional<std::string> member_failure_;
   double m_;
   Rational delta_;
   bool valid_ = false;
@@ -645,11 +681,54 @@ bool some_member_noded(const MultiPolygon<typename K::FT>& input, const Window& 
 
 template <Kernel K>
 PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& input,
+                                         const Box2<typename K::FT>& w);
+template <Kernel K>
+PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& input,
+                                         const ConvexWindow<K>& w);
+
+// Whether clip merges the members' pieces by the union: several members
+// whose own results, together, are not a valid set.
+template <Kernel K, class Window>
+bool members_merged(const MultiPolygon<typename K::FT>& input, const Window& w) {
+  using FT = typename K::FT;
+  if (input.size() < 2) return false;
+  MultiPolygon<FT> all;
+  for (const auto& p : input)
+    for (auto& q : clip_polygon<K>(p, w)) all.push_back(std::move(q));
+  return !is_valid_polygon_set<K>(canonical_order<K>(std::move(all)));
+}
+
+// Several members: whether clip merges their pieces (members_merged), and
+// then each member's result against its own contract.
+template <Kernel K, class Window>
+void set_members(PolygonClipOracle<K>& o, const MultiPolygon<typename K::FT>& input,
+                 const Window& w) {
+  using FT = typename K::FT;
+  if (input.size() < 2) return;
+  std::vector<MultiPolygon<FT>> results;
+  MultiPolygon<FT> all;
+  for (const auto& p : input) {
+    results.push_back(clip_polygon<K>(p, w));
+    for (const auto& q : results.back()) all.push_back(q);
+  }
+  all = canonical_order<K>(std::move(all));
+  if (is_valid_polygon_set<K>(all)) return;
+  std::optional<std::string> failure;
+  for (std::size_t i = 0; i < input.size() && !failure; ++i)
+    if (auto bad = make_polygon_oracle<K>(MultiPolygon<FT>{input[i]}, w)
+                       .check(results[i], PolygonClipMode::split))
+      failure = "member " + std::to_string(i + 1) + ": " + *bad;
+  o.set_merged(std::move(all), std::move(failure));
+}
+
+template <Kernel K>
+PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& input,
                                          const Box2<typename K::FT>& w) {
   const double m =
       std::max(polygon_magnitude<K>(input), max_magnitude<K>({w.xmin, w.ymin, w.xmax, w.ymax}));
   PolygonClipOracle<K> o(input, oracle::box_ring(exact_of<K>(w)), m);
   o.set_noded(some_member_noded<K>(input, w));
+  set_members<K>(o, input, w);
   return o;
 }
 template <Kernel K>
@@ -663,6 +742,7 @@ PolygonClipOracle<K> make_polygon_oracle(const MultiPolygon<typename K::FT>& inp
   }
   PolygonClipOracle<K> o(input, std::move(ring), m);
   o.set_noded(some_member_noded<K>(input, w));
+  set_members<K>(o, input, w);
   return o;
 }
 
