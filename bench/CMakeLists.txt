@@ -73,7 +73,7 @@ set_source_files_properties(polygon_anchors_boost.cpp boolean_anchors_boost.cpp 
 # bg::intersection(polygon, polygon) inlines Boost's rescale policy, whose
 # `factor` GCC 12 flags as maybe-uninitialized from inside the (system)
 # header; the warning is Boost's, not ours.
-set_source_files_properties(boolean_anchors_boost.cpp PROPERTIES
+set_source_files_properties(boolean_anchors_boost.cpp polygon_anchors_boost.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # The boolean workloads compare clipkit_exact with the CGAL oracle's
 # reference_boolean_area when the oracle has it.

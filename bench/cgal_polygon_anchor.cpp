@@ -20,17 +20,15 @@ using PolygonWithHoles = CGAL::Polygon_with_holes_2<Epeck>;
 
 class CgalEpeckAnchor final : public CgalPolygonAnchor {
  public:
-  CgalEpeckAnchor(std::span<const StarPolygon> polygons, const clipkit::Box2<double>& w) {
+  CgalEpeckAnchor(std::span<const StarPolygon> polygons,
+                  std::span<const clipkit::Point2<double>> window) {
     polygons_.reserve(polygons.size());
     for (const auto& poly : polygons) {
       Polygon p;
       for (const auto& v : poly) p.push_back(Point(v.x, v.y));
       polygons_.push_back(std::move(p));
     }
-    window_.push_back(Point(w.xmin, w.ymin));
-    window_.push_back(Point(w.xmax, w.ymin));
-    window_.push_back(Point(w.xmax, w.ymax));
-    window_.push_back(Point(w.xmin, w.ymax));
+    for (const auto& v : window) window_.push_back(Point(v.x, v.y));
   }
 
   Totals run(std::size_t n) const override {
@@ -85,6 +83,11 @@ class CgalEpeckAnchor final : public CgalPolygonAnchor {
 
 std::unique_ptr<CgalPolygonAnchor> make_cgal_epeck_polygon_anchor(
     std::span<const StarPolygon> polygons, const clipkit::Box2<double>& window) {
+  return std::make_unique<CgalEpeckAnchor>(polygons, box_ring(window));
+}
+
+std::unique_ptr<CgalPolygonAnchor> make_cgal_epeck_polygon_anchor(
+    std::span<const StarPolygon> polygons, std::span<const clipkit::Point2<double>> window) {
   return std::make_unique<CgalEpeckAnchor>(polygons, window);
 }
 

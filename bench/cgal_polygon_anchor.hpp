@@ -24,5 +24,8 @@ class CgalPolygonAnchor : public PolygonAnchor {
 
 std::unique_ptr<CgalPolygonAnchor> make_cgal_epeck_polygon_anchor(
     std::span<const StarPolygon> polygons, const clipkit::Box2<double>& window);
+// A convex window given as its counter-clockwise vertices.
+std::unique_ptr<CgalPolygonAnchor> make_cgal_epeck_polygon_anchor(
+    std::span<const StarPolygon> polygons, std::span<const clipkit::Point2<double>> window);
 
 }  // namespace clipkit_bench

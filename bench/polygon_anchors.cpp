@@ -16,8 +16,8 @@ namespace {
 
 class Clipper1Anchor final : public PolygonAnchor {
  public:
-  Clipper1Anchor(std::span<const StarPolygon> polygons, const clipkit::Box2<double>& w,
-                 int scale_bits)
+  Clipper1Anchor(std::span<const StarPolygon> polygons,
+                 std::span<const clipkit::Point2<double>> window, int scale_bits)
       : scale_(std::ldexp(1.0, scale_bits)) {
     auto to_int = [this](double v) {
       return static_cast<ClipperLib::cInt>(std::nearbyint(v * scale_));
@@ -29,10 +29,7 @@ class Clipper1Anchor final : public PolygonAnchor {
       for (const auto& p : poly) path.emplace_back(to_int(p.x), to_int(p.y));
       paths_.push_back(std::move(path));
     }
-    window_ = {{to_int(w.xmin), to_int(w.ymin)},
-               {to_int(w.xmax), to_int(w.ymin)},
-               {to_int(w.xmax), to_int(w.ymax)},
-               {to_int(w.xmin), to_int(w.ymax)}};
+    for (const auto& p : window) window_.emplace_back(to_int(p.x), to_int(p.y));
   }
 
   Totals run(std::size_t n) const override {
@@ -82,7 +79,9 @@ void geos_message(const char* message, void* userdata) {
 
 class GeosAnchor final : public PolygonAnchor {
  public:
-  GeosAnchor(std::span<const StarPolygon> polygons, const clipkit::Box2<double>& w, GeosOp op)
+  // op clip_by_rect takes the box; intersection the window ring.
+  GeosAnchor(std::span<const StarPolygon> polygons, const clipkit::Box2<double>& w,
+             std::span<const clipkit::Point2<double>> window, GeosOp op)
       : op_(op), window_(w), ctx_(GEOS_init_r()) {
     if (ctx_ == nullptr) throw std::runtime_error("GEOS_init_r failed");
     GEOSContext_setErrorMessageHandler_r(ctx_, geos_message, &error_);
@@ -99,9 +98,14 @@ class GeosAnchor final : public PolygonAnchor {
       xy.push_back(poly.front().y);
       geoms_.push_back(polygon_from(xy));
     }
-    const std::vector<double> box = {w.xmin, w.ymin, w.xmax, w.ymin, w.xmax,
-                                     w.ymax, w.xmin, w.ymax, w.xmin, w.ymin};
-    window_geom_ = polygon_from(box);
+    xy.clear();
+    for (const auto& p : window) {
+      xy.push_back(p.x);
+      xy.push_back(p.y);
+    }
+    xy.push_back(window.front().x);
+    xy.push_back(window.front().y);
+    window_geom_ = polygon_from(xy);
   }
 
   ~GeosAnchor() override {
@@ -184,12 +188,25 @@ class GeosAnchor final : public PolygonAnchor {
 std::unique_ptr<PolygonAnchor> make_clipper1_anchor(std::span<const StarPolygon> polygons,
                                                     const clipkit::Box2<double>& window,
                                                     int scale_bits) {
+  return std::make_unique<Clipper1Anchor>(polygons, box_ring(window), scale_bits);
+}
+
+std::unique_ptr<PolygonAnchor> make_clipper1_anchor(std::span<const StarPolygon> polygons,
+                                                    std::span<const clipkit::Point2<double>> window,
+                                                    int scale_bits) {
   return std::make_unique<Clipper1Anchor>(polygons, window, scale_bits);
 }
 
 std::unique_ptr<PolygonAnchor> make_geos_anchor(std::span<const StarPolygon> polygons,
                                                 const clipkit::Box2<double>& window, GeosOp op) {
-  return std::make_unique<GeosAnchor>(polygons, window, op);
+  return std::make_unique<GeosAnchor>(polygons, window, box_ring(window), op);
+}
+
+std::unique_ptr<PolygonAnchor> make_geos_anchor(std::span<const StarPolygon> polygons,
+                                                std::span<const clipkit::Point2<double>> window) {
+  clipkit::Box2<double> extent{window.front().x, window.front().y, window.front().x,
+                               window.front().y};
+  return std::make_unique<GeosAnchor>(polygons, extent, window, GeosOp::intersection);
 }
 
 }  // namespace clipkit_bench

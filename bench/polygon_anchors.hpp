@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "bench_common.hpp"
 #include "clipkit/core/geometry.hpp"
@@ -48,5 +49,21 @@ enum class GeosOp {
 // GEOS C API, one context (GEOS_init_r) per anchor.
 std::unique_ptr<PolygonAnchor> make_geos_anchor(std::span<const StarPolygon> polygons,
                                                 const clipkit::Box2<double>& window, GeosOp op);
+
+// The same anchors against a convex window given as its counter-clockwise
+// vertices (polygon_clip_convex): Clipper1 and GEOSIntersection_r with the
+// window as the clip polygon, Boost.Geometry intersection(polygon, polygon).
+std::unique_ptr<PolygonAnchor> make_clipper1_anchor(std::span<const StarPolygon> polygons,
+                                                    std::span<const clipkit::Point2<double>> window,
+                                                    int scale_bits);
+std::unique_ptr<PolygonAnchor> make_boost_anchor(std::span<const StarPolygon> polygons,
+                                                 std::span<const clipkit::Point2<double>> window);
+std::unique_ptr<PolygonAnchor> make_geos_anchor(std::span<const StarPolygon> polygons,
+                                                std::span<const clipkit::Point2<double>> window);
+
+// The window ring of a box, counter-clockwise from (xmin, ymin).
+inline std::vector<clipkit::Point2<double>> box_ring(const clipkit::Box2<double>& w) {
+  return {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
+}
 
 }  // namespace clipkit_bench

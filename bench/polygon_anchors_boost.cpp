@@ -17,10 +17,11 @@ using BPolygon = bg::model::polygon<BPoint, /*ClockWise=*/false, /*Closed=*/true
 using BMultiPolygon = bg::model::multi_polygon<BPolygon>;
 using BBox = bg::model::box<BPoint>;
 
+// Window: a BBox (polygon_clip_rect) or a BPolygon (polygon_clip_convex).
+template <class Window>
 class BoostAnchor final : public PolygonAnchor {
  public:
-  BoostAnchor(std::span<const StarPolygon> polygons, const clipkit::Box2<double>& w)
-      : window_(BPoint(w.xmin, w.ymin), BPoint(w.xmax, w.ymax)) {
+  BoostAnchor(std::span<const StarPolygon> polygons, Window w) : window_(std::move(w)) {
     polygons_.reserve(polygons.size());
     for (const auto& poly : polygons) {
       BPolygon b;
@@ -57,14 +58,23 @@ class BoostAnchor final : public PolygonAnchor {
 
  private:
   std::vector<BPolygon> polygons_;
-  BBox window_;
+  Window window_;
 };
 
 }  // namespace
 
 std::unique_ptr<PolygonAnchor> make_boost_anchor(std::span<const StarPolygon> polygons,
                                                  const clipkit::Box2<double>& window) {
-  return std::make_unique<BoostAnchor>(polygons, window);
+  return std::make_unique<BoostAnchor<BBox>>(
+      polygons, BBox(BPoint(window.xmin, window.ymin), BPoint(window.xmax, window.ymax)));
+}
+
+std::unique_ptr<PolygonAnchor> make_boost_anchor(std::span<const StarPolygon> polygons,
+                                                 std::span<const clipkit::Point2<double>> window) {
+  BPolygon w;
+  for (const auto& p : window) w.outer().emplace_back(p.x, p.y);
+  w.outer().emplace_back(window.front().x, window.front().y);
+  return std::make_unique<BoostAnchor<BPolygon>>(polygons, std::move(w));
 }
 
 }  // namespace clipkit_bench
