@@ -382,7 +382,7 @@ class Clipper {
         x = {K::x_at_y(p, q, win_[e].y), win_[e].y};
       }
     } else {
-      x = K::intersect_lines(p, q, win_[e], win_[(e + 1) % m]);
+      x = K::crossing_point(p, q, win_[e], win_[(e + 1) % m]);
     }
     return {x, L, line, kNoLine, 1};
   }

@@ -80,6 +80,50 @@ FloatKernel::Point FloatKernel::intersect_lines(Point p, Point q, Point a, Point
   return {clamp_to(x, a.x, b.x), clamp_to(y, a.y, b.y)};
 }
 
+// Lines pq and ab in doubles first (docs/ALGORITHMS.md section 2,
+// "crossing_point"): s_p = orient(a, b, p), s_q = orient(a, b, q) with
+// Shewchuk's bound e = (3u + 16u^2)(|l| + |r|) on each; when both signs are
+// certain and opposite, the crossing is interpolated from the nearer end of
+// pq (|t| <= 1/2) and returned if its error bound B is at most 4u m (< 4
+// ulp(m), m the largest magnitude of p, q, a, b); otherwise intersect_lines.
+FloatKernel::Point FloatKernel::crossing_point(Point p, Point q, Point a, Point b) {
+  if (a.x == b.x || a.y == b.y) return intersect_lines(p, q, a, b);
+  if (detail::lex_less(q, p)) std::swap(p, q);
+  if (detail::lex_less(b, a)) std::swap(a, b);
+  const double m = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(q.x), std::fabs(q.y),
+                             std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+  if (m <= 0x1p500) [[likely]] {
+    constexpr double u = fp::kEps;
+    constexpr double tiny = 0x1p-1060;  // absorbs subnormal roundings
+    const double bax = b.x - a.x, bay = b.y - a.y;
+    const double lp = bax * (p.y - a.y), rp = bay * (p.x - a.x);
+    const double lq = bax * (q.y - a.y), rq = bay * (q.x - a.x);
+    const double sp = lp - rp, sq = lq - rq;
+    const double ep = (3 * u + 16 * u * u) * (std::fabs(lp) + std::fabs(rp)) + tiny;
+    const double eq = (3 * u + 16 * u * u) * (std::fabs(lq) + std::fabs(rq)) + tiny;
+    if (std::fabs(sp) > ep && std::fabs(sq) > eq && (sp > 0) != (sq > 0)) {
+      const bool from_p = std::fabs(sp) <= std::fabs(sq);
+      const Point o = from_p ? p : q, f = from_p ? q : p;
+      const double n = from_p ? sp : sq, other = from_p ? sq : sp;
+      const double en = from_p ? ep : eq, eo = from_p ? eq : ep;
+      const double t = n / (n - other);
+      const double px = t * (f.x - o.x), py = t * (f.y - o.y);
+      const double x = o.x + px, y = o.y + py;
+      // |t*/t - 1| <= R with a = en/|n|, b = (en + eo)/(|n| + |other| - en - eo).
+      const double ra = en / std::fabs(n);
+      const double rb = (en + eo) / (std::fabs(n) + std::fabs(other) - en - eo);
+      const double r = ra + rb + ra * rb + 2.01 * u * (1 + ra + rb + ra * rb);
+      const double bx = 1.01 * (u * std::fabs(x) + std::fabs(px) * (2.02 * u + r)) + tiny;
+      const double by = 1.01 * (u * std::fabs(y) + std::fabs(py) * (2.02 * u + r)) + tiny;
+      const double lim = 4 * u * m;
+      if (bx <= lim && by <= lim) [[likely]]
+        return {clamp_to(clamp_to(x, p.x, q.x), a.x, b.x),
+                clamp_to(clamp_to(y, p.y, q.y), a.y, b.y)};
+    }
+  }
+  return intersect_lines(p, q, a, b);
+}
+
 double FloatKernel::param_line(Point p, Point q, Point a, Point b) {
   if (a.x == b.x) return param_x(p, q, a.x);
   if (a.y == b.y) return param_y(p, q, a.y);

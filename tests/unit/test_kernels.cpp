@@ -1,7 +1,9 @@
 // Kernel predicates and constructions on the inputs that break naive code.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "clipkit/core/kernel.hpp"
 
@@ -80,6 +82,50 @@ TEST(FloatConstruction, RepresentableResultsAreExact) {
   const auto x = K::intersect_lines({0, 0}, {4, 4}, {0, 4}, {4, 0});
   EXPECT_EQ(x, (K::Point{2, 2}));
   EXPECT_EQ(K::param_line({0, 0}, {4, 4}, {0, 4}, {4, 0}), 0.5);
+}
+
+// crossing_point (the polygon clipper's convex-window vertices): within
+// 4 ulp(m) of the exact crossing, m the largest magnitude of the four points,
+// on random segments across random slanted lines at several scales,
+// including nearly parallel ones (where the fast path must give up), and
+// equal to intersect_lines where the crossing is a double.
+TEST(FloatConstruction, CrossingPointIsWithinFourUlps) {
+  using K = ck::FloatKernel;
+  using E = ck::ExactKernel;
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int checked = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double scale = std::ldexp(1.0, static_cast<int>(rng() % 200) - 100);
+    K::Point a{unit(rng) * scale, unit(rng) * scale}, b{unit(rng) * scale, unit(rng) * scale};
+    K::Point p{unit(rng) * scale, unit(rng) * scale}, q{unit(rng) * scale, unit(rng) * scale};
+    if (i % 4 == 0) {  // nearly parallel to ab, across it
+      const double e = std::ldexp(unit(rng), -static_cast<int>(rng() % 50));
+      p = {a.x + (b.x - a.x) * 0.25, a.y + (b.y - a.y) * 0.25 + e * scale};
+      q = {a.x + (b.x - a.x) * 0.75, a.y + (b.y - a.y) * 0.75 - e * scale};
+    }
+    if (a.x == b.x || a.y == b.y) continue;
+    const int sp = ck::orient<K>(a, b, p), sq = ck::orient<K>(a, b, q);
+    const int sa = ck::orient<K>(p, q, a), sb = ck::orient<K>(p, q, b);
+    // The polygon clipper's use: pq crosses the window edge ab.
+    if (sp == 0 || sq == 0 || sp == sq || sa == 0 || sb == 0 || sa == sb) continue;
+    auto ex = [](const K::Point& v) { return E::Point{Rational(v.x), Rational(v.y)}; };
+    const E::Point want = E::intersect_lines(ex(p), ex(q), ex(a), ex(b));
+    const K::Point got = K::crossing_point(p, q, a, b);
+    const double m = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(q.x), std::fabs(q.y),
+                               std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+    const Rational lim(4 * (std::nextafter(m, HUGE_VAL) - m));
+    ASSERT_LE(abs(Rational(Rational(got.x) - want.x)), lim)
+        << i << " p " << p.x << "," << p.y << " q " << q.x << "," << q.y << " a " << a.x << ","
+        << a.y << " b " << b.x << "," << b.y << " got " << got.x << "," << got.y << " want "
+        << want.x.get_d() << "," << want.y.get_d() << " via intersect_lines "
+        << K::intersect_lines(p, q, a, b).x;
+    ASSERT_LE(abs(Rational(Rational(got.y) - want.y)), lim) << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 30000);
+  const auto x = K::crossing_point({0, 0}, {4, 4}, {0, 4}, {4, 0});
+  EXPECT_EQ(x, (K::Point{2, 2}));
 }
 
 TEST(FixedConstruction, RoundsExactValueTiesToEven) {

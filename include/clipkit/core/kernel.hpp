@@ -9,6 +9,10 @@
 // Construction preconditions (callers guarantee them; nothing here throws):
 //   y_at_x(p, q, x)   p.x != q.x and x lies in [min(p.x,q.x), max(p.x,q.x)]
 //   intersect_lines(p, q, a, b)  lines pq and ab cross at a point of segment pq
+//   crossing_point(p, q, a, b)   the same; the polygon clipper's vertex, within the
+//                                kernel's construction bound (float: < 4 ulp of the
+//                                largest magnitude of p, q, a, b, by a filtered fast path;
+//                                fixed and exact: intersect_lines itself)
 //   hpoint(p, q, plane) p and q lie strictly on opposite sides of `plane`, or one on it
 #pragma once
 
@@ -158,6 +162,7 @@ struct FloatKernel {
   static double param_y(Point p, Point q, double y) { return param_at(p.y, q.y, y); }
 
   static Point intersect_lines(Point p, Point q, Point a, Point b);
+  static Point crossing_point(Point p, Point q, Point a, Point b);
   static double param_line(Point p, Point q, Point a, Point b);
 
   static HP hpoint(const HP& p, const HP& q, int plane);
@@ -268,6 +273,9 @@ struct FixedKernel {
     return double(i64(y) - p.y) / double(i64(q.y) - p.y);
   }
   static Point intersect_lines(Point p, Point q, Point a, Point b);
+  static Point crossing_point(Point p, Point q, Point a, Point b) {
+    return intersect_lines(p, q, a, b);
+  }
   static double param_line(Point p, Point q, Point a, Point b);
   static HP hpoint(const HP& p, const HP& q, int plane);
   static double hparam(const HP& p, const HP& q, int plane);
@@ -360,6 +368,9 @@ struct ExactKernel {
                            const Rational& v2, const Rational& u);
   static Rational param_at(const Rational& a, const Rational& b, const Rational& x);
   static Point intersect_lines(const Point& p, const Point& q, const Point& a, const Point& b);
+  static Point crossing_point(const Point& p, const Point& q, const Point& a, const Point& b) {
+    return intersect_lines(p, q, a, b);
+  }
   static Rational param_line(const Point& p, const Point& q, const Point& a, const Point& b);
   static HP hpoint(const HP& p, const HP& q, int plane);
   static Rational hparam(const HP& p, const HP& q, int plane);
