@@ -233,7 +233,8 @@ template <Kernel K, class Rings>
 std::size_t add_ring_edges(Graph<K>& g, const Rings& rings, std::size_t base, std::int64_t unit) {
   for (const auto& r : rings) {
     for (std::size_t j = 0; j < r.size(); ++j) {
-      const std::uint32_t a = g.gid[base + j], b = g.gid[base + (j + 1) % r.size()];
+      const std::uint32_t a = g.gid[base + j];
+      const std::uint32_t b = g.gid[base + (j + 1 == r.size() ? 0 : j + 1)];
       if (a < b)
         g.edges.push_back({a, b, unit});
       else if (b < a)

@@ -77,7 +77,8 @@ void triangulate_monotone(const Orient& orient3, const std::vector<std::uint32_t
   // 1), merged into sweep order. L and R belong to both.
   seq.clear();
   {
-    std::size_t i = (L + 1) % n, j = (L + n - 1) % n;  // lower forward, upper backward
+    // Lower forward, upper backward (no division: an increment and a wrap).
+    std::size_t i = L + 1 == n ? 0 : L + 1, j = L == 0 ? n - 1 : L - 1;
     seq.emplace_back(cyc[L], 0);
     std::uint32_t last_lo = cyc[L], last_up = cyc[L];
     while (i != R || j != R) {
@@ -86,12 +87,12 @@ void triangulate_monotone(const Orient& orient3, const std::vector<std::uint32_t
         if (cyc[i] < last_lo) throw std::logic_error("tessellation: face not monotone");
         last_lo = cyc[i];
         seq.emplace_back(cyc[i], 0);
-        i = (i + 1) % n;
+        i = i + 1 == n ? 0 : i + 1;
       } else {
         if (cyc[j] < last_up) throw std::logic_error("tessellation: face not monotone");
         last_up = cyc[j];
         seq.emplace_back(cyc[j], 1);
-        j = (j + n - 1) % n;
+        j = j == 0 ? n - 1 : j - 1;
       }
     }
     seq.emplace_back(cyc[R], 0);
@@ -192,9 +193,9 @@ std::vector<Triangle> triangulate_faces(const std::vector<typename K::Point>& pt
   auto next = [&](std::size_t h) {
     const std::size_t t = h ^ 1;  // leaves dest(h)
     const std::uint32_t v = origin(t);
-    const std::uint32_t deg = start[v + 1] - start[v];
-    const std::uint32_t p = pos[t] - start[v];
-    return static_cast<std::size_t>(list[start[v] + (p + deg - 1) % deg]);
+    // The half-edge before t around v, cyclically (no division).
+    const std::uint32_t i = pos[t];
+    return static_cast<std::size_t>(list[i == start[v] ? start[v + 1] - 1 : i - 1]);
   };
   std::vector<Triangle> tris;
   tris.reserve(H / 3 + 2);
