@@ -510,8 +510,8 @@ class Clipper {
       int128 exact_twice = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const Vx& a = r[i];
-        const Vx& b = r[(i + 1) % n];
-        const Vx& z = r[(i + n - 1) % n];
+        const Vx& b = r[i + 1 == n ? 0 : i + 1];
+        const Vx& z = r[i == 0 ? n - 1 : i - 1];
         const double ea = err(a);
         if (ea != 0)
           perturb += ea * (std::fabs(double(b.p.x) - double(z.p.x)) +
@@ -730,7 +730,7 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     std::size_t chain_begin = 0;
     bool in_chain = false;
     for (std::size_t i = 0; i <= n; ++i) {
-      const Vx& v = ring[i % n];
+      const Vx& v = ring[i == n ? 0 : i];
       std::size_t here = SIZE_MAX;
       if (i == n) {
         here = first_ref;
@@ -752,7 +752,7 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
       }
       if (i == n) break;
       if (v.out < 0) {
-        const std::size_t rv = add_ref(ring[(i + 1) % n], v.out);
+        const std::size_t rv = add_ref(ring[i + 1 == n ? 0 : i + 1], v.out);
         bedges.push_back({here, rv, v.out});
       } else {
         if (!in_chain) {
