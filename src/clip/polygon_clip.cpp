@@ -1170,17 +1170,64 @@ void validate_polygon(const Polygon<typename K::FT>& p, std::string_view where) 
   }
 }
 
+namespace {
+// Every coordinate of mp replaced by f(coordinate).
+template <class F>
+void map_coordinates(MultiPolygon<double>& mp, const F& f) {
+  for (auto& p : mp) {
+    Ring<double> outer;
+    std::vector<Ring<double>> holes;
+    for (std::size_t r = 0; r < p.num_rings(); ++r) {
+      Ring<double> q;
+      for (const auto& v : p.ring(r)) q.push_back({f(v.x), f(v.y)});
+      if (r == 0) {
+        outer = std::move(q);
+      } else {
+        holes.push_back(std::move(q));
+      }
+    }
+    p = Polygon<double>(std::move(outer), std::move(holes));
+  }
+}
+}  // namespace
+
+template <Kernel K>
+int detail::scale_for_union(MultiPolygon<typename K::FT>& pieces) {
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    double m = 0;
+    for (const auto& p : pieces)
+      for (std::size_t r = 0; r < p.num_rings(); ++r)
+        for (const auto& v : p.ring(r)) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+    if (m == 0) return 0;
+    const int e = 100 - std::ilogb(m);
+    map_coordinates(pieces, [e](double v) {
+      const double w = std::ldexp(v, e);
+      return std::fabs(w) < FloatKernel::kMinMagnitude ? 0.0 : w;
+    });
+    return e;
+  } else {
+    (void)pieces;
+    return 0;
+  }
+}
+
 template <Kernel K>
 MultiPolygon<typename K::FT> union_of_pieces(const MultiPolygon<typename K::FT>& pieces) {
   using FT = typename K::FT;
+  MultiPolygon<FT> scaled = pieces;
+  const int e = detail::scale_for_union<K>(scaled);
   std::vector<Ring<FT>> rings;
-  for (const auto& p : pieces)
+  for (const auto& p : scaled)
     for (std::size_t r = 0; r < p.num_rings(); ++r) rings.push_back(p.ring(r));
   BooleanOptions o;
   o.fill = FillRule::nonzero;
-  return boolean_op<K>(BooleanOp::union_, std::span<const Ring<FT>>(rings),
-                       std::span<const Ring<FT>>(), o)
-      .polygons;
+  auto out = boolean_op<K>(BooleanOp::union_, std::span<const Ring<FT>>(rings),
+                           std::span<const Ring<FT>>(), o)
+                 .polygons;
+  if constexpr (std::is_same_v<K, FloatKernel>) {
+    if (e != 0) map_coordinates(out, [e](double v) { return std::ldexp(v, -e); });
+  }
+  return out;
 }
 
 template <Kernel K>
@@ -1253,7 +1300,8 @@ std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename 
                                                                  const Box2<K::FT>&);         \
   template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,          \
                                                                  const ConvexWindow<K>&);     \
-  template MultiPolygon<K::FT> union_of_pieces<K>(const MultiPolygon<K::FT>&);
+  template MultiPolygon<K::FT> union_of_pieces<K>(const MultiPolygon<K::FT>&);                \
+  template int detail::scale_for_union<K>(MultiPolygon<K::FT>&);
 CLIPKIT_INSTANTIATE_POLYGON_CLIP(FloatKernel)
 CLIPKIT_INSTANTIATE_POLYGON_CLIP(FixedKernel)
 CLIPKIT_INSTANTIATE_POLYGON_CLIP(ExactKernel)

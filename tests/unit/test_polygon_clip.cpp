@@ -2,6 +2,8 @@
 // bounding-box cases, degenerate input, and canonicalize().
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "clipkit/clip/polygon_clip.hpp"
 #include "clipkit/clip/simple_rings.hpp"
 #include "clipkit/testing/seed_cases.hpp"
@@ -272,6 +274,34 @@ TEST(PolygonClipRounding, FixedVerticesAreTheExactOnesRounded) {
   EXPECT_EQ(e[0].outer()[1], (Point2<Rational>{10, Rational(10, 3)}));
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].outer(), (Ring<FT>{{0, 0}, {10, 3}, {10, 17}, {0, 20}}));
+}
+
+// Members that overlap are merged by the Boolean union of their pieces. A
+// piece vertex constructed next to an axis may lie below the float kernel's
+// 2^-200 (here 2.4e-61, the crossing of (7.75, 2^-200)-(0, 0) with x = 3),
+// which the Boolean operations reject as input: the union scales the pieces
+// into their domain (fuzz_polygon_clip finding, in the seed corpus as
+// regression-merge-tiny-crossing-b00a8d7e).
+TEST(PolygonClipMembers, TinyConstructedVerticesAreMerged) {
+  const double t = std::ldexp(1.0, -200);
+  MultiPolygon<double> mp;
+  mp.emplace_back(Ring<double>{{-3, 0},
+                               {-3, 2},
+                               {-6, -3},
+                               {-4.5, -0.5},
+                               {-5.25, -1.75},
+                               {-4.875, -1.125},
+                               {-5.0625, -1.4375},
+                               {0, 2}});
+  mp.emplace_back(Ring<double>{{7.75, t}, {0, 0}, {3, 2}, {-1, 2.5}, {-5, 3}, {-3, -2}, {-6, -6}});
+  const Box2<double> w{-3, -2, 3, 2};
+  const auto pieces = clip<double, FloatKernel>(mp, w);
+  EXPECT_FALSE(pieces.empty());
+  EXPECT_TRUE(is_valid_polygon_set<FloatKernel>(pieces));
+  bool tiny = false;  // the constructed vertex survives the union, scaled back exactly
+  for (const auto& p : pieces)
+    for (const auto& v : p.outer()) tiny |= v.y != 0 && std::fabs(v.y) < t;
+  EXPECT_TRUE(tiny);
 }
 
 TEST(PolygonClipValidation, BadCoordinatesAreNamed) {

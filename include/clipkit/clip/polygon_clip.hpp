@@ -152,6 +152,18 @@ std::vector<Ring<typename K::FT>> sutherland_hodgman_stages(const Ring<typename 
 template <Kernel K>
 MultiPolygon<typename K::FT> union_of_pieces(const MultiPolygon<typename K::FT>& pieces);
 
+namespace detail {
+// union_of_pieces computes on the pieces scaled by 2^e. Float kernel:
+// constructed piece vertices may lie below the kernel's 2^-200 (a crossing
+// next to an axis), which the Boolean operations reject; so the largest
+// magnitude is brought to [2^100, 2^101) and values then below 2^-200 (below
+// 2^-300 of the largest, far inside the kernel's 4-ulp rounding bound) are
+// set to 0. Other kernels: e = 0, nothing changes. Returns e; the result is
+// scaled back by 2^-e (exact). Public for the contract checker.
+template <Kernel K>
+int scale_for_union(MultiPolygon<typename K::FT>& pieces);
+}  // namespace detail
+
 // Compiled once in src/clip/polygon_clip.cpp for the three kernels.
 #define CLIPKIT_EXTERN_POLYGON_CLIP(K)                                                           \
   extern template void validate_polygon<K>(const Polygon<K::FT>&, std::string_view);             \
@@ -163,7 +175,8 @@ MultiPolygon<typename K::FT> union_of_pieces(const MultiPolygon<typename K::FT>&
                                                                         const Box2<K::FT>&);     \
   extern template std::vector<Ring<K::FT>> sutherland_hodgman_stages<K>(const Ring<K::FT>&,      \
                                                                         const ConvexWindow<K>&); \
-  extern template MultiPolygon<K::FT> union_of_pieces<K>(const MultiPolygon<K::FT>&);
+  extern template MultiPolygon<K::FT> union_of_pieces<K>(const MultiPolygon<K::FT>&);            \
+  extern template int detail::scale_for_union<K>(MultiPolygon<K::FT>&);
 CLIPKIT_EXTERN_POLYGON_CLIP(FloatKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(FixedKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(ExactKernel)

@@ -492,13 +492,32 @@ class PolygonClipOracle {
       // Each member to its own contract, and the result the Boolean union
       // (non-zero rule) of the members' pieces, to the Boolean contract.
       if (member_failure_) return "a member's own pieces: " + *member_failure_;
+      // In the union's own coordinates (detail::scale_for_union: float
+      // pieces scaled by a power of two into the Boolean domain).
+      MultiPolygon<FT> scaled = member_pieces_;
+      MultiPolygon<FT> scaled_result = result;
+      if (const int e = clipkit::detail::scale_for_union<K>(scaled); e != 0) {
+        if constexpr (std::is_same_v<K, FloatKernel>) {
+          for (auto& p : scaled_result) {
+            std::vector<Ring<FT>> rings;
+            for (std::size_t r = 0; r < p.num_rings(); ++r) {
+              Ring<FT> q;
+              for (const auto& v : p.ring(r)) q.push_back({std::ldexp(v.x, e), std::ldexp(v.y, e)});
+              rings.push_back(std::move(q));
+            }
+            Ring<FT> outer = std::move(rings.front());
+            rings.erase(rings.begin());
+            p = Polygon<FT>(std::move(outer), std::move(rings));
+          }
+        }
+      }
       BooleanCase bc;
-      bc.a = oracle::rings_of(exact_multipolygon<K>(member_pieces_));
+      bc.a = oracle::rings_of(exact_multipolygon<K>(scaled));
       bc.op = BooleanOp::union_;
       bc.fa = bc.fb = FillRule::nonzero;
       bc.kind = "clip";
       const MultiPolygon<Rational> ref = oracle::reference_boolean(bc.op, bc.a, bc.b, bc.fa, bc.fb);
-      if (auto bad = check_boolean_polygons<K>(bc, result, false, ref, "union"))
+      if (auto bad = check_boolean_polygons<K>(bc, scaled_result, false, ref, "union"))
         return "members meet inside the window, union of their pieces: " + *bad;
       return std::nullopt;
     }
