@@ -267,10 +267,14 @@ void simple_rings_grid_equals_sweep() {
     const int n = *rc::gen::inRange(3, 160);
     const int cx = *rc::gen::inRange(0, 2000), cy = *rc::gen::inRange(0, 2000);
     const int rmax = *rc::gen::inRange(2, 1000);
+    // Jagged rings (radius 1..rmax: long spikes, where the grid gives up and
+    // the sweep decides) or smooth ones (radius within 10% of rmax: short
+    // edges, where the grid decides).
+    const int rmin = *rc::gen::arbitrary<bool>() ? 1 : std::max(1, rmax - rmax / 10);
     ck::Ring<FT> r;
     for (int k = 0; k < n; ++k) {
       const double a = 6.283185307179586 * k / n;
-      const int rad = *rc::gen::inRange(1, rmax + 1);
+      const int rad = *rc::gen::inRange(rmin, rmax + 1);
       r.push_back(
           {FT(cx + std::lround(rad * std::cos(a))), FT(cy + std::lround(rad * std::sin(a)))});
     }
