@@ -4,7 +4,11 @@
 // raw doubles; workloads.hpp), each one POLYGON line written with shortest
 // round-trip numbers (clipkit's writer; 2.2 MB in all).
 //
-//   io/wkt_read/clipkit        io::parse_wkt: exact rationals (what the CLI reads)
+//   io/wkt_read/clipkit        io::parse_wkt: exact rationals (what the CLI reads
+//                              for the fixed and exact kernels)
+//   io/wkt_read/clipkit_float  io::parse_wkt_float: doubles, equal to the exact
+//                              reading converted (what the CLI and the Python
+//                              module read for the float kernel)
 //   io/wkt_read/geos           GEOSWKTReader_read_r: doubles
 //   io/wkt_write/clipkit       io::format_wkt(GeometryD): shortest round-trip doubles
 //   io/wkt_write/geos          GEOSWKTWriter_write_r, trimmed, precision 17
@@ -63,6 +67,24 @@ void read_clipkit(benchmark::State& st) {
     for (const auto& l : t.lines) {
       auto g = clipkit::io::parse_wkt(l);
       benchmark::DoNotOptimize(g.polygons.data());
+    }
+  st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * kPolygons));
+  st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * t.bytes));
+}
+
+void read_clipkit_float(benchmark::State& st) {
+  const Text& t = text();
+  for (const auto& l : t.lines) {
+    const auto g = clipkit::io::parse_wkt_float(l);
+    if (!g || g->polygons.at(0).rings.at(0).size() != 1001) {
+      st.SkipWithError("clipkit's float reader gave up or read a different polygon");
+      return;
+    }
+  }
+  for (auto _ : st)
+    for (const auto& l : t.lines) {
+      auto g = clipkit::io::parse_wkt_float(l);
+      benchmark::DoNotOptimize(g->polygons.data());
     }
   st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * kPolygons));
   st.SetBytesProcessed(static_cast<std::int64_t>(st.iterations() * t.bytes));
@@ -137,6 +159,8 @@ void write_geos(benchmark::State& st) {
 
 [[maybe_unused]] const bool registered = [] {
   benchmark::RegisterBenchmark("io/wkt_read/clipkit", read_clipkit)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("io/wkt_read/clipkit_float", read_clipkit_float)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("io/wkt_read/geos", read_geos)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("io/wkt_write/clipkit", write_clipkit)
       ->Unit(benchmark::kMillisecond);

@@ -97,21 +97,19 @@ std::string input_path(std::string_view verb, const ParsedArgs& a) {
 }
 
 std::string read_input(const std::string& path) {
-  std::string text;
-  if (path == "-") {
-    errno = 0;
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    if (std::cin.bad())
-      throw CliError{"stdin", std::string("read failed: ") +
-                                  (errno != 0 ? std::strerror(errno) : "input error")};
-    return text;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
+  const bool is_stdin = path == "-";
+  const std::string name = is_stdin ? std::string("stdin") : path;
+  std::FILE* f = is_stdin ? stdin : std::fopen(path.c_str(), "rb");
   if (!f) throw CliError{path, std::string("cannot open: ") + std::strerror(errno)};
+  std::string text;
   struct stat st {};
-  if (::fstat(::fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-    std::fclose(f);
-    throw CliError{path, "cannot read: it is a directory (expected a file of input lines)"};
+  if (::fstat(::fileno(f), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      if (!is_stdin) std::fclose(f);
+      throw CliError{name, "cannot read: it is a directory (expected a file of input lines)"};
+    }
+    // A regular file is read into one allocation (no regrowth, no copies).
+    if (S_ISREG(st.st_mode) && st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size));
   }
   char buf[65536];
   std::size_t n;
@@ -119,9 +117,9 @@ std::string read_input(const std::string& path) {
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
   const int read_errno = errno;
   const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
+  if (!is_stdin) std::fclose(f);
   if (failed)
-    throw CliError{path, std::string("read failed: ") +
+    throw CliError{name, std::string("read failed: ") +
                              (read_errno != 0 ? std::strerror(read_errno) : "input error")};
   return text;
 }

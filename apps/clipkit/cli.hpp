@@ -95,6 +95,22 @@ decltype(auto) with_kernel(KernelId k, F&& f) {
   return f.template operator()<FloatKernel>();
 }
 
+// A parsed point as a kernel point: exact readings by K::from_rational, the
+// float kernel's fast reading (io::parse_wkt_float: doubles already in its
+// domain) by K::from_double. `where()` names the point in a conversion error
+// ("<where()>: coordinate ... exceeds ..."); it is called only on error.
+template <Kernel K, class T, class Where>
+Point2<typename K::FT> kernel_point(const Point2<T>& p, int frac_bits, Where&& where) {
+  try {
+    if constexpr (std::is_same_v<T, double>)
+      return {K::from_double(p.x, frac_bits), K::from_double(p.y, frac_bits)};
+    else
+      return {K::from_rational(p.x, frac_bits), K::from_rational(p.y, frac_bits)};
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string(where()) + ": " + e.what());
+  }
+}
+
 // A kernel coordinate written for output: float by format_double, fixed as the
 // exact dyadic value of its grid units, exact as is.
 template <Kernel K>

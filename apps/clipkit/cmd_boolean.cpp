@@ -109,7 +109,9 @@ exit status: 0 ok, 2 bad input or usage (nothing is written to stdout).
 // One POLYGON / MULTIPOLYGON / LINESTRING of an operand, with where its
 // errors are reported: CliError{where, label + what}.
 struct Part {
-  io::Geometry g;
+  io::Geometry g;    // the exact reading, or
+  io::GeometryD gd;  // the float kernel's fast reading (when `fast`)
+  bool fast = false;
   std::string where;
   std::string label;
 };
@@ -144,14 +146,31 @@ bool looks_like_wkt(std::string_view arg) {
          (p == arg.size() || blank(arg[p]) || arg[p] == '(');
 }
 
-void add_parts(std::vector<io::WktMember>&& members, const std::string& where,
+template <class T>
+void add_parts(std::vector<io::BasicWktMember<T>>&& members, const std::string& where,
                const std::string& label, std::vector<Part>& out) {
-  for (auto& m : members) out.push_back({std::move(m.geometry), where, label + m.label});
+  for (auto& m : members) {
+    Part& p = out.emplace_back();
+    if constexpr (std::is_same_v<T, double>) {
+      p.gd = std::move(m.geometry);
+      p.fast = true;
+    } else {
+      p.g = std::move(m.geometry);
+    }
+    p.where = where;
+    p.label = label + m.label;
+  }
 }
 
-// Parses text as one operand; errors become CliError{where, label + what}.
-void read_text(std::string_view text, io::MemberKinds kinds, const std::string& where,
+// Parses text as one operand (by the fast reader when `fast`, falling back
+// to the exact one); errors become CliError{where, label + what}.
+void read_text(std::string_view text, io::MemberKinds kinds, bool fast, const std::string& where,
                std::vector<Part>& out) {
+  if (fast)
+    if (auto m = io::parse_wkt_members_float(text, kinds)) {
+      add_parts(std::move(*m), where, "", out);
+      return;
+    }
   try {
     add_parts(io::parse_wkt_members(text, kinds), where, "", out);
   } catch (const InvalidInput& ex) {
@@ -160,11 +179,12 @@ void read_text(std::string_view text, io::MemberKinds kinds, const std::string& 
 }
 
 // The operand argument `arg` (A or B): WKT text, '-' or a file of lines.
+// `fast`: the float kernel's fast reading (io::parse_wkt_float).
 std::vector<Part> read_operand(const std::string& arg, const std::string& name,
-                               io::MemberKinds kinds) {
+                               io::MemberKinds kinds, bool fast) {
   std::vector<Part> out;
   if (arg != "-" && looks_like_wkt(arg)) {
-    read_text(arg, kinds, name, out);
+    read_text(arg, kinds, fast, name, out);
     return out;
   }
   const std::string text = read_input(arg);
@@ -172,41 +192,37 @@ std::vector<Part> read_operand(const std::string& arg, const std::string& name,
   const auto lines = split_lines(text);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (skip_line(lines[i])) continue;
-    read_text(lines[i], kinds, prefix + ": " + input_line_where(i + 1), out);
+    read_text(lines[i], kinds, fast, prefix + ": " + input_line_where(i + 1), out);
   }
   return out;
 }
 
 // ---- conversion and output ----
 
-template <Kernel K>
-typename K::FT coord(const Rational& v, const Settings& st, const Part& part,
-                     const std::string& at) {
-  try {
-    return K::from_rational(v, st.frac_bits, at);
-  } catch (const InvalidInput& ex) {
-    throw CliError{part.where, part.label + ex.what()};
-  }
-}
-
 // All rings of the parts, as written (closing points dropped).
 template <Kernel K>
 std::vector<Ring<typename K::FT>> kernel_rings(const std::vector<Part>& parts, const Settings& st) {
   std::vector<Ring<typename K::FT>> rings;
-  for (const Part& part : parts) {
-    const auto& polys = part.g.polygons;
+  auto add = [&](const auto& polys) {
     for (std::size_t m = 0; m < polys.size(); ++m)
       for (std::size_t r = 0; r < polys[m].rings.size(); ++r) {
         const auto& in = polys[m].rings[r];
         Ring<typename K::FT> ring;
-        for (std::size_t i = 0; i + 1 < in.size(); ++i) {
-          const std::string at =
-              (polys.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
-              std::to_string(r + 1) + " point " + std::to_string(i + 1);
-          ring.push_back({coord<K>(in[i].x, st, part, at), coord<K>(in[i].y, st, part, at)});
-        }
+        ring.reserve(in.size() - 1);
+        for (std::size_t i = 0; i + 1 < in.size(); ++i)
+          ring.push_back(kernel_point<K>(in[i], st.frac_bits, [&] {
+            return (polys.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
+                   std::to_string(r + 1) + " point " + std::to_string(i + 1);
+          }));
         rings.push_back(std::move(ring));
       }
+  };
+  for (const Part& part : parts) {
+    try {
+      part.fast ? add(part.gd.polygons) : add(part.g.polygons);
+    } catch (const InvalidInput& ex) {
+      throw CliError{part.where, part.label + ex.what()};
+    }
   }
   return rings;
 }
@@ -215,15 +231,19 @@ template <Kernel K>
 std::vector<Polyline<typename K::FT>> kernel_lines(const std::vector<Part>& parts,
                                                    const Settings& st) {
   std::vector<Polyline<typename K::FT>> lines;
-  for (std::size_t l = 0; l < parts.size(); ++l) {
-    const Part& part = parts[l];
+  auto add = [&](const auto& points) {
     Polyline<typename K::FT> line;
-    for (std::size_t i = 0; i < part.g.points.size(); ++i) {
-      const std::string at = "point " + std::to_string(i + 1);
-      line.push_back(
-          {coord<K>(part.g.points[i].x, st, part, at), coord<K>(part.g.points[i].y, st, part, at)});
-    }
+    for (std::size_t i = 0; i < points.size(); ++i)
+      line.push_back(kernel_point<K>(points[i], st.frac_bits,
+                                     [&] { return "point " + std::to_string(i + 1); }));
     lines.push_back(std::move(line));
+  };
+  for (const Part& part : parts) {
+    try {
+      part.fast ? add(part.gd.points) : add(part.g.points);
+    } catch (const InvalidInput& ex) {
+      throw CliError{part.where, part.label + ex.what()};
+    }
   }
   return lines;
 }
@@ -298,9 +318,10 @@ struct BooleanSettings {
   BooleanOptions opts;
   bool lines = false;
   bool outside = false;
+  bool stats = false;  // --stats: the fields are computed only then (the area is exact)
 };
 
-// One case: the output line; `stats` gets its --stats fields.
+// One case: the output line; `stats` gets its --stats fields (with --stats).
 template <Kernel K>
 std::string run_case(const std::vector<Part>& a, const std::vector<Part>& b,
                      const BooleanSettings& s, const std::string& where, std::string& stats) {
@@ -320,6 +341,7 @@ std::string run_case(const std::vector<Part>& a, const std::vector<Part>& b,
     const auto subject = kernel_rings<K>(a, s.common);
     const auto r = boolean_op<K>(s.op, std::span<const Ring<FT>>(subject),
                                  std::span<const Ring<FT>>(clip), s.opts);
+    if (!s.stats) return multipolygon_wkt<K>(r.polygons, s.common);
     std::size_t holes = 0, v = 0;
     for (const auto& p : r.polygons) {
       holes += p.holes().size();
@@ -391,8 +413,12 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
   if (a.has("clip-fill")) s.opts.clip_fill = fill_option(a, "clip-fill");
   const io::MemberKinds want_a = s.lines ? io::MemberKinds::lines : io::MemberKinds::polygons;
   const bool stats = a.flag("stats");
+  s.stats = stats;
 
   const unsigned jobs = parse_jobs(a);
+  // The float kernel reads doubles directly where that is exact
+  // (io::parse_wkt_float); everything else, and every error, the exact way.
+  const bool fast = s.common.kernel == KernelId::float_kernel;
   std::string result, stats_text;
   auto run = [&](const std::vector<Part>& pa, const std::vector<Part>& pb, const std::string& where,
                  const std::string& stats_prefix, std::string& res, std::string& st) {
@@ -415,6 +441,13 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
       if (skip_line(lines[i])) return;
       const std::string where = input_line_where(i + 1);
       std::vector<Part> pa, pb;
+      if (fast)
+        if (auto pair = io::parse_wkt_pair_float(lines[i], want_a)) {
+          add_parts(std::move(pair->a), where, "A: ", pa);
+          add_parts(std::move(pair->b), where, "B: ", pb);
+          run(pa, pb, where, where + ": ", res[i], st[i]);
+          return;
+        }
       try {
         io::WktPair pair = io::parse_wkt_pair(lines[i], want_a);
         add_parts(std::move(pair.a), where, "A: ", pa);
@@ -434,8 +467,8 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
                                     std::to_string(a.positional.size()) + see};
     if (a.positional[0] == "-" && a.positional[1] == "-")
       throw CliError{"boolean", "only one operand can be '-' (stdin)"};
-    const auto pa = read_operand(a.positional[0], "A", want_a);
-    const auto pb = read_operand(a.positional[1], "B", io::MemberKinds::polygons);
+    const auto pa = read_operand(a.positional[0], "A", want_a, fast);
+    const auto pb = read_operand(a.positional[1], "B", io::MemberKinds::polygons, fast);
     run(pa, pb, "boolean", "", result, stats_text);
   }
   out = std::move(result);

@@ -145,9 +145,11 @@ std::string format_multipolygon(const MultiPolygon<typename K::FT>& mp, const Se
   return out.empty() ? "MULTIPOLYGON EMPTY\n" : "MULTIPOLYGON(" + out + ")\n";
 }
 
-// One POLYGON or MULTIPOLYGON input line, clipped: the output line.
-template <Kernel K>
-std::string clip_polygon_line(const io::Geometry& g, const std::optional<Box2<typename K::FT>>& box,
+// One POLYGON or MULTIPOLYGON input line (exact or the float kernel's fast
+// reading), clipped: the output line.
+template <Kernel K, class T>
+std::string clip_polygon_line(const io::BasicGeometry<T>& g,
+                              const std::optional<Box2<typename K::FT>>& box,
                               const std::optional<ConvexWindow<K>>& convex, bool raw,
                               const Settings& st) {
   using FT = typename K::FT;
@@ -158,13 +160,12 @@ std::string clip_polygon_line(const io::Geometry& g, const std::optional<Box2<ty
     const auto& rings = g.polygons[m].rings;
     for (std::size_t r = 0; r < rings.size(); ++r) {
       Ring<FT> ring;
-      for (std::size_t i = 0; i + 1 < rings[r].size(); ++i) {  // drop the closing point
-        const std::string at =
-            (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
-            std::to_string(r + 1) + " point " + std::to_string(i + 1);
-        ring.push_back({K::from_rational(rings[r][i].x, st.frac_bits, at),
-                        K::from_rational(rings[r][i].y, st.frac_bits, at)});
-      }
+      ring.reserve(rings[r].size() - 1);
+      for (std::size_t i = 0; i + 1 < rings[r].size(); ++i)  // drop the closing point
+        ring.push_back(kernel_point<K>(rings[r][i], st.frac_bits, [&] {
+          return (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
+                 std::to_string(r + 1) + " point " + std::to_string(i + 1);
+        }));
       if (r == 0) {
         outer = std::move(ring);
       } else {
@@ -216,8 +217,7 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
     if (skip_line(lines[i])) return;
     const std::string where = input_line_where(i + 1);
     std::string& line_out = res[i];
-    try {
-      const io::Geometry g = io::parse_wkt(lines[i]);
+    auto clip_line = [&](const auto& g) {
       if (g.type == io::GeometryType::polygon || g.type == io::GeometryType::multipolygon) {
         line_out = clip_polygon_line<K>(g, box, convex, raw, st);
         return;
@@ -230,10 +230,8 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
                               ? "a LINESTRING with " + std::to_string(g.points.size()) + " points"
                               : "a " + std::string(io::to_string(g.type)))));
       Segment2<FT> s;
-      s.a = {K::from_rational(g.points[0].x, F, "point 1"),
-             K::from_rational(g.points[0].y, F, "point 1")};
-      s.b = {K::from_rational(g.points[1].x, F, "point 2"),
-             K::from_rational(g.points[1].y, F, "point 2")};
+      s.a = kernel_point<K>(g.points[0], F, [] { return "point 1"; });
+      s.b = kernel_point<K>(g.points[1], F, [] { return "point 2"; });
       const LineClipResult<K> r = box ? clip<FT, K>(s, *box, alg) : clip<FT, K>(s, *convex);
       if (r.status == ClipStatus::rejected) {
         line_out = "LINESTRING EMPTY\n";
@@ -244,6 +242,16 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
                   format_coord<K>(r.segment.a.y, F, st.style) + ", ";
       line_out += format_coord<K>(r.segment.b.x, F, st.style) + " " +
                   format_coord<K>(r.segment.b.y, F, st.style) + ")\n";
+    };
+    try {
+      // The float kernel reads doubles directly where that is exact
+      // (io::parse_wkt_float); everything else, and every error, the exact way.
+      if (st.kernel == KernelId::float_kernel)
+        if (const auto g = io::parse_wkt_float(lines[i])) {
+          clip_line(*g);
+          return;
+        }
+      clip_line(io::parse_wkt(lines[i]));
     } catch (const InvalidInput& e) {
       throw CliError{where, e.what()};
     }

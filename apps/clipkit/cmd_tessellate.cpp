@@ -1,6 +1,7 @@
 // clipkit tessellate: triangulates (or splits into convex pieces) the region
 // a polygon set covers under a fill rule (tess/triangulate.hpp).
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,21 +85,21 @@ struct TessSettings {
   OutputFormat format = OutputFormat::wkt;
 };
 
-// All rings of a POLYGON or MULTIPOLYGON, as written (closing points dropped),
-// converted to the kernel.
-template <Kernel K>
-std::vector<Ring<typename K::FT>> kernel_rings(const io::Geometry& g, int F) {
+// All rings of a POLYGON or MULTIPOLYGON (exact or the float kernel's fast
+// reading), as written (closing points dropped), converted to the kernel.
+template <Kernel K, class T>
+std::vector<Ring<typename K::FT>> kernel_rings(const io::BasicGeometry<T>& g, int F) {
   std::vector<Ring<typename K::FT>> rings;
   for (std::size_t m = 0; m < g.polygons.size(); ++m) {
     const auto& in = g.polygons[m].rings;
     for (std::size_t r = 0; r < in.size(); ++r) {
       Ring<typename K::FT> ring;
-      for (std::size_t i = 0; i + 1 < in[r].size(); ++i) {
-        const std::string at =
-            (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
-            std::to_string(r + 1) + " point " + std::to_string(i + 1);
-        ring.push_back({K::from_rational(in[r][i].x, F, at), K::from_rational(in[r][i].y, F, at)});
-      }
+      ring.reserve(in[r].size() - 1);
+      for (std::size_t i = 0; i + 1 < in[r].size(); ++i)
+        ring.push_back(kernel_point<K>(in[r][i], F, [&] {
+          return (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
+                 std::to_string(r + 1) + " point " + std::to_string(i + 1);
+        }));
       rings.push_back(std::move(ring));
     }
   }
@@ -138,8 +139,9 @@ std::string vertices_block(const std::vector<Point2<typename K::FT>>& vertices,
 }
 
 // The output for one input geometry; `stats` gets its --stats line.
-template <Kernel K>
-std::string tessellate_geometry(const io::Geometry& g, const TessSettings& s, std::string& stats) {
+template <Kernel K, class T>
+std::string tessellate_geometry(const io::BasicGeometry<T>& g, const TessSettings& s,
+                                std::string& stats) {
   const auto rings = kernel_rings<K>(g, s.common.frac_bits);
   const auto t = tess::triangulate<K>(std::span<const Ring<typename K::FT>>(rings), s.opts);
   stats = "path=" + std::string(tess::to_string(t.path)) +
@@ -213,8 +215,7 @@ int run_tessellate(const std::vector<std::string>& args, std::string& out) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (skip_line(lines[i])) continue;
     const std::string where = input_line_where(i + 1);
-    try {
-      const io::Geometry g = io::parse_wkt(lines[i]);
+    auto tessellate_line = [&](const auto& g) {
       if (g.type != io::GeometryType::polygon && g.type != io::GeometryType::multipolygon)
         throw InvalidInput("expected a POLYGON or a MULTIPOLYGON, got " +
                            std::string(g.empty() ? "" : "a ") + std::string(io::to_string(g.type)) +
@@ -222,6 +223,15 @@ int run_tessellate(const std::vector<std::string>& args, std::string& out) {
       std::string line_stats;
       result += with_kernel(s.common.kernel,
                             [&]<Kernel K>() { return tessellate_geometry<K>(g, s, line_stats); });
+      return line_stats;
+    };
+    try {
+      // The float kernel reads doubles directly where that is exact
+      // (io::parse_wkt_float); everything else, and every error, the exact way.
+      std::optional<io::GeometryD> fast;
+      if (s.common.kernel == KernelId::float_kernel) fast = io::parse_wkt_float(lines[i]);
+      const std::string line_stats =
+          fast ? tessellate_line(*fast) : tessellate_line(io::parse_wkt(lines[i]));
       if (s.stats) stats += "tessellate: " + where + ": " + line_stats + peak_memory_field() + "\n";
     } catch (const InvalidInput& e) {
       throw CliError{where, e.what()};

@@ -253,24 +253,42 @@ PolygonRings<K> read_polygons(const py::handle& obj, const Config& c, const char
   }
   if (py::isinstance<py::str>(obj)) {
     const std::string text = obj.cast<std::string>();
-    const auto members = io::parse_wkt_members(text, io::MemberKinds::polygons, name);
-    for (const auto& m : members) {
-      for (const auto& poly : m.geometry.polygons) {
-        out.emplace_back();
-        for (const auto& r : poly.rings) {
-          Ring<FT> ring;
-          ring.reserve(r.size());
-          for (std::size_t i = 0; i < r.size(); ++i) {
-            const std::string at =
-                std::string(name) + ": " + m.label + "point " + std::to_string(i);
-            ring.push_back({from_rational<K>(r[i].x, c.frac_bits, at + " x"),
-                            from_rational<K>(r[i].y, c.frac_bits, at + " y")});
+    // Members read exactly, or by the float kernel's fast reading (doubles
+    // already in its domain, io::parse_wkt_float); the location of a
+    // conversion error is built only when there is one.
+    auto add = [&](const auto& members) {
+      for (const auto& m : members) {
+        for (const auto& poly : m.geometry.polygons) {
+          out.emplace_back();
+          for (const auto& r : poly.rings) {
+            Ring<FT> ring;
+            ring.reserve(r.size());
+            for (std::size_t i = 0; i < r.size(); ++i) {
+              auto value = [&](const auto& v, const char* axis) -> FT {
+                try {
+                  if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
+                    return K::from_double(v, c.frac_bits);
+                  else
+                    return K::from_rational(v, c.frac_bits);
+                } catch (const InvalidInput& e) {
+                  throw InvalidInput(std::string(name) + ": " + m.label + "point " +
+                                     std::to_string(i) + axis + ": " + e.what());
+                }
+              };
+              ring.push_back({value(r[i].x, " x"), value(r[i].y, " y")});
+            }
+            close_ring<K>(ring);
+            out.back().push_back(std::move(ring));
           }
-          close_ring<K>(ring);
-          out.back().push_back(std::move(ring));
         }
       }
-    }
+    };
+    if (c.kernel == KernelName::float_kernel)
+      if (const auto members = io::parse_wkt_members_float(text, io::MemberKinds::polygons)) {
+        add(*members);
+        return out;
+      }
+    add(io::parse_wkt_members(text, io::MemberKinds::polygons, name));
     return out;
   }
   if (!py::isinstance<py::tuple>(obj) || py::len(obj) != 3)

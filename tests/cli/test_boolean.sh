@@ -308,4 +308,20 @@ done
 expect_error "--jobs not a number" "" "clipkit: error: --jobs:" boolean --op union --batch - --jobs x
 expect_error "--jobs too many" "" "clipkit: error: --jobs:" boolean --op union --batch - --jobs 100000
 
+# The float kernel reads doubles directly where that is exact
+# (io::parse_wkt_float) and falls back to exact reading otherwise: a ring
+# closed by another spelling of its first point, p/q numbers and decimals
+# that round to the same double all give what exact reading gives.
+expect_ok "float: ring closed by another spelling" '' "$inter" boolean --op intersection \
+  'POLYGON((0 0, 2 0, 2 2, 0 2, 0.0 0e0))' "$B"
+expect_ok "float: p/q coordinates" '' "$inter" boolean --op intersection \
+  'POLYGON((0 0, 4/2 0, 2 2, 0 2, 0 0))' "$B"
+expect_error "float: ends that round to one double are not closed" '' \
+  'clipkit: error: A: column 9: polygon ring is not closed' boolean --op intersection \
+  'POLYGON((0.1 0, 2 0, 2 2, 0.10000000000000000001 0))' "$B"
+printf '%s\t%s\n' 'POLYGON((0 0, 2 0, 2 2, 0 2, 0.0 0))' "$B" > "$WORK/fast.tsv"
+printf '%s\t%s\n' "$A" "$B" >> "$WORK/fast.tsv"
+expect_ok "float batch: fast and exact lines" '' "$inter
+$inter" boolean --op intersection --batch "$WORK/fast.tsv"
+
 finish

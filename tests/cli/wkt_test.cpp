@@ -1,8 +1,14 @@
 // clipkit::io WKT reading and writing (the library side of the CLI formats).
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <random>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/kernel.hpp"
@@ -277,6 +283,244 @@ TEST(NumberReader, FloatKernelNamesValuesBeyondTheDoubleRange) {
             "x: coordinate ~1e+400 exceeds the float kernel limit 2^200 (it is out of the double "
             "range)");
   EXPECT_EQ(float_error("0"), "(no error)");
+}
+
+// ---- the float kernel's fast reading (io::parse_wkt_float) ----
+
+// The exact reading converted by FloatKernel::from_rational, or nullopt when
+// reading or converting throws.
+std::optional<GeometryD> exact_then_converted(const std::string& text) {
+  try {
+    const Geometry g = parse_wkt(text);
+    GeometryD d{g.type, {}, {}};
+    auto conv = [](const clipkit::Point2<Rational>& p) {
+      return clipkit::Point2<double>{clipkit::FloatKernel::from_rational(p.x, 0),
+                                     clipkit::FloatKernel::from_rational(p.y, 0)};
+    };
+    for (const auto& p : g.points) d.points.push_back(conv(p));
+    for (const auto& poly : g.polygons) {
+      d.polygons.emplace_back();
+      for (const auto& r : poly.rings) {
+        d.polygons.back().rings.emplace_back();
+        for (const auto& p : r) d.polygons.back().rings.back().push_back(conv(p));
+      }
+    }
+    return d;
+  } catch (const InvalidInput&) {
+    return std::nullopt;
+  }
+}
+
+// Bit for bit (so +0 and -0 differ).
+bool same_bits(const GeometryD& a, const GeometryD& b) {
+  auto pts = [](const std::vector<clipkit::Point2<double>>& x,
+                const std::vector<clipkit::Point2<double>>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (std::memcmp(&x[i].x, &y[i].x, sizeof(double)) != 0 ||
+          std::memcmp(&x[i].y, &y[i].y, sizeof(double)) != 0)
+        return false;
+    return true;
+  };
+  if (a.type != b.type || !pts(a.points, b.points) || a.polygons.size() != b.polygons.size())
+    return false;
+  for (std::size_t i = 0; i < a.polygons.size(); ++i) {
+    if (a.polygons[i].rings.size() != b.polygons[i].rings.size()) return false;
+    for (std::size_t r = 0; r < a.polygons[i].rings.size(); ++r)
+      if (!pts(a.polygons[i].rings[r], b.polygons[i].rings[r])) return false;
+  }
+  return true;
+}
+
+// Number tokens of every form the exact reader takes or rejects, biased to
+// the float kernel's limits, the double range's ends and rounding ties.
+// `plain`: only shortest round-trip doubles inside the kernel's domain (the
+// fast reader must take those).
+std::string random_number(std::mt19937_64& rng, bool plain) {
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  auto shortest = [](double v) {
+    char b[64];
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    return std::string(b, r.ptr);
+  };
+  if (plain) {  // |v| in [2^-200, 2^200)
+    const double m = std::uniform_real_distribution<double>(0.5, 1)(rng);
+    return shortest(std::ldexp(pick(2) ? m : -m, pick(400) - 199));
+  }
+
+  switch (pick(16)) {
+    case 0:
+      return std::to_string(pick(2001) - 1000);
+    case 1: {  // up to 30 random digits with a point somewhere
+      std::string d;
+      const int n = 1 + pick(30);
+      for (int i = 0; i < n; ++i) d += static_cast<char>('0' + pick(10));
+      d.insert(static_cast<std::size_t>(pick(n + 1)), ".");
+      if (d == ".") d = "0.";
+      return (pick(2) ? "-" : "") + d;
+    }
+    case 2:  // near the kernel's limits 2^-200 and 2^200
+      return shortest(std::ldexp(1.0 + (pick(3) - 1) * 0x1p-52, pick(2) ? 200 : -200) *
+                      (pick(2) ? 1 : -1));
+    case 3:
+      return shortest(std::ldexp(1.0, pick(2) ? 201 : -201));
+    case 4:  // subnormals, and values below and beyond the double range
+      return std::string(pick(2) ? "-" : "") + (pick(3) == 0 ? "1e-310"
+                                                : pick(2)    ? "1e-330"
+                                                : pick(2)    ? "1e400"
+                                                             : "4.9e-324");
+    case 5:
+      return std::string(pick(2) ? "-" : "+") + (pick(2) ? "0" : "0.000");
+    case 6:
+      return std::to_string(pick(50)) + "/" + std::to_string(pick(10));
+    case 7:  // exponents
+      return std::to_string(pick(100)) + "." + std::to_string(pick(1000)) + (pick(2) ? "e" : "E") +
+             (pick(2) ? "-" : "+") + std::to_string(pick(70));
+    case 8:
+      return pick(2) ? ".5" : "5.";
+    case 9: {  // halfway between two doubles: 1 + 2^-53 (+ a tiny bit) in decimal
+      const std::string h = "1.00000000000000011102230246251565404236316680908203125";
+      return pick(2) ? h : h + "1";
+    }
+    case 10:
+      return pick(2) ? "1e1000" : "1e9999";
+    case 11:
+      return pick(2) ? "1.5x" : "--1";
+    default:
+      return shortest(
+          std::ldexp(std::uniform_real_distribution<double>(-1, 1)(rng), pick(80) - 40));
+  }
+}
+
+// A POINT, LINESTRING, POLYGON or MULTIPOLYGON; rings closed by repeating
+// the first point's text, by another text of the same value ("1" / "1.0"),
+// or not at all; now and then a syntax error.
+std::string random_wkt(std::mt19937_64& rng, bool plain) {
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  auto point = [&] { return random_number(rng, plain) + " " + random_number(rng, plain); };
+  auto ring = [&] {
+    const std::string first_x = random_number(rng, plain), first_y = random_number(rng, plain);
+    std::string r = "(" + first_x + " " + first_y;
+    const int n = 1 + pick(6);
+    for (int i = 0; i < n; ++i) r += ", " + point();
+    const int close = plain ? 0 : pick(8);
+    if (close == 0 || close > 2) {
+      r += ", " + first_x + " " + first_y;
+    } else if (close == 1) {
+      r += ", " + first_x + (first_x.find_first_of(".eE/") == std::string::npos ? ".0 " : "0 ") +
+           first_y;
+    }
+    return r + ")";
+  };
+  auto polygon = [&] {
+    std::string p = "(" + ring();
+    for (int h = pick(3); h > 0; --h) p += ", " + ring();
+    return p + ")";
+  };
+  std::string t;
+  switch (pick(4)) {
+    case 0:
+      t = "POINT(" + point() + ")";
+      break;
+    case 1:
+      t = "LINESTRING(" + point() + ", " + point() + ")";
+      break;
+    case 2:
+      t = "POLYGON" + polygon();
+      break;
+    default:
+      t = "MULTIPOLYGON(" + polygon() + ", " + polygon() + ")";
+  }
+  if (!plain && pick(10) == 0)
+    t.erase(static_cast<std::size_t>(pick(static_cast<int>(t.size()))), 1);
+  return t;
+}
+
+TEST(WktFloat, EqualsTheExactReadingConvertedOrGivesUp) {
+  std::mt19937_64 rng(20261224);
+  int taken = 0, given_up = 0, exact_ok = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const std::string text = random_wkt(rng, false);
+    const auto fast = parse_wkt_float(text);
+    const auto exact = exact_then_converted(text);
+    exact_ok += exact.has_value();
+    if (!fast) {
+      ++given_up;
+      continue;
+    }
+    ++taken;
+    ASSERT_TRUE(exact.has_value()) << "the fast reader took what the exact one rejects: " << text;
+    ASSERT_TRUE(same_bits(*fast, *exact))
+        << text << "\n  fast:  " << format_wkt(*fast) << "\n  exact: " << format_wkt(*exact);
+  }
+  // Both branches are exercised, and the fast reader takes most valid text.
+  EXPECT_GT(given_up, 2000);
+  EXPECT_GT(taken, exact_ok / 3);
+}
+
+TEST(WktFloat, TakesEveryShortestRoundTripDoubleInTheDomain) {
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 5000; ++i) {
+    const std::string text = random_wkt(rng, true);
+    const auto fast = parse_wkt_float(text);
+    ASSERT_TRUE(fast.has_value()) << text;
+    const auto exact = exact_then_converted(text);
+    ASSERT_TRUE(exact.has_value()) << text;
+    ASSERT_TRUE(same_bits(*fast, *exact)) << text;
+  }
+}
+
+TEST(WktFloat, GivesUpWhereOnlyExactValuesDecide) {
+  // Zero is +0, as the rational 0 converts.
+  const auto z = parse_wkt_float("POINT(-0 -0.0)");
+  ASSERT_TRUE(z.has_value());
+  EXPECT_FALSE(std::signbit(z->points[0].x));
+  EXPECT_FALSE(std::signbit(z->points[0].y));
+  // Rounding ties go to even, as round_to_double does.
+  const auto t =
+      parse_wkt_float("POINT(1.00000000000000011102230246251565404236316680908203125 0)");
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->points[0].x, 1.0);
+  for (const char* text : {
+           "POINT(1/2 0)",                     // p/q
+           "POINT(1e-330 0)",                  // below the double range
+           "POINT(1e-300 0)",                  // below the kernel's limit
+           "POINT(1e61 0)",                    // beyond it
+           "POINT(1e1000 0)",                  // beyond the double range
+           "POINT(1 0",                        // syntax
+           "POINT(1e1234 0)",                  // a 4-digit exponent
+           "POLYGON((1 0, 2 0, 2 2, 1.0 0))",  // closed, written differently
+           // not closed, though both ends are the same double:
+           "POLYGON((0.1 0, 2 0, 2 2, 0.10000000000000000001 0))",
+       })
+    EXPECT_FALSE(parse_wkt_float(text).has_value()) << text;
+  // ... and the exact reader, which the caller falls back to, decides them.
+  EXPECT_NO_THROW(parse_wkt("POLYGON((1 0, 2 0, 2 2, 1.0 0))"));
+  EXPECT_THROW(parse_wkt("POLYGON((0.1 0, 2 0, 2 2, 0.10000000000000000001 0))"), InvalidInput);
+}
+
+TEST(WktFloat, MembersAndPairsMatchTheExactReaders) {
+  const std::string text =
+      "GEOMETRYCOLLECTION(POLYGON((0 0, 1.5 0, 0 2, 0 0)), "
+      "GEOMETRYCOLLECTION(MULTIPOLYGON(((3 3, 4 3, 3 4, 3 3)))), POLYGON EMPTY)";
+  const auto fast = parse_wkt_members_float(text, MemberKinds::polygons);
+  const auto exact = parse_wkt_members(text, MemberKinds::polygons);
+  ASSERT_TRUE(fast.has_value());
+  ASSERT_EQ(fast->size(), exact.size());
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    EXPECT_EQ((*fast)[i].label, exact[i].label);
+    EXPECT_EQ(format_wkt((*fast)[i].geometry), format_wkt(exact[i].geometry, NumberStyle::decimal));
+  }
+  // A LINESTRING where polygons are asked for: the exact reader's error.
+  EXPECT_FALSE(parse_wkt_members_float("LINESTRING(0 0, 1 1)", MemberKinds::polygons));
+  const auto pair = parse_wkt_pair_float("POLYGON((0 0, 1 0, 0 1, 0 0))\tPOLYGON EMPTY");
+  ASSERT_TRUE(pair.has_value());
+  EXPECT_EQ(pair->a.size(), 1u);
+  EXPECT_EQ(pair->b.size(), 1u);
+  EXPECT_TRUE(pair->b[0].geometry.empty());
+  EXPECT_FALSE(parse_wkt_pair_float("POLYGON((0 0, 1 0, 0 1, 0 0))"));  // no tab
+  EXPECT_FALSE(
+      parse_wkt_pair_float("POLYGON((0 0, 1 0, 0 1, 0 0))\tPOLYGON((0 0, 1/3 0, 0 1, 0 0))"));
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 // clipkit::format_double (shortest round trip).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -100,12 +101,15 @@ enum class MemberKinds {
   lines,     // LINESTRING, MULTILINESTRING (else "expected a LINESTRING or a MULTILINESTRING, ...")
 };
 
-struct WktMember {
-  Geometry geometry;
+template <class T>
+struct BasicWktMember {
+  BasicGeometry<T> geometry;
   // The member's place in its collections for messages, "member 2: member 1: "
   // (empty at the top level; deep paths are abbreviated, so it stays short).
   std::string label;
 };
+using WktMember = BasicWktMember<Rational>;
+using WktMemberD = BasicWktMember<double>;
 
 // Errors: InvalidInput "<where>: [member K: ...]column N: ...", columns
 // counted from the start of `text`.
@@ -117,10 +121,32 @@ std::vector<WktMember> parse_wkt_members(std::string_view text,
 // each side read by parse_wkt_members (A with `a_kinds`, B as polygons).
 // Errors: InvalidInput "A: ..." or "B: ...", or, without a tab, "expected two
 // WKT geometries separated by a tab (A<TAB>B)".
-struct WktPair {
-  std::vector<WktMember> a, b;
+template <class T>
+struct BasicWktPair {
+  std::vector<BasicWktMember<T>> a, b;
 };
+using WktPair = BasicWktPair<Rational>;
+using WktPairD = BasicWktPair<double>;
 WktPair parse_wkt_pair(std::string_view line, MemberKinds a_kinds = MemberKinds::polygons);
+
+// The float kernel's fast reading: the same text as parse_wkt,
+// parse_wkt_members and parse_wkt_pair read into doubles, each coordinate
+// equal (bit for bit, zero as +0) to FloatKernel::from_rational of its exact
+// value, i.e. what reading exactly and converting gives. Reading is about
+// the cost of std::from_chars per number, with no GMP. They give up
+// (std::nullopt) where that result is not certain without exact values:
+// any text the exact functions reject, a p/q number, a value outside the
+// float kernel's domain (0 or 2^-200 <= |v| <= 2^200) or below the double
+// range, more than 4000 mantissa or 3 exponent digits, and a ring whose
+// last point is written differently from its first (two decimals can round
+// to one double). Callers then read with the exact functions, which also
+// give the error messages; so a caller that tries these first sees the same
+// results and errors as one that does not.
+std::optional<GeometryD> parse_wkt_float(std::string_view text);
+std::optional<std::vector<WktMemberD>> parse_wkt_members_float(
+    std::string_view text, MemberKinds kinds = MemberKinds::any);
+std::optional<WktPairD> parse_wkt_pair_float(std::string_view line,
+                                             MemberKinds a_kinds = MemberKinds::polygons);
 
 enum class NumberStyle {
   exact,    // "p/q" or an integer: clipkit::to_string
