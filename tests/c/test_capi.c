@@ -2,11 +2,24 @@
  * libclipkit.so: every operation in every kernel on small cases with known
  * answers, the exact text output, and the error contract (status, message,
  * outputs untouched or empty). */
+#define _POSIX_C_SOURCE 200809L /* fork, waitpid, setrlimit */
 #include <clipkit/clipkit.h>
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define CK_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CK_TEST_UNDER_ASAN 1
+#endif
+#endif
 
 static int failures = 0, checks = 0;
 #define CHECK(cond)                                                            \
@@ -231,6 +244,88 @@ static void test_errors(void) {
   ck_geometry_free(NULL);
 }
 
+/* Out of memory is a status: in a child process whose address space is
+ * limited to what it uses plus 64 MiB, the union of two combs of 1,500 teeth
+ * (2.25 million crossings, gigabytes of work) returns CK_OUT_OF_MEMORY with
+ * a message, and the process goes on (frees the empty result, exits 0).
+ * Not under ASan, whose shadow memory needs terabytes of address space. */
+#ifndef CK_TEST_UNDER_ASAN
+static int oom_child(void) {
+  enum { teeth = 1500 };
+  const size_t n = 2 * teeth + 2;
+  double* xy = malloc(2 * 2 * n * sizeof(double));
+  size_t t, k = 0;
+  unsigned long pages = 0;
+  FILE* statm;
+  struct rlimit lim;
+  ck_geometry g;
+  ck_error err;
+  ck_status st;
+  size_t ring_a[2], ring_b[2];
+  ck_polygons a, b;
+  if (!xy) return 2;
+  /* Comb A: teeth pointing up, spaced 2 apart in x; comb B: the same comb
+   * turned by 90 degrees, so every tooth of A crosses every tooth of B. */
+  for (t = 0; t < teeth; ++t) {
+    xy[k++] = 2.0 * t;
+    xy[k++] = 0;
+    xy[k++] = 2.0 * t + 1;
+    xy[k++] = 4.0 * teeth;
+  }
+  xy[k++] = 2.0 * teeth;
+  xy[k++] = -1;
+  xy[k++] = 0;
+  xy[k++] = -1;
+  for (t = 0; t < teeth; ++t) {
+    xy[k++] = 0;
+    xy[k++] = 2.0 * t + 0.5;
+    xy[k++] = 4.0 * teeth;
+    xy[k++] = 2.0 * t + 1.5;
+  }
+  xy[k++] = -1;
+  xy[k++] = 2.0 * teeth;
+  xy[k++] = -1;
+  xy[k++] = 0;
+  ring_a[0] = 0;
+  ring_a[1] = n;
+  ring_b[0] = 0;
+  ring_b[1] = n;
+  a.xy = xy;
+  a.num_points = n;
+  a.ring_offsets = ring_a;
+  a.num_rings = 1;
+  a.polygon_offsets = NULL;
+  a.num_polygons = 0;
+  b = a;
+  b.xy = xy + 2 * n;
+  b.ring_offsets = ring_b;
+  statm = fopen("/proc/self/statm", "r");
+  if (!statm || fscanf(statm, "%lu", &pages) != 1) return 2;
+  fclose(statm);
+  lim.rlim_cur = lim.rlim_max = (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + (64u << 20);
+  if (setrlimit(RLIMIT_AS, &lim) != 0) return 2;
+  memset(&g, 0, sizeof g);
+  st = ck_boolean(NULL, CK_OP_UNION, &a, CK_FILL_NONZERO, &b, CK_FILL_NONZERO, &g, &err);
+  ck_geometry_free(&g);
+  if (st != CK_OUT_OF_MEMORY || strstr(err.message, "memory") == NULL) {
+    fprintf(stderr, "oom child: status %d, message '%s'\n", (int)st, err.message);
+    return 1;
+  }
+  return 0;
+}
+
+static void test_out_of_memory(void) {
+  int wstatus = 0;
+  const pid_t pid = fork();
+  CHECK(pid >= 0);
+  if (pid == 0) _exit(oom_child());
+  CHECK(waitpid(pid, &wstatus, 0) == pid);
+  CHECK(WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0);
+}
+#else
+static void test_out_of_memory(void) {}
+#endif
+
 int main(void) {
   test_version();
   test_segments();
@@ -240,6 +335,7 @@ int main(void) {
   test_triangulate();
   test_scan_convert();
   test_errors();
+  test_out_of_memory();
   if (failures != 0) {
     fprintf(stderr, "test_capi: %d of %d checks failed\n", failures, checks);
     return 1;

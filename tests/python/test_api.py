@@ -235,3 +235,32 @@ def test_the_gil_is_released_during_a_long_call():
     # entry and exit, a few switch intervals (5 ms each) out of `single`.
     assert single > 0.1, "the call is too short to tell"
     assert inside[0] > 0.3 * solo, (inside[0], solo, single)
+
+
+def test_out_of_memory_is_a_memory_error():
+    # In a child process whose address space is limited to what it uses plus
+    # 64 MiB, the union of two combs of 1,500 teeth (2.25 million crossings)
+    # raises MemoryError with clipkit's message, and the interpreter goes on.
+    import subprocess
+    import sys
+
+    child = r"""
+import resource
+import numpy as np
+import clipkit
+t = 1500
+a = [(2.0 * i + d, 0.0 if d == 0 else 4.0 * t) for i in range(t) for d in (0, 1)]
+a += [(2.0 * t, -1.0), (0.0, -1.0)]
+b = [(y, x) for (x, y) in a]
+b = [(x, y + 0.5) for (x, y) in b]
+pages = int(open("/proc/self/statm").read().split()[0])
+limit = pages * resource.getpagesize() + (64 << 20)
+resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+try:
+    clipkit.union(a, b, fill="nonzero")
+except MemoryError as e:
+    print("MemoryError:", e)
+"""
+    r = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "MemoryError: memory: out of memory"
