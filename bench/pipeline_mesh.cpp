@@ -4,8 +4,12 @@
 // homogeneous clipping, division, viewport, snap, cull, rasterization.
 //
 //   clipkit   raster::draw_polygons (float32 depth, GL_LESS, perspective-
-//             correct colour), after clearing colour and depth
-//   llvmpipe  Mesa's llvmpipe through OSMesa, single-threaded (LP_NUM_THREADS=0):
+//             correct colour), after clearing colour and depth, one thread
+//   clipkit_mt  the same on every hardware thread (DrawOptions::threads = 0);
+//             compare its wall time with llvmpipe under LP_NUM_THREADS = the
+//             hardware threads (set in the environment)
+//   llvmpipe  Mesa's llvmpipe through OSMesa, single-threaded (LP_NUM_THREADS=0
+//             unless the environment sets it):
 //             the same object-space vertices (floats) and RGBA8 colours,
 //             one projection matrix, GL_CULL_FACE, glDrawElements
 //
@@ -134,18 +138,21 @@ Verdict judge(const char* name, const std::vector<std::uint8_t>& pic, bool compa
   return v;
 }
 
-Prepared clipkit_impl() {
+// threads: DrawOptions::threads (1: the single-thread row "clipkit"; 0:
+// every hardware thread, "clipkit_mt", bit-identical).
+Prepared clipkit_impl(unsigned threads) {
   struct Data {
     raster::Framebuffer fb{kSize, kSize};
     raster::PipelineStats stats;
   };
   auto d = std::make_shared<Data>();
-  auto pass = [d] {
+  auto pass = [d, threads] {
     const Scene& s = scene();
     d->fb.clear(raster::Rgba8{});
     d->fb.clear_depth_far();
-    d->stats =
-        raster::draw_polygons(d->fb, s.mesh.positions, s.mesh.colors, s.mesh.polygons, s.options);
+    raster::PipelineOptions o = s.options;
+    o.draw.threads = threads;
+    d->stats = raster::draw_polygons(d->fb, s.mesh.positions, s.mesh.colors, s.mesh.polygons, o);
   };
   return {pass, [d, pass] {
             pass();
@@ -174,7 +181,9 @@ struct Impl {
   Prepared (*prepare)();
 };
 
-const Impl kImpls[] = {{"clipkit", clipkit_impl}, {"llvmpipe", llvmpipe_impl}};
+const Impl kImpls[] = {{"clipkit", [] { return clipkit_impl(1); }},
+                       {"clipkit_mt", [] { return clipkit_impl(0); }},
+                       {"llvmpipe", llvmpipe_impl}};
 
 void run(benchmark::State& bstate, const Impl& impl) {
   auto& s = checked_state<Prepared, Verdict>(&impl, std::string("pipeline/mesh/") + impl.name,
@@ -184,7 +193,7 @@ void run(benchmark::State& bstate, const Impl& impl) {
       benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
   bstate.counters["triangles"] = static_cast<double>(scene().indices.size() / 3);
   bstate.counters["covered"] = static_cast<double>(s.verdict.covered);
-  if (std::string(impl.name) == "clipkit") {
+  if (std::string(impl.name) != "llvmpipe") {
     bstate.counters["diff"] = static_cast<double>(s.verdict.coverage_diff + s.verdict.colour_diff);
   }
 }

@@ -20,7 +20,8 @@
 //                  (LP_NUM_THREADS=0): glClear, glDrawArrays(GL_TRIANGLES)
 //                  from a static vertex buffer, glFinish (raster_anchors.cpp)
 //   clipkit_fixed  clipkit::raster::draw_triangles: clear colour and depth,
-//                  then the triangles (indices 0 .. 3n - 1, the GL order);
+//                  then the triangles (indices 0 .. 3n - 1, the GL order),
+//                  on one thread (DrawOptions::threads = 1); otherwise the
 //                  DrawOptions defaults: tie rule bottom-left (llvmpipe's),
 //                  8 subpixel bits, depth test GL_LESS and depth writes
 //
@@ -28,6 +29,12 @@
 // (exact), glOrtho(0, 1024, 0, 1024, 0, -1) makes them window coordinates
 // (exactly: the power-of-two scalings are exact in float) and llvmpipe snaps
 // them to its own 8-bit subpixel grid, so both rasterize the same triangles.
+//
+//   clipkit_fixed_mt  the same on every hardware thread (threads = 0: bands
+//                  of 32 rows, bit-identical); compare its wall time ("Time")
+//                  with llvmpipe run with LP_NUM_THREADS = the hardware
+//                  threads (set in the environment: the anchor only sets 0
+//                  when it is absent), docs/BENCHMARKS.md.
 //
 // Counters: items = triangles (items_per_second = the triangle rate),
 // pixels_per_second = fragments (covered pixels summed over the triangles,
@@ -299,7 +306,7 @@ Prepared llvmpipe_impl(const Spec& spec) {
           [&spec] { return judge(spec, "llvmpipe", llvmpipe_picture(spec), false); }};
 }
 
-Prepared clipkit_fixed_impl(const Spec& spec) {
+Prepared clipkit_fixed_impl(const Spec& spec, unsigned threads) {
   struct Data {
     Framebuffer fb{kSize, kSize};
     std::vector<clipkit::raster::Vertex> vertices;
@@ -309,12 +316,14 @@ Prepared clipkit_fixed_impl(const Spec& spec) {
   d->vertices = clipkit_vertices(triangles(spec));
   d->indices.resize(d->vertices.size());
   std::iota(d->indices.begin(), d->indices.end(), std::uint32_t{0});
-  auto pass = [d] {
+  auto pass = [d, threads] {
     d->fb.clear(Rgba8{});
     d->fb.clear_depth(1.0f);
-    clipkit::raster::draw_triangles(d->fb, d->vertices, d->indices);
+    clipkit::raster::DrawOptions o;
+    o.threads = threads;
+    clipkit::raster::draw_triangles(d->fb, d->vertices, d->indices, o);
   };
-  return {pass, [d, pass, &spec] {
+  return {pass, [d, pass, &spec, threads] {
             pass();
             std::vector<std::uint8_t> picture(4 * kPixels);
             for (std::size_t k = 0; k < kPixels; ++k) {
@@ -324,7 +333,7 @@ Prepared clipkit_fixed_impl(const Spec& spec) {
               picture[4 * k + 2] = c.b;
               picture[4 * k + 3] = c.a;
             }
-            return judge(spec, "clipkit_fixed", picture, true);
+            return judge(spec, threads == 1 ? "clipkit_fixed" : "clipkit_fixed_mt", picture, true);
           }};
 }
 
@@ -336,9 +345,11 @@ struct Impl {
 
 const std::vector<Impl>& impls() {
   static const std::vector<Impl> v = {
-      {&kSmall, "clipkit_fixed", clipkit_fixed_impl},
+      {&kSmall, "clipkit_fixed", [](const Spec& s) { return clipkit_fixed_impl(s, 1); }},
+      {&kSmall, "clipkit_fixed_mt", [](const Spec& s) { return clipkit_fixed_impl(s, 0); }},
       {&kSmall, "llvmpipe", llvmpipe_impl},
-      {&kLarge, "clipkit_fixed", clipkit_fixed_impl},
+      {&kLarge, "clipkit_fixed", [](const Spec& s) { return clipkit_fixed_impl(s, 1); }},
+      {&kLarge, "clipkit_fixed_mt", [](const Spec& s) { return clipkit_fixed_impl(s, 0); }},
       {&kLarge, "llvmpipe", llvmpipe_impl},
   };
   return v;

@@ -59,6 +59,8 @@ options:
   --color R,G,B       base colour of OBJ faces without a material (usemtl with a
                       Kd), in [0, 1] (default 0.8,0.8,0.8)
   --background R,G,B[,A]  the clear colour (default 1,1,1,1)
+  --jobs N            draw the z-buffer image on N threads (default, and 0:
+                      every hardware thread); the image is the same for any N
   --stats             print one line of pipeline counts:
                       polygons=P clipped_away=C culled=U degenerate=D triangles=T
                       and with --hsr painter also pieces=N swaps=S splits=K cycles=Y
@@ -298,6 +300,7 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
                                    {"background", true},
                                    {"max-pieces", true},
                                    {"max-comparisons", true},
+                                   {"jobs", true},
                                    {"stats", false}});
   if (a.help) {
     out = kRenderHelp;
@@ -366,6 +369,7 @@ int run_render(const std::vector<std::string>& raw_args, std::string& out) {
   }
   po.viewport = {0, 0, s.width, s.height, 0.0, 1.0};
   po.cull = s.cull;
+  po.draw.threads = parse_jobs(a);
 
   raster::ShadedMesh shaded;
   try {

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/parallel.hpp"
 #include "clipkit/core/rational.hpp"
 
 namespace clipkit::raster {
@@ -23,6 +24,10 @@ using i64 = std::int64_t;
 using i128 = clipkit::int128;
 
 constexpr int kTile = 8;
+// draw_triangles on several threads: bands of kBand rows, for draws of at
+// least kMinThreadedTriangles triangles.
+constexpr int kBand = 32;
+constexpr std::size_t kMinThreadedTriangles = 64;
 
 void check_size(int width, int height) {
   if (width < 1 || height < 1 || width > 65536 || height > 65536)
@@ -780,6 +785,86 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
   return less ? SpanTable<float, 1>::table[p][variant] : SpanTable<float, -1>::table[p][variant];
 }
 
+// draw_triangles_unchecked on several threads (kept out of line, so the
+// one-thread loop compiles as it did). The framebuffer in bands of kBand
+// rows, each band drawn by one thread with the triangles that can reach it,
+// in submission order. Every pixel belongs to one band, so it sees the same
+// fragments in the same order as in the one-thread loop, from the same
+// set-up (planes relative to the same box origin, the whole framebuffer's):
+// the output is bit-identical. Bins: a counting sort of (band, triangle) by
+// band, from each triangle's vertex y extent (conservative: one row more on
+// each side).
+[[gnu::noinline]] void draw_banded(const SpanCtx& ctx, std::span<const Vertex> vertices,
+                                   std::span<const std::uint32_t> indices, const DrawOptions& o,
+                                   detail::SpanFn fn_p, detail::SpanFn fn_s, unsigned threads) {
+  const int width = ctx.fb->width(), height = ctx.fb->height();
+  const std::size_t num_triangles = indices.size() / 3;
+  const int bands = (height + kBand - 1) / kBand;
+  const int B = o.subpixel_bits;
+  std::vector<std::uint32_t> band_start(static_cast<std::size_t>(bands) + 1, 0);
+  auto band_range = [&](std::size_t t, int& b0, int& b1) {
+    const std::int32_t y0 = vertices[indices[3 * t]].y, y1 = vertices[indices[3 * t + 1]].y,
+                       y2 = vertices[indices[3 * t + 2]].y;
+    const i64 jlo = (i64(std::min({y0, y1, y2})) >> B) - 1;
+    const i64 jhi = (i64(std::max({y0, y1, y2})) >> B) + 1;
+    if (jhi < 0 || jlo >= height) return false;
+    b0 = static_cast<int>(std::max<i64>(jlo, 0) / kBand);
+    b1 = static_cast<int>(std::min<i64>(jhi, height - 1) / kBand);
+    return true;
+  };
+  for (std::size_t t = 0; t < num_triangles; ++t) {
+    int b0, b1;
+    if (!band_range(t, b0, b1)) continue;
+    for (int b = b0; b <= b1; ++b) ++band_start[static_cast<std::size_t>(b) + 1];
+  }
+  for (int b = 0; b < bands; ++b)
+    band_start[static_cast<std::size_t>(b) + 1] += band_start[static_cast<std::size_t>(b)];
+  std::vector<std::uint32_t> binned(band_start.back());
+  {
+    std::vector<std::uint32_t> fill(band_start.begin(), band_start.end() - 1);
+    for (std::size_t t = 0; t < num_triangles; ++t) {
+      int b0, b1;
+      if (!band_range(t, b0, b1)) continue;
+      for (int b = b0; b <= b1; ++b)
+        binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(t);
+    }
+  }
+  parallel_for(static_cast<std::size_t>(bands), threads, [&](std::size_t band) {
+    SpanCtx c = ctx;
+    const int row_lo = static_cast<int>(band) * kBand;
+    const int row_hi = std::min(height, row_lo + kBand) - 1;
+    for (std::uint32_t k = band_start[band]; k < band_start[band + 1]; ++k) {
+      const std::size_t t = 3 * std::size_t{binned[k]};
+      const Vertex& v0 = vertices[indices[t]];
+      const Vertex& v1 = vertices[indices[t + 1]];
+      const Vertex& v2 = vertices[indices[t + 2]];
+      detail::FixedSetup s;
+      if (!detail::setup_fixed({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, width, height, o.tie,
+                               o.subpixel_bits, EdgeArithmetic::automatic, s) ||
+          s.jy1 < row_lo || s.jy0 > row_hi)
+        continue;
+      detail::VaryingSetup vs;
+      detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
+      // The traversal box cut to the band, with the same edge values at
+      // every pixel (f0 moved to the band's first row: exact in int64, that
+      // pixel is in the box); the shading keeps the whole box's set-up.
+      detail::FixedSetup cut = s;
+      const int dv = std::max(s.jy0, row_lo) - s.jy0;
+      cut.jy0 = s.jy0 + dv;
+      cut.jy1 = std::min(s.jy1, row_hi);
+      cut.nty = (cut.jy1 - cut.jy0 + kTile) / kTile;
+      for (auto& e : cut.edge) e.f0 += e.b * dv;
+      // The cut's last tile row may reach up to 7 rows past the whole box's
+      // padded tiles, where the int32 bound (|F| <= S over the padded box)
+      // is not established: int64 then.
+      cut.int32 = s.int32 && cut.jy0 + kTile * cut.nty <= s.jy0 + kTile * s.nty;
+      c.s = &s;
+      c.vs = &vs;
+      detail::traverse_fixed(cut, Traversal::tiled, vs.perspective ? fn_p : fn_s, &c);
+    }
+  });
+}
+
 }  // namespace
 
 void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
@@ -826,6 +911,12 @@ void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> v
     ctx.segs = (width + kSeg - 1) / kSeg;
     segmax.assign(static_cast<std::size_t>(ctx.segs) * static_cast<std::size_t>(height), -1.0f);
     ctx.segmax = segmax.data();
+  }
+  const unsigned threads = resolve_jobs(o.threads);
+  if (threads > 1 && indices.size() / 3 >= kMinThreadedTriangles && height >= 2 * kBand) {
+    draw_banded(ctx, vertices, indices, o, span_fn(variant, true, fixed_depth, less),
+                span_fn(variant, false, fixed_depth, less), threads);
+    return;
   }
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const Vertex& v0 = vertices[indices[t]];

@@ -216,4 +216,15 @@ checks=$((checks + 1))
 run '' --help
 grep -q '^  render ' "$WORK/out" || fail "clipkit --help does not list render"
 
+# --jobs: the z-buffer image on 1, 2, 3 and every thread is the same image
+# (bands of rows; the built-in scene has about 2,000 triangles).
+for j in 1 2 3 0; do
+  expect_render "--jobs $j" --size 200x150 --jobs $j -o "$WORK/jobs$j.ppm"
+done
+for j in 2 3 0; do
+  checks=$((checks + 1))
+  cmp -s "$WORK/jobs1.ppm" "$WORK/jobs$j.ppm" || fail "--jobs $j differs from --jobs 1"
+done
+expect_render_error "--jobs out of range" "clipkit: error: --jobs" --jobs 999 -o "$WORK/err.ppm"
+
 finish

@@ -4,6 +4,10 @@
 //     the nearest depth in the buffer's format, ties to the first drawn
 //     (LESS) or the last drawn (LEQUAL): the documented tie rule; hence the
 //     image does not depend on draw order where the nearest depth is unique;
+//   - drawing on several threads (DrawOptions::threads, bands of rows) gives
+//     the one-thread image and depth plane bit for bit, under every depth
+//     function, format, logic op, interpolation and depth step, and the
+//     nearest-fragment rule above;
 //   - culling removes a polygon iff its snapped window-space signed area
 //     (computed here independently, in rationals) is not positive on the
 //     front side;
@@ -16,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -118,6 +123,91 @@ RC_GTEST_PROP(RasterZBuffer, image_is_the_nearest_fragment_with_the_tie_rule, ()
     for (int i = 0; i < kSize; ++i)
       if (count[static_cast<std::size_t>(j * kSize + i)] <= 1)
         RC_ASSERT(fb2.pixel(i, j) == fb.pixel(i, j));
+}
+
+// The threaded draw (bands of 32 rows, each by one thread): equal, colour
+// and depth bit for bit, to the one-thread draw for any options, and the
+// z-buffer contract above holds for it. Framebuffers of 65-200 rows (3-7
+// bands), 64-160 triangles (at least kMinThreadedTriangles), triangles
+// crossing band boundaries, the framebuffer's edges and each other.
+RC_GTEST_PROP(RasterZBuffer, threaded_draw_is_the_one_thread_draw, ()) {
+  const int w = *rc::gen::inRange(8, 48), h = *rc::gen::inRange(65, 200);
+  const int n = *rc::gen::inRange(64, 160);
+  const bool coarse_z = *rc::gen::arbitrary<bool>();
+  const int reach = *rc::gen::inRange(4, 4 * h);  // triangle size, subpixel units
+  std::vector<Vertex> v(static_cast<std::size_t>(3 * n));
+  for (std::size_t k = 0; k < v.size(); k += 3) {
+    const int cx = *rc::gen::inRange(-8, 4 * w + 8), cy = *rc::gen::inRange(-8, 4 * h + 8);
+    for (std::size_t c = 0; c < 3; ++c) {
+      v[k + c].x = cx + *rc::gen::inRange(-reach, reach + 1);
+      v[k + c].y = cy + *rc::gen::inRange(-reach, reach + 1);
+      v[k + c].z =
+          coarse_z ? *rc::gen::inRange(0, 5) / 4.0 : *rc::gen::inRange(0, 1 << 20) / 1048576.0;
+      v[k + c].w = *rc::gen::element(1.0f, 0.5f, 2.0f);
+      v[k + c].attr = {static_cast<float>(k / 3 % 250 + 1) / 256.0f,
+                       static_cast<float>(*rc::gen::inRange(0, 256)) / 255.0f, 0.5f, 1.0f};
+    }
+  }
+  std::vector<std::uint32_t> idx(v.size());
+  std::iota(idx.begin(), idx.end(), 0u);
+  raster::DrawOptions o;
+  o.subpixel_bits = 2;
+  o.depth_test = *rc::gen::inRange(0, 8) != 0;
+  o.depth_func = static_cast<DepthFunc>(*rc::gen::inRange(0, 8));
+  o.depth_write = *rc::gen::inRange(0, 6) != 0;
+  o.depth_step =
+      *rc::gen::arbitrary<bool>() ? raster::DepthStep::incremental : raster::DepthStep::per_pixel;
+  o.interpolation = *rc::gen::arbitrary<bool>() ? raster::Interpolation::screen
+                                                : raster::Interpolation::perspective;
+  o.coarse_depth = *rc::gen::inRange(0, 4) != 0;
+  const auto fmt = static_cast<DepthFormat>(*rc::gen::inRange(0, 3));
+  const auto op =
+      *rc::gen::element(raster::LogicOp::copy, raster::LogicOp::xor_, raster::LogicOp::or_);
+  auto draw = [&](unsigned threads) {
+    Framebuffer fb(w, h, fmt);
+    fb.clear({10, 20, 30, 255});
+    fb.set_logic_op(op);
+    o.threads = threads;
+    raster::draw_triangles(fb, v, idx, o);
+    return fb;
+  };
+  const Framebuffer one = draw(1);
+  const Framebuffer many = draw(*rc::gen::element(2u, 3u, 4u, 7u));
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      RC_ASSERT(many.pixel(i, j) == one.pixel(i, j));
+      if (fmt == DepthFormat::float32)
+        RC_ASSERT(std::bit_cast<std::uint32_t>(many.depth(i, j)) ==
+                  std::bit_cast<std::uint32_t>(one.depth(i, j)));
+      else
+        RC_ASSERT(many.depth_fixed(i, j) == one.depth_fixed(i, j));
+    }
+  // The nearest-fragment contract directly (LESS, writes, COPY).
+  if (o.depth_test && o.depth_write && op == raster::LogicOp::copy &&
+      o.depth_func == DepthFunc::less && o.depth_step == raster::DepthStep::per_pixel) {
+    const int bits = raster::depth_bits(fmt);
+    std::vector<double> best(static_cast<std::size_t>(w * h),
+                             fmt == DepthFormat::float32 ? 1.0 : raster::depth_fixed_max(bits));
+    std::vector<raster::Rgba8> col(static_cast<std::size_t>(w * h), {10, 20, 30, 255});
+    raster::RasterOptions ro;
+    ro.subpixel_bits = 2;
+    ro.interpolation = o.interpolation;
+    for (std::size_t t = 0; t < v.size(); t += 3)
+      raster::rasterize_triangle(
+          v[t], v[t + 1], v[t + 2], w, h, ro, [&](int i, int j, const raster::Fragment& f) {
+            const std::size_t p = static_cast<std::size_t>(j * w + i);
+            const double z = fmt == DepthFormat::float32
+                                 ? static_cast<double>(f.z)
+                                 : static_cast<double>(raster::depth_to_fixed(f.zd, bits));
+            if (z < best[p]) {
+              best[p] = z;
+              col[p] = raster::fragment_color(f.attr);
+            }
+          });
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        RC_ASSERT(many.pixel(i, j) == col[static_cast<std::size_t>(j * w + i)]);
+  }
 }
 
 // Culling: a polygon is culled iff the exact signed area of its snapped

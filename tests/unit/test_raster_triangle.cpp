@@ -1146,3 +1146,83 @@ TEST(RasterTriangleDepth, CoarseDepthRejectionChangesNothing) {
   }
   EXPECT_EQ(nonempty, 24u);
 }
+
+namespace {
+
+// The threaded draw cuts each triangle's traversal box to a band of rows. A
+// band's last tile row can reach up to 7 rows past the box's own padded
+// tiles, where the int32 path's bound (|F| <= S over the padded box) does
+// not hold; there the cut must take int64. The case: at 16 subpixel bits, a
+// triangle much larger than a 256 x 67 framebuffer whose only edge in it is
+// nearly horizontal, near the bottom (its edge values reach about S at the
+// top), with S just inside the int32 range (its right end found by
+// bisection); the box starts at row 3, so the last band (rows 64..66) is cut
+// 61 rows in and its tile row reaches row 71, past the box's padding (66).
+// (With the cut kept on int32, this test fails: the wrapped tile test drops
+// the top rows.)
+TEST(RasterTriangleThreads, BandsOfATriangleAtTheInt32LimitAreTheOneThreadDraw) {
+  constexpr int W = 256, H = 67, B = 16;
+  TriangleOptions to;
+  to.subpixel_bits = B;
+  auto px = [](double v) { return static_cast<std::int32_t>(std::lround(v * 65536)); };
+  auto tri = [&](std::int32_t x1) {
+    // The bottom edge on the line y = 3 + (x + 100) / 400, which crosses the
+    // framebuffer's row 3 samples; the other two edges lie left and right
+    // of it (dropped: they pass every pixel).
+    const double y1 = 3.0 + (x1 / 65536.0 + 100) / 400;
+    return std::array<P32, 3>{P32{px(-100), px(3.0)}, P32{x1, px(y1)}, P32{px(130), px(10000)}};
+  };
+  std::int32_t lo = px(300), hi = px(3000);  // int32 at lo, int64 at hi
+  ASSERT_EQ(raster::fixed_triangle_path(tri(lo)[0], tri(lo)[1], tri(lo)[2], W, H, to),
+            FixedPath::int32);
+  ASSERT_EQ(raster::fixed_triangle_path(tri(hi)[0], tri(hi)[1], tri(hi)[2], W, H, to),
+            FixedPath::int64);
+  while (hi - lo > 1) {
+    const std::int32_t mid = lo + (hi - lo) / 2;
+    const auto t = tri(mid);
+    (raster::fixed_triangle_path(t[0], t[1], t[2], W, H, to) == FixedPath::int32 ? lo : hi) = mid;
+  }
+  std::vector<raster::Vertex> v;
+  for (const P32& p : tri(lo)) {
+    raster::Vertex x;
+    x.x = p.x;
+    x.y = p.y;
+    x.z = 0.25;
+    x.attr = {0.9f, 0.5f, 0.25f, 1.0f};
+    v.push_back(x);
+  }
+  std::mt19937_64 rng(11);
+  while (v.size() < 3 * 80) {  // enough triangles for the threaded path
+    const auto cx = static_cast<std::int32_t>(rng() % (W << B)),
+               cy = static_cast<std::int32_t>(rng() % (H << B));
+    for (int k = 0; k < 3; ++k) {
+      raster::Vertex x;
+      x.x = cx + static_cast<std::int32_t>(rng() % (8 << B));
+      x.y = cy + static_cast<std::int32_t>(rng() % (8 << B));
+      x.z = static_cast<double>(rng() % 1000) / 1000.0;
+      x.attr = {0.2f, 0.3f, static_cast<float>(rng() % 256) / 255.0f, 1.0f};
+      v.push_back(x);
+    }
+  }
+  std::vector<std::uint32_t> idx(v.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = static_cast<std::uint32_t>(k);
+  auto draw = [&](unsigned threads) {
+    raster::Framebuffer fb(W, H);
+    fb.clear({0, 0, 0, 255});
+    raster::DrawOptions o;
+    o.subpixel_bits = B;
+    o.threads = threads;
+    raster::draw_triangles(fb, v, idx, o);
+    return fb;
+  };
+  const raster::Framebuffer one = draw(1), three = draw(3);
+  for (int j = 0; j < H; ++j)
+    for (int i = 0; i < W; ++i) {
+      ASSERT_EQ(one.pixel(i, j), three.pixel(i, j)) << i << " " << j;
+      ASSERT_EQ(one.depth(i, j), three.depth(i, j)) << i << " " << j;
+    }
+  EXPECT_EQ(one.pixel(W / 2, H - 1),
+            (raster::Rgba8{229, 128, 64, 255}));  // the big one, at the top
+}
+
+}  // namespace

@@ -305,6 +305,13 @@ struct DrawOptions {
   // either way (per-pixel z is monotone along a row, so its extremes over a
   // part are at the ends). Costs width * height / 8 floats per draw.
   bool coarse_depth = true;
+  // Threads that draw (1: the calling thread only; 0: every hardware thread,
+  // clipkit::resolve_jobs). With more than one, and a draw of at least 64
+  // triangles into at least 64 rows, the framebuffer is cut into bands of 32
+  // rows, each drawn by one thread with the triangles that reach it in
+  // submission order: the output is bit-identical to one thread's, whatever
+  // the count (docs/ALGORITHMS.md, the renderer on several threads).
+  unsigned threads = 0;
 };
 
 // Draws the triangles (indices[3t], indices[3t + 1], indices[3t + 2]) in order.
