@@ -31,7 +31,7 @@
 // them to its own 8-bit subpixel grid, so both rasterize the same triangles.
 //
 //   clipkit_fixed_mt  the same on every hardware thread (threads = 0: bands
-//                  of 32 rows, bit-identical); compare its wall time ("Time")
+//                  of rows, bit-identical); compare its wall time ("Time")
 //                  with llvmpipe run with LP_NUM_THREADS = the hardware
 //                  threads (set in the environment: the anchor only sets 0
 //                  when it is absent), docs/BENCHMARKS.md.

@@ -24,9 +24,17 @@ using i64 = std::int64_t;
 using i128 = clipkit::int128;
 
 constexpr int kTile = 8;
-// draw_triangles on several threads: bands of kBand rows, for draws of at
-// least kMinThreadedTriangles triangles.
-constexpr int kBand = 32;
+// draw_triangles on several threads (draw_banded): for draws of at least
+// kMinThreadedTriangles triangles into at least 2 kMinBand rows;
+// kBandsPerThread uniform bands per thread, each at least kMinBand rows.
+// Measured with 2 threads (raster_triangles small / large, pipeline/mesh):
+// 32-row bands 40.4 / 59.8 / 12.2 ms, 128 rows 36.5 / 57.2 / 11.6, 256 rows
+// (2 per thread) 34.7 / 57.4 / 11.8, and with the busiest band first 35.0 /
+// 54.9 / 11.3; bands of equal triangle counts (the mesh crowds into a few
+// rows) 38.0 / 55.9 / 11.8, not kept. Fewer bands cut fewer small triangles
+// in two, which are then set up twice.
+constexpr int kMinBand = 32;
+constexpr unsigned kBandsPerThread = 2;
 constexpr std::size_t kMinThreadedTriangles = 64;
 
 void check_size(int width, int height) {
@@ -786,30 +794,50 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
 }
 
 // draw_triangles_unchecked on several threads (kept out of line, so the
-// one-thread loop compiles as it did). The framebuffer in bands of kBand
-// rows, each band drawn by one thread with the triangles that can reach it,
-// in submission order. Every pixel belongs to one band, so it sees the same
+// one-thread loop compiles as it did). The framebuffer in bands of rows,
+// each band drawn by one thread with the triangles that can reach it, in
+// submission order. Every pixel belongs to one band, so it sees the same
 // fragments in the same order as in the one-thread loop, from the same
 // set-up (planes relative to the same box origin, the whole framebuffer's):
-// the output is bit-identical. Bins: a counting sort of (band, triangle) by
-// band, from each triangle's vertex y extent (conservative: one row more on
-// each side).
+// the output is bit-identical, whatever the bands: kBandsPerThread per
+// thread, whole 8-row tile rows, at least kMinBand rows, handed out busiest
+// first. Bins: a counting sort of (band, triangle) by band, from each
+// triangle's vertex y extent (conservative: one row more on each side).
 [[gnu::noinline]] void draw_banded(const SpanCtx& ctx, std::span<const Vertex> vertices,
                                    std::span<const std::uint32_t> indices, const DrawOptions& o,
                                    detail::SpanFn fn_p, detail::SpanFn fn_s, unsigned threads) {
   const int width = ctx.fb->width(), height = ctx.fb->height();
   const std::size_t num_triangles = indices.size() / 3;
-  const int bands = (height + kBand - 1) / kBand;
   const int B = o.subpixel_bits;
-  std::vector<std::uint32_t> band_start(static_cast<std::size_t>(bands) + 1, 0);
-  auto band_range = [&](std::size_t t, int& b0, int& b1) {
+  const int groups = (height + kTile - 1) / kTile;  // 8-row groups
+  // Rows jlo .. jhi that triangle t can cover, clipped; false if none.
+  auto rows = [&](std::size_t t, int& jlo, int& jhi) {
     const std::int32_t y0 = vertices[indices[3 * t]].y, y1 = vertices[indices[3 * t + 1]].y,
                        y2 = vertices[indices[3 * t + 2]].y;
-    const i64 jlo = (i64(std::min({y0, y1, y2})) >> B) - 1;
-    const i64 jhi = (i64(std::max({y0, y1, y2})) >> B) + 1;
-    if (jhi < 0 || jlo >= height) return false;
-    b0 = static_cast<int>(std::max<i64>(jlo, 0) / kBand);
-    b1 = static_cast<int>(std::min<i64>(jhi, height - 1) / kBand);
+    const i64 lo = (i64(std::min({y0, y1, y2})) >> B) - 1;
+    const i64 hi = (i64(std::max({y0, y1, y2})) >> B) + 1;
+    if (hi < 0 || lo >= height) return false;
+    jlo = static_cast<int>(std::max<i64>(lo, 0));
+    jhi = static_cast<int>(std::min<i64>(hi, height - 1));
+    return true;
+  };
+  // Uniform bands of about height / (kBandsPerThread threads) rows, whole
+  // tile rows, at least kMinBand.
+  const unsigned n_bands = kBandsPerThread * threads;
+  const int per_band = static_cast<int>((static_cast<unsigned>(height) + n_bands - 1) / n_bands);
+  const int band_h = std::max(kMinBand, (per_band + kTile - 1) / kTile * kTile);
+  std::vector<int> band_of(static_cast<std::size_t>(groups));  // 8-row group -> band
+  std::vector<int> band_row;                                   // first row of each band
+  for (int r = 0; r < height; r += band_h) band_row.push_back(r);
+  for (int g = 0; g < groups; ++g) band_of[static_cast<std::size_t>(g)] = g * kTile / band_h;
+  band_row.push_back(height);
+  const int bands = static_cast<int>(band_row.size()) - 1;
+  std::vector<std::uint32_t> band_start(static_cast<std::size_t>(bands) + 1, 0);
+  auto band_range = [&](std::size_t t, int& b0, int& b1) {
+    int jlo, jhi;
+    if (!rows(t, jlo, jhi)) return false;
+    b0 = band_of[static_cast<std::size_t>(jlo / kTile)];
+    b1 = band_of[static_cast<std::size_t>(jhi / kTile)];
     return true;
   };
   for (std::size_t t = 0; t < num_triangles; ++t) {
@@ -829,10 +857,18 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
         binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(t);
     }
   }
-  parallel_for(static_cast<std::size_t>(bands), threads, [&](std::size_t band) {
+  // Bands handed out busiest first (longest processing time first: the
+  // threads finish together); any order gives the same output.
+  std::vector<std::uint32_t> order(static_cast<std::size_t>(bands));
+  for (std::size_t b = 0; b < order.size(); ++b) order[b] = static_cast<std::uint32_t>(b);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return band_start[x + 1] - band_start[x] > band_start[y + 1] - band_start[y];
+  });
+  parallel_for(order.size(), threads, [&](std::size_t n) {
+    const std::size_t band = order[n];
     SpanCtx c = ctx;
-    const int row_lo = static_cast<int>(band) * kBand;
-    const int row_hi = std::min(height, row_lo + kBand) - 1;
+    const int row_lo = band_row[band];
+    const int row_hi = band_row[band + 1] - 1;
     for (std::uint32_t k = band_start[band]; k < band_start[band + 1]; ++k) {
       const std::size_t t = 3 * std::size_t{binned[k]};
       const Vertex& v0 = vertices[indices[t]];
@@ -913,7 +949,7 @@ void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> v
     ctx.segmax = segmax.data();
   }
   const unsigned threads = resolve_jobs(o.threads);
-  if (threads > 1 && indices.size() / 3 >= kMinThreadedTriangles && height >= 2 * kBand) {
+  if (threads > 1 && indices.size() / 3 >= kMinThreadedTriangles && height >= 2 * kMinBand) {
     draw_banded(ctx, vertices, indices, o, span_fn(variant, true, fixed_depth, less),
                 span_fn(variant, false, fixed_depth, less), threads);
     return;

@@ -125,9 +125,9 @@ RC_GTEST_PROP(RasterZBuffer, image_is_the_nearest_fragment_with_the_tie_rule, ()
         RC_ASSERT(fb2.pixel(i, j) == fb.pixel(i, j));
 }
 
-// The threaded draw (bands of 32 rows, each by one thread): equal, colour
-// and depth bit for bit, to the one-thread draw for any options, and the
-// z-buffer contract above holds for it. Framebuffers of 65-200 rows (3-7
+// The threaded draw (bands of at least 32 rows, each by one thread): equal,
+// colour and depth bit for bit, to the one-thread draw for any options, and
+// the z-buffer contract above holds for it. Framebuffers of 65-200 rows (2-7
 // bands), 64-160 triangles (at least kMinThreadedTriangles), triangles
 // crossing band boundaries, the framebuffer's edges and each other.
 RC_GTEST_PROP(RasterZBuffer, threaded_draw_is_the_one_thread_draw, ()) {

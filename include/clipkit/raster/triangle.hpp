@@ -307,8 +307,9 @@ struct DrawOptions {
   bool coarse_depth = true;
   // Threads that draw (1: the calling thread only; 0: every hardware thread,
   // clipkit::resolve_jobs). With more than one, and a draw of at least 64
-  // triangles into at least 64 rows, the framebuffer is cut into bands of 32
-  // rows, each drawn by one thread with the triangles that reach it in
+  // triangles into at least 64 rows, the framebuffer is cut into bands of
+  // about height / (2 threads) rows (a multiple of 8, at least 32), each
+  // drawn by one thread (busiest first) with the triangles that reach it in
   // submission order: the output is bit-identical to one thread's, whatever
   // the count (docs/ALGORITHMS.md, the renderer on several threads).
   unsigned threads = 0;
