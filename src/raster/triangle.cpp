@@ -809,7 +809,6 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
   const int width = ctx.fb->width(), height = ctx.fb->height();
   const std::size_t num_triangles = indices.size() / 3;
   const int B = o.subpixel_bits;
-  const int groups = (height + kTile - 1) / kTile;  // 8-row groups
   // Rows jlo .. jhi that triangle t can cover, clipped; false if none.
   auto rows = [&](std::size_t t, int& jlo, int& jhi) {
     const std::int32_t y0 = vertices[indices[3 * t]].y, y1 = vertices[indices[3 * t + 1]].y,
@@ -826,18 +825,13 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
   const unsigned n_bands = kBandsPerThread * threads;
   const int per_band = static_cast<int>((static_cast<unsigned>(height) + n_bands - 1) / n_bands);
   const int band_h = std::max(kMinBand, (per_band + kTile - 1) / kTile * kTile);
-  std::vector<int> band_of(static_cast<std::size_t>(groups));  // 8-row group -> band
-  std::vector<int> band_row;                                   // first row of each band
-  for (int r = 0; r < height; r += band_h) band_row.push_back(r);
-  for (int g = 0; g < groups; ++g) band_of[static_cast<std::size_t>(g)] = g * kTile / band_h;
-  band_row.push_back(height);
-  const int bands = static_cast<int>(band_row.size()) - 1;
+  const int bands = (height + band_h - 1) / band_h;  // band b: rows b band_h ..
   std::vector<std::uint32_t> band_start(static_cast<std::size_t>(bands) + 1, 0);
   auto band_range = [&](std::size_t t, int& b0, int& b1) {
     int jlo, jhi;
     if (!rows(t, jlo, jhi)) return false;
-    b0 = band_of[static_cast<std::size_t>(jlo / kTile)];
-    b1 = band_of[static_cast<std::size_t>(jhi / kTile)];
+    b0 = jlo / band_h;
+    b1 = jhi / band_h;
     return true;
   };
   for (std::size_t t = 0; t < num_triangles; ++t) {
@@ -867,8 +861,8 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
   parallel_for(order.size(), threads, [&](std::size_t n) {
     const std::size_t band = order[n];
     SpanCtx c = ctx;
-    const int row_lo = band_row[band];
-    const int row_hi = band_row[band + 1] - 1;
+    const int row_lo = static_cast<int>(band) * band_h;
+    const int row_hi = std::min(height, row_lo + band_h) - 1;
     for (std::uint32_t k = band_start[band]; k < band_start[band + 1]; ++k) {
       const std::size_t t = 3 * std::size_t{binned[k]};
       const Vertex& v0 = vertices[indices[t]];
