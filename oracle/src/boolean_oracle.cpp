@@ -16,8 +16,8 @@
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
 #include <CGAL/Arrangement_2/Arr_default_planar_topology.h>
-#include <CGAL/Arrangement_with_history_2.h>
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Boolean_set_operations_2/Gps_default_dcel.h>
 #include <CGAL/Boolean_set_operations_2/Gps_on_surface_base_2.h>
@@ -28,6 +28,7 @@
 
 #include "cgal_exact.hpp"
 #include "magnitude.hpp"
+#include "overlap_free.hpp"
 
 #include <algorithm>
 #include <array>
@@ -51,12 +52,14 @@ using K = CGAL::Epeck;
 using ET = CGAL::Epeck_ft;  // the exact number type behind K::FT (mpq_class or Gmpq)
 using Pt = K::Point_2;
 using SegTraits = CGAL::Arr_segment_traits_2<K>;
-// Every curve carries a tag: its operand (Boolean operations) or its ring
-// (validity). The x-monotone pieces' data is not used.
-using Traits = CGAL::Arr_curve_data_traits_2<SegTraits, int>;
+// Every curve is a piece of overlap_free (overlap_free.hpp: no two curves
+// share more than a point) and carries the piece's index; its covering
+// segments carry the tags, their operand (Boolean operations) or their ring
+// (validity). Without overlaps, an edge's curve is a part of exactly one piece.
+using Traits = CGAL::Arr_curve_data_traits_2<SegTraits, std::size_t>;
 // Vertex, halfedge and face indices.
 using Dcel = CGAL::Arr_extended_dcel<Traits, int, int, int>;
-using Arr = CGAL::Arrangement_with_history_2<Traits, Dcel>;
+using Arr = CGAL::Arrangement_2<Traits, Dcel>;
 using Curve = Traits::Curve_2;
 using Pgn = CGAL::Polygon_2<K>;
 using PSet = CGAL::Polygon_set_2<K>;
@@ -92,24 +95,52 @@ bool lex_less(const RPoint& a, const RPoint& b) {
   return a.x < b.x || (a.x == b.x && a.y < b.y);
 }
 
-// +1 if the input segment runs along h in h's direction, -1 if against it.
-int along(const Curve& cv, Arr::Halfedge_const_handle h) {
-  const bool cv_right = CGAL::compare_xy(cv.source(), cv.target()) == CGAL::SMALLER;
-  const bool h_right = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
-  return cv_right == h_right ? 1 : -1;
-}
-
-// The non-degenerate edges of the rings as tagged curves.
-void add_ring_curves(std::vector<Curve>& out, const Ring<Rational>& r, int tag) {
-  std::vector<Pt> v;
-  v.reserve(r.size());
-  for (const auto& p : r) v.push_back(to_pt(p));
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const std::size_t j = (i + 1) % r.size();
-    if (r[i] == r[j]) continue;
-    out.emplace_back(SegTraits::Curve_2(v[i], v[j]), tag);
+// The input segments of the rings with their tags, made overlap-free.
+class TaggedSegments {
+ public:
+  // The non-degenerate edges of r, tagged.
+  void add_ring(const Ring<Rational>& r, int tag) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const std::size_t j = (i + 1) % r.size();
+      if (r[i] == r[j]) continue;
+      segments_.emplace_back(r[i], r[j]);
+      tags_.push_back(tag);
+    }
   }
-}
+
+  // Builds the arrangement of the pieces (one aggregated insertion).
+  void insert_into(Arr& arr) {
+    pieces_ = overlap_free(segments_);
+    std::vector<Curve> curves;
+    curves.reserve(pieces_.pieces.size());
+    for (std::size_t i = 0; i < pieces_.pieces.size(); ++i) {
+      const OverlapFreePiece& p = pieces_.pieces[i];
+      curves.emplace_back(SegTraits::Curve_2(to_pt(p.a), to_pt(p.b)), i);
+    }
+    CGAL::insert(arr, curves.begin(), curves.end());
+  }
+
+  // The segments covering h's edge: visit(tag, along), along = +1 if the
+  // segment runs along h in h's direction, -1 if against it.
+  template <class Visit>
+  void for_each_cover(Arr::Halfedge_const_handle h, Visit&& visit) const {
+    const OverlapFreePiece& p = pieces_.pieces[h->curve().data()];
+    const int piece_along = h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? 1 : -1;
+    for (std::size_t k = p.first; k < p.last; ++k) {
+      const CoverEntry& c = pieces_.covers[k];
+      visit(tags_[c.segment], c.forward ? piece_along : -piece_along);
+    }
+  }
+  std::size_t cover_count(Arr::Halfedge_const_handle h) const {
+    const OverlapFreePiece& p = pieces_.pieces[h->curve().data()];
+    return p.last - p.first;
+  }
+
+ private:
+  std::vector<std::pair<RPoint, RPoint>> segments_;
+  std::vector<int> tags_;
+  OverlapFreeSegments pieces_;
+};
 
 // Numbers the faces, halfedges and vertices of the arrangement (their data).
 struct Index {
@@ -197,10 +228,10 @@ struct BooleanArrangement {
 
   BooleanArrangement(BooleanOp op, const std::vector<Ring<Rational>>& a,
                      const std::vector<Ring<Rational>>& b, FillRule fill_a, FillRule fill_b) {
-    std::vector<Curve> curves;
-    for (const auto& r : a) add_ring_curves(curves, r, 0);
-    for (const auto& r : b) add_ring_curves(curves, r, 1);
-    CGAL::insert(arr, curves.begin(), curves.end());
+    TaggedSegments segments;
+    for (const auto& r : a) segments.add_ring(r, 0);
+    for (const auto& r : b) segments.add_ring(r, 1);
+    segments.insert_into(arr);
     ix = index_arrangement(arr);
 
     // Winding numbers by breadth-first search from the unbounded face. A
@@ -216,8 +247,7 @@ struct BooleanArrangement {
       const std::array<long, 2> wf = winding[queue[qi]];
       for_each_ccb_halfedge(ix.faces[queue[qi]], [&](Arr::Halfedge_handle h) {
         std::array<long, 2> wg = wf;
-        for (auto oc = arr.originating_curves_begin(h); oc != arr.originating_curves_end(h); ++oc)
-          wg[oc->data()] -= along(*oc, h);
+        segments.for_each_cover(h, [&](int operand, int along) { wg[operand] -= along; });
         const int g = h->twin()->face()->data();
         if (!seen[g]) {
           seen[g] = 1;
@@ -550,24 +580,21 @@ std::string ogc_invalidity(const MultiPolygon<Rational>& mp) {
   }
   if (refs.empty()) return {};
 
-  // One arrangement of every ring edge, each curve tagged with its ring.
+  // One arrangement of every ring edge, each segment tagged with its ring.
   Arr arr;
-  {
-    std::vector<Curve> curves;
-    for (std::size_t i = 0; i < refs.size(); ++i)
-      add_ring_curves(curves, mp[refs[i].poly].ring(refs[i].ring), static_cast<int>(i));
-    CGAL::insert(arr, curves.begin(), curves.end());
-  }
+  TaggedSegments segments;
+  for (std::size_t i = 0; i < refs.size(); ++i)
+    segments.add_ring(mp[refs[i].poly].ring(refs[i].ring), static_cast<int>(i));
+  segments.insert_into(arr);
   const Index ix = index_arrangement(arr);
 
   // 2. Shared segments: an edge carried by two rings (a simple ring never
   // overlaps itself). The smallest pair of ring ids is reported.
   std::pair<int, int> shared{-1, -1};
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-    if (arr.number_of_originating_curves(e) < 2) continue;
+    if (segments.cover_count(e) < 2) continue;
     std::vector<int> ids;
-    for (auto oc = arr.originating_curves_begin(e); oc != arr.originating_curves_end(e); ++oc)
-      ids.push_back(oc->data());
+    segments.for_each_cover(e, [&](int ring, int) { ids.push_back(ring); });
     std::sort(ids.begin(), ids.end());
     const std::pair<int, int> pr{ids[0], ids[1]};
     if (shared.first < 0 || pr < shared) shared = pr;
@@ -578,8 +605,11 @@ std::string ogc_invalidity(const MultiPolygon<Rational>& mp) {
   // 3. Crossings: at each vertex, each ring through it has exactly two of
   // the incident edges; rings r and s cross there iff exactly one of s's
   // edges lies strictly between r's two in the cyclic order.
+  // (Each edge now has one covering segment.)
   const auto ring_of = [&](Arr::Halfedge_const_handle h) {
-    return arr.originating_curves_begin(h)->data();
+    int ring = -1;
+    segments.for_each_cover(h, [&](int r, int) { ring = r; });
+    return ring;
   };
   std::pair<int, int> crossing{-1, -1};
   for (const auto& v : ix.vertices) {
@@ -635,11 +665,11 @@ std::string ogc_invalidity(const MultiPolygon<Rational>& mp) {
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const int f = queue[qi];
     for_each_ccb_halfedge(ix.faces[f], [&](Arr::Halfedge_handle h) {
-      const Curve& cv = *arr.originating_curves_begin(h);
-      const int r = cv.data();
+      int r = -1, along = 0;
+      segments.for_each_cover(h, [&](int ring, int a) { r = ring, along = a; });
       // f lies on the left of h: inside r iff r runs along h and is
       // counter-clockwise, or against h and clockwise.
-      const bool f_inside = (along(cv, h) > 0) == (ccw[r] != 0);
+      const bool f_inside = (along > 0) == (ccw[r] != 0);
       int want = r;
       if (f_inside) {
         if (inner[f] != r || parent[r] == kUnset) inconsistent();

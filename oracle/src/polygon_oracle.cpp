@@ -13,8 +13,9 @@
 #pragma clang diagnostic ignored "-Wignored-attributes"  // (for already-defined std functions)
 #pragma clang attribute push(__attribute__((no_sanitize("vptr"))), apply_to = function)
 #endif
+#include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
-#include <CGAL/Arrangement_with_history_2.h>
+#include <CGAL/Arrangement_2.h>
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Polygon_2.h>
@@ -22,11 +23,11 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include "cgal_exact.hpp"
+#include "overlap_free.hpp"
 
 #include <iterator>
 #include <stdexcept>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 
 namespace clipkit::oracle {
@@ -37,8 +38,11 @@ using cgal::P2;
 using cgal::Q;
 using Pgn = CGAL::Polygon_2<EK>;
 using Pwh = CGAL::Polygon_with_holes_2<EK>;
-using ArrTraits = CGAL::Arr_segment_traits_2<EK>;
-using Arr = CGAL::Arrangement_with_history_2<ArrTraits>;
+using SegTraits = CGAL::Arr_segment_traits_2<EK>;
+// Each curve is a piece of overlap_free (no two share more than a point:
+// overlap_free.hpp says why) and carries the piece's index.
+using ArrTraits = CGAL::Arr_curve_data_traits_2<SegTraits, std::size_t>;
+using Arr = CGAL::Arrangement_2<ArrTraits>;
 using Curve = ArrTraits::Curve_2;
 
 using cgal::from_p;
@@ -195,23 +199,33 @@ bool is_valid_polygon_set(const MultiPolygon<Rational>& mp) {
 
 RegionAreas region_areas(const std::vector<Ring<Rational>>& rings,
                          const std::vector<Point2<Rational>>* convex_window) {
-  Arr arr;
-  // Window edges first, one by one, to know their curve handles.
-  std::unordered_set<const Curve*> window_curves;
+  // The window's edges and the rings' edges, made overlap-free; a piece's
+  // covers say which of them it carries.
+  std::vector<std::pair<Point2<Rational>, Point2<Rational>>> segments;
+  std::size_t window_edges = 0;
   if (convex_window) {
     const Pgn w = window_polygon(*convex_window);
-    for (auto e = w.edges_begin(); e != w.edges_end(); ++e) {
-      const auto h = CGAL::insert(arr, Curve(e->source(), e->target()));
-      window_curves.insert(&static_cast<const Curve&>(*h));
-    }
+    for (auto e = w.edges_begin(); e != w.edges_end(); ++e)
+      segments.emplace_back(from_p(e->source()), from_p(e->target()));
+    window_edges = segments.size();
   }
-  std::vector<Curve> curves;
   for (const auto& r : rings) {
     const std::vector<P2> v = distinct_vertices(r);
     if (v.size() < 2) continue;
-    for (std::size_t i = 0; i < v.size(); ++i) curves.emplace_back(v[i], v[(i + 1) % v.size()]);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      segments.emplace_back(from_p(v[i]), from_p(v[(i + 1) % v.size()]));
   }
-  CGAL::insert(arr, curves.begin(), curves.end());
+  const OverlapFreeSegments pieces = overlap_free(segments);
+  Arr arr;
+  {
+    std::vector<Curve> curves;
+    curves.reserve(pieces.pieces.size());
+    for (std::size_t i = 0; i < pieces.pieces.size(); ++i) {
+      const OverlapFreePiece& p = pieces.pieces[i];
+      curves.emplace_back(SegTraits::Curve_2(to_p(p.a), to_p(p.b)), i);
+    }
+    CGAL::insert(arr, curves.begin(), curves.end());
+  }
 
   // Winding numbers (rings, window) by breadth-first search from the
   // unbounded face. Faces lie to the left of their halfedges, so a segment
@@ -236,12 +250,15 @@ RegionAreas region_areas(const std::vector<Ring<Rational>>& rings,
         const P2& s = h->source()->point();
         const P2& t = h->target()->point();
         twice_area += s.x() * t.y() - s.y() * t.x();
-        const auto dir = CGAL::compare_xy(s, t);
+        // Pieces run left to right; a covering segment runs along h iff it
+        // runs the piece's way and h runs left to right, or neither.
+        const OverlapFreePiece& piece = pieces.pieces[h->curve().data()];
+        const bool h_right = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
         Winding delta{0, 0};
-        for (auto oc = arr.originating_curves_begin(h); oc != arr.originating_curves_end(h); ++oc) {
-          const Curve& cv = *oc;
-          const long sgn = CGAL::compare_xy(cv.source(), cv.target()) == dir ? 1 : -1;
-          (window_curves.count(&cv) ? delta.window : delta.ring) += sgn;
+        for (std::size_t k = piece.first; k < piece.last; ++k) {
+          const CoverEntry& cover = pieces.covers[k];
+          const long sgn = cover.forward == h_right ? 1 : -1;
+          (cover.segment < window_edges ? delta.window : delta.ring) += sgn;
         }
         const Winding wg{wf.ring - delta.ring, wf.window - delta.window};
         const Arr::Face_const_handle g = h->twin()->face();

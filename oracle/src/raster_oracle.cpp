@@ -14,13 +14,15 @@
 #pragma clang attribute push(__attribute__((no_sanitize("vptr"))), apply_to = function)
 #endif
 #include <CGAL/Arr_batched_point_location.h>
+#include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_point_location_result.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arr_walk_along_line_point_location.h>
-#include <CGAL/Arrangement_with_history_2.h>
+#include <CGAL/Arrangement_2.h>
 
 #include "cgal_exact.hpp"
+#include "overlap_free.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -37,9 +39,14 @@ using cgal::P2;
 using cgal::Q;
 using raster::TieRule;
 
-using Traits = CGAL::Arr_segment_traits_2<EK>;
+using SegTraits = CGAL::Arr_segment_traits_2<EK>;
+// Each curve is a piece of overlap_free (no two share more than a point:
+// overlap_free.hpp says why) and carries the piece's signed multiplicity:
+// the number of input segments on it running left to right minus those
+// running right to left.
+using Traits = CGAL::Arr_curve_data_traits_2<SegTraits, int>;
 using Dcel = CGAL::Arr_face_extended_dcel<Traits, int>;  // face data: winding number
-using Arr = CGAL::Arrangement_with_history_2<Traits, Dcel>;
+using Arr = CGAL::Arrangement_2<Traits, Dcel>;
 using Segment = Traits::Curve_2;
 using Location = CGAL::Arr_point_location_result<Arr>::Type;
 
@@ -63,31 +70,34 @@ void check_size(int width, int height) {
 // The signed number of input segments on the edge of halfedge h: +1 for each
 // segment running the same way as h, -1 for each running against it. The
 // face on h's left winds that much more than the face on its right.
-int signed_multiplicity(const Arr& arr, Arr::Halfedge_const_handle h) {
-  const CGAL::Comparison_result dir = CGAL::compare_xy(h->source()->point(), h->target()->point());
-  int m = 0;
-  for (auto c = arr.originating_curves_begin(h); c != arr.originating_curves_end(h); ++c) {
-    const Segment& s = *c;
-    m += CGAL::compare_xy(s.source(), s.target()) == dir ? 1 : -1;
-  }
-  return m;
+int signed_multiplicity(Arr::Halfedge_const_handle h) {
+  const int m = h->curve().data();  // for the left-to-right direction
+  return h->direction() == CGAL::ARR_LEFT_TO_RIGHT ? m : -m;
 }
 
 // The arrangement of all ring edges, each face carrying its winding number.
 class WindingArrangement {
  public:
   explicit WindingArrangement(const std::vector<Ring<Rational>>& rings) {
-    std::vector<Segment> segments;
+    std::vector<std::pair<Point2<Rational>, Point2<Rational>>> segments;
     for (const auto& r : rings) {
       for (std::size_t i = 0; i < r.size(); ++i) {
         const P2 a = to_p(r[i]);
         const P2 b = to_p(r[(i + 1) % r.size()]);
         if (a == b) continue;  // zero-length: no crossing, no winding
-        segments.emplace_back(a, b);
+        segments.emplace_back(cgal::from_p(a), cgal::from_p(b));
         extend_bounds(a);
       }
     }
-    CGAL::insert(arr_, segments.begin(), segments.end());
+    const OverlapFreeSegments pieces = overlap_free(segments);
+    std::vector<Segment> curves;
+    curves.reserve(pieces.pieces.size());
+    for (const OverlapFreePiece& p : pieces.pieces) {
+      int m = 0;
+      for (std::size_t k = p.first; k < p.last; ++k) m += pieces.covers[k].forward ? 1 : -1;
+      curves.emplace_back(SegTraits::Curve_2(cgal::to_p(p.a), cgal::to_p(p.b)), m);
+    }
+    CGAL::insert(arr_, curves.begin(), curves.end());
     assign_windings();
   }
 
@@ -129,7 +139,7 @@ class WindingArrangement {
       auto c = first;
       do {
         const Arr::Halfedge_handle h = c;
-        const int w_right = w - signed_multiplicity(arr_, h);
+        const int w_right = w - signed_multiplicity(h);
         const Arr::Face_handle g = h->twin()->face();
         if (g->data() == kUnset) {
           g->set_data(w_right);

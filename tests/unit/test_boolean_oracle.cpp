@@ -295,6 +295,30 @@ void expect_cgal_agrees(const MP& a, const MP& b, const std::string& what) {
   }
 }
 
+// A ring folding back and forth along y = x / 2 (overlaps that begin inside
+// other segments, which CGAL 5.5's sweep mishandles; the oracle cuts them
+// apart first, oracle/src/overlap_free.hpp). Net, the folds cover the line
+// from (64, 32) to (106, 53) once, so the region is that triangle with
+// (-64, 128); its edge (0, 0)-(128, 64) is the line itself.
+TEST(BooleanOracle, RingFoldingAlongALine) {
+  const Ring<Rational> folds =
+      R({{64, 32}, {128, 64}, {96, 48}, {112, 56}, {104, 52}, {108, 54}, {106, 53}, {-64, 128}});
+  const Ring<Rational> triangle = R({{64, 32}, {106, 53}, {-64, 128}});
+  const Ring<Rational> window = R({{-64, 128}, {0, 0}, {128, 64}});
+  for (FillRule rule : {kEvenOdd, kNonzero, kPositive}) {
+    for (BooleanOp op : kOps) {
+      EXPECT_EQ(str(reference_boolean(op, {folds}, {window}, rule, rule)),
+                str(reference_boolean(op, {triangle}, {window}, rule, rule)))
+          << op_name(op);
+      EXPECT_EQ(str(reference_boolean(op, {folds}, {}, rule, rule)),
+                str(reference_boolean(op, {triangle}, {}, rule, rule)))
+          << op_name(op);
+    }
+  }
+  EXPECT_EQ(reference_boolean_area(kInter, {folds}, {window}, kEvenOdd, kEvenOdd), 3360);
+  EXPECT_EQ(ref(kUnion, {folds}, {}), "[(-64 128, 64 32, 106 53)]");
+}
+
 TEST(BooleanOracle, AgreesWithCgalOnValidInputs) {
   expect_cgal_agrees({poly(box(0, 0, 2, 2))}, {poly(box(1, 1, 3, 3))}, "overlapping squares");
   expect_cgal_agrees({poly(box(0, 0, 6, 6), {box(2, 2, 4, 4)})}, {poly(box(1, 1, 5, 5))},

@@ -10,6 +10,8 @@
 // above (bottom_left) or just below (top_left) the +x axis.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdint>
 #include <random>
 #include <stdexcept>
@@ -280,6 +282,37 @@ TEST(RasterOracle, RepeatedAndCollinearVertices) {
   EXPECT_EQ(perturbed_winding(messy, pt(3.5, 1.5), kTL), 0);
   EXPECT_EQ(perturbed_winding(messy, pt(5.5, 3.5), kBL), 0);
   EXPECT_EQ(perturbed_winding(messy, pt(5.5, 3.5), kTL), 0);
+}
+
+// A ring folding back and forth along y = x / 2, in the edge (4, 2)-(8, 4)
+// of a triangle ring given first: overlaps that begin inside other segments,
+// which CGAL 5.5's sweep mishandles (it aborts with assertions on); the
+// oracle cuts them apart first (oracle/src/overlap_free.hpp). The folds net
+// cover the line from (6, 3) to E = (7.3125, 3.65625) once, so they wind like
+// the triangle (6, 3), E, (2, 6), on the line too.
+TEST(RasterOracle, RingFoldingAlongAnotherRingsEdge) {
+  const Ring<Rational> base = ring({{2, 6}, {4, 2}, {8, 4}});
+  const Rings folds{base, ring({{6, 3},
+                                {8, 4},
+                                {7, 3.5},
+                                {7.5, 3.75},
+                                {7.25, 3.625},
+                                {7.375, 3.6875},
+                                {7.3125, 3.65625},
+                                {2, 6}})};
+  const Rings triangle{base, ring({{6, 3}, {7.3125, 3.65625}, {2, 6}})};
+  for (TieRule tie : {kBL, kTL})
+    for (FillRule rule : {FillRule::even_odd, FillRule::nonzero, FillRule::positive})
+      EXPECT_EQ(exact_coverage(folds, 10, 8, rule, tie),
+                exact_coverage(triangle, 10, 8, rule, tie));
+  const CoverageMask odd = exact_coverage(folds, 10, 8, FillRule::even_odd, kBL);
+  EXPECT_GT(std::count_if(odd.begin(), odd.end(), [](auto c) { return c != 0; }), 3);
+  for (TieRule tie : {kBL, kTL})
+    for (const auto& on_line : {pt(7.75, 3.875), pt(6.5, 3.25), pt(5, 2.5)})
+      EXPECT_EQ(perturbed_winding(folds, on_line, tie), perturbed_winding(triangle, on_line, tie));
+  // Both perturbations leave the line (slope 1/2) below it, outside both.
+  EXPECT_EQ(perturbed_winding(folds, pt(7.75, 3.875), kTL), 0);
+  EXPECT_EQ(perturbed_winding(folds, pt(7.75, 4), kTL), 1);
 }
 
 // Zero-area rings wind 0 everywhere, on their edges and vertices included:

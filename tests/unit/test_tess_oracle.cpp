@@ -310,6 +310,35 @@ TEST(TessOracle, AgreesWithTheArrangementOracle) {
   }
 }
 
+// A ring that folds back and forth along one line, in the window's edge: the
+// overlaps begin at events inside other segments, which CGAL 5.5's sweep
+// mishandles (it aborts with assertions on); the oracle cuts overlapping
+// segments apart first (oracle/src/overlap_free.hpp). The fuzz_polygon_clip
+// input that found it. Net, the folds cover [A, E] of the line once and
+// [E, (-3, -5)] not at all, so the region is the triangle A, E, (-6, -4).
+TEST(TessOracle, RegionAreasOfARingFoldingAlongAWindowEdge) {
+  const auto q = [](long n, long d) { return Rational(n, d); };
+  const Ring<Rational> folds{
+      {q(-4, 1), q(-11, 2)},      {q(-3, 1), q(-5, 1)},    {q(-7, 2), q(-21, 4)},
+      {q(-13, 4), q(-41, 8)},     {q(-27, 8), q(-83, 16)}, {q(-53, 16), q(-165, 32)},
+      {q(-107, 32), q(-331, 64)}, {q(-6, 1), q(-4, 1)},    {q(-6, 1), q(-4, 1)}};
+  const Ring<Rational> triangle{folds[0], folds[6], folds[7]};
+  const std::vector<P> window{{-6, -4}, {-5, -6}, {-3, -5}};
+  const Rational area(105, 128);
+  const RegionAreas whole = region_areas({folds});
+  EXPECT_EQ(whole.even_odd, area);
+  EXPECT_EQ(whole.nonzero, area);
+  EXPECT_EQ(whole.winding, area);  // counter-clockwise
+  EXPECT_EQ(even_odd_area_in_window({folds}, window), area);
+  EXPECT_EQ(winding_integral_in_window({folds}, window), area);
+  // With the triangle's reverse the region cancels; with itself it doubles.
+  Ring<Rational> back(triangle.rbegin(), triangle.rend());
+  EXPECT_EQ(region_areas({folds, back}).nonzero, 0);
+  EXPECT_EQ(region_areas({folds, triangle}).winding, 2 * area);
+  EXPECT_EQ(region_areas({folds, triangle}).even_odd, 0);
+  EXPECT_EQ(reference_tessellation({folds}, kEvenOdd).area, area);
+}
+
 // Coordinates beyond CGAL's double-interval filters (oracle/src/magnitude.hpp):
 // scaling the input by 2^700 scales the area by 2^1400 and the boundary by
 // 2^700, with the same triangles.

@@ -4,9 +4,10 @@
 // own sweep:
 //
 //   reference_boolean     1. every edge of every ring of both operands
-//                            (zero-length edges dropped) becomes a curve of
-//                            one CGAL Arrangement_with_history_2 (segment
-//                            traits, each curve tagged with its operand);
+//                            (zero-length edges dropped), cut apart where
+//                            collinear edges overlap, goes into one CGAL
+//                            arrangement (segment traits; each piece knows
+//                            the tagged edges covering it);
 //                         2. two winding numbers (wa, wb) are propagated by
 //                            breadth-first search from the unbounded face
 //                            (0, 0) across every edge, by the number of A-

@@ -12,8 +12,8 @@
 //                         intersection tests between rings, bounded-side
 //                         tests for containment), plus pairwise empty
 //                         regularized intersection of the members;
-//   region_areas          an Arrangement_with_history_2 of every ring edge
-//                         (and the window's edges): the winding number of
+//   region_areas          an arrangement of every ring edge (and the
+//                         window's edges; overlaps cut apart first): the winding number of
 //                         each face is propagated from the unbounded face
 //                         across every edge, by the number of input segments
 //                         lying on that edge and their directions; bounded

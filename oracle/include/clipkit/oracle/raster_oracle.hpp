@@ -2,8 +2,8 @@
 // computed with CGAL on exact rationals by an algorithm that shares nothing
 // with a scanline edge walk:
 //
-//   1. every ring edge (zero-length edges dropped) goes into one CGAL
-//      Arrangement_with_history_2, which splits overlapping and crossing
+//   1. every ring edge (zero-length edges dropped), cut apart where collinear
+//      edges overlap, goes into one CGAL arrangement, which splits crossing
 //      edges into the faces, edges and vertices of a planar subdivision;
 //   2. each face gets its winding number by a breadth-first search from the
 //      unbounded face (winding 0): crossing an arrangement edge changes the
