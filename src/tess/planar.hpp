@@ -283,13 +283,19 @@ class Orienter {
 // kernel's predicate.
 template <>
 class Orienter<FloatKernel> {
+  // x is an integer (inline: std::trunc is a libm call without SSE4.1). From
+  // 2^52 on every double is one; below, the conversion to int64 is exact.
+  static bool integral(double x) {
+    return std::fabs(x) >= 0x1p52 || static_cast<double>(static_cast<std::int64_t>(x)) == x;
+  }
+
  public:
   explicit Orienter(const std::vector<FloatKernel::Point>& pts) : pts_(pts) {
     double mag = 0;
     bool ints = true;
     for (const auto& p : pts) {
       mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
-      ints = ints && p.x == std::trunc(p.x) && p.y == std::trunc(p.y);
+      ints = ints && integral(p.x) && integral(p.y);
     }
     int e = 52;  // unit 2^(e - 52)
     if (!ints || mag >= 0x1p52) {
@@ -309,16 +315,19 @@ class Orienter<FloatKernel> {
       const double y = by_factor ? py * up : std::ldexp(py, 52 - e);
       const bool exact = by_factor ? x * down == px && y * down == py
                                    : std::ldexp(x, e - 52) == px && std::ldexp(y, e - 52) == py;
-      if (!(x == std::trunc(x) && y == std::trunc(y) && exact)) {
+      if (!(integral(x) && integral(y) && exact)) {
         flags_[i] = 0;
         continue;
       }
       ints_[i] = {static_cast<std::int64_t>(x), static_cast<std::int64_t>(y)};
       flags_[i] = std::fabs(x) < 0x1p26 && std::fabs(y) < 0x1p26 ? 3 : 1;
     }
+    all_ = 3;
+    for (std::uint8_t f : flags_) all_ &= f;
   }
   CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    const unsigned f = flags_[a] & flags_[b] & flags_[c];
+    // all_: the flags every vertex has (the usual case: no per-vertex loads).
+    const unsigned f = all_ != 0 ? all_ : flags_[a] & flags_[b] & flags_[c];
     if (f != 0) [[likely]] {
       const auto &p = ints_[a], &q = ints_[b], &r = ints_[c];
       const std::int64_t d1 = q.x - p.x, d2 = r.y - p.y, d3 = q.y - p.y, d4 = r.x - p.x;
@@ -340,6 +349,7 @@ class Orienter<FloatKernel> {
   const std::vector<FloatKernel::Point>& pts_;
   std::vector<Point2<std::int64_t>> ints_;
   std::vector<std::uint8_t> flags_;  // bit 0: on the grid; bit 1: below 2^26 units too
+  unsigned all_ = 0;                 // the AND of flags_ (3 for an empty input: never read)
 };
 
 // Fixed kernel: vertices below 2^30 in magnitude (differences < 2^31,
@@ -350,14 +360,18 @@ class Orienter<FixedKernel> {
   explicit Orienter(const std::vector<FixedKernel::Point>& pts) : pts_(pts) {
     small_.resize(pts.size());
     constexpr std::int32_t L = 1 << 30;
-    for (std::size_t i = 0; i < pts.size(); ++i)
+    std::uint8_t all = 1;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
       small_[i] = pts[i].x > -L && pts[i].x < L && pts[i].y > -L && pts[i].y < L;
+      all &= small_[i];
+    }
+    all_small_ = all != 0;  // the usual case: no per-vertex flags to load
   }
   CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     const auto &p = pts_[a], &q = pts_[b], &r = pts_[c];
     const std::int64_t d1 = std::int64_t(q.x) - p.x, d2 = std::int64_t(r.y) - p.y,
                        d3 = std::int64_t(q.y) - p.y, d4 = std::int64_t(r.x) - p.x;
-    if (small_[a] & small_[b] & small_[c]) [[likely]] {
+    if (all_small_ || (small_[a] & small_[b] & small_[c])) [[likely]] {
       const std::int64_t v = d1 * d2 - d3 * d4;
       return (v > 0) - (v < 0);
     }
@@ -368,6 +382,7 @@ class Orienter<FixedKernel> {
  private:
   const std::vector<FixedKernel::Point>& pts_;
   std::vector<std::uint8_t> small_;
+  bool all_small_ = false;
 };
 
 template <>
@@ -586,6 +601,18 @@ class Sweep {
     const int o3 = orient3(y.a, y.b, x.a), o4 = orient3(y.a, y.b, x.b);
     return o3 != 0 && o4 != 0 && o3 != o4;
   }
+  // crossing(o, f) for an edge f leaving v and a status neighbour o of v's
+  // edges (B or A: o does not pass through v, and side(o, v) = s_v is known
+  // and nonzero): f's far end must lie strictly on the other side of o's
+  // line, which rejects most pairs in one orientation.
+  bool crossing_from(std::uint32_t o, std::uint32_t f, int s_v) const {
+    const GraphEdge& x = edges[o];
+    const GraphEdge& y = edges[f];
+    if (x.a == y.b || x.b == y.b) return false;
+    if (orient3(x.a, x.b, y.b) != -s_v) return false;
+    const int p = orient3(y.a, y.b, x.a), q = orient3(y.a, y.b, x.b);
+    return p != 0 && q != 0 && p != q;
+  }
   std::uint32_t add_edge(std::uint32_t a, std::uint32_t b, std::int64_t w, std::uint32_t parent) {
     if (track_) src.push_back(src[parent]);
     edges.push_back({a, b, w});
@@ -679,8 +706,10 @@ class Sweep {
       const auto first = flat_.begin();
       const auto l =
           std::partition_point(first, flat_.end(), [&](std::uint32_t e) { return side(e, v) > 0; });
-      const auto h =
-          std::partition_point(l, flat_.end(), [&](std::uint32_t e) { return side(e, v) == 0; });
+      // The edges through v follow: usually few (the edges ending at v), so
+      // a scan, not a second binary search.
+      auto h = l;
+      while (h != flat_.end() && side(*h, v) == 0) ++h;
       flo = static_cast<std::size_t>(l - first);
       fhi = static_cast<std::size_t>(h - first);
       for (std::size_t i = flo; i < fhi; ++i) take_in(v, flat_[i]);
@@ -738,8 +767,8 @@ class Sweep {
     if (m == 0) {
       if (B != kNone && A != kNone && crossing(B, A)) return false;
     } else {
-      if (B != kNone && crossing(B, outs_.front())) return false;
-      if (A != kNone && crossing(outs_.back(), A)) return false;
+      if (B != kNone && crossing_from(B, outs_.front(), 1)) return false;
+      if (A != kNone && crossing_from(A, outs_.back(), -1)) return false;
     }
     return true;
   }

@@ -75,27 +75,29 @@ void triangulate_monotone(const Orient& orient3, const std::vector<std::uint32_t
       static_cast<std::size_t>(std::max_element(cyc.begin(), cyc.end()) - cyc.begin());
   // Lower chain: L forward to R (chain 0); upper chain: R forward to L (chain
   // 1), merged into sweep order. L and R belong to both.
-  seq.clear();
+  // seq and stack are sized once and indexed (n entries each at most).
+  seq.resize(n);
   {
     // Lower forward, upper backward (no division: an increment and a wrap).
     std::size_t i = L + 1 == n ? 0 : L + 1, j = L == 0 ? n - 1 : L - 1;
-    seq.emplace_back(cyc[L], 0);
+    std::size_t k = 0;
+    seq[k++] = {cyc[L], 0};
     std::uint32_t last_lo = cyc[L], last_up = cyc[L];
     while (i != R || j != R) {
       const bool take_lo = j == R || (i != R && cyc[i] < cyc[j]);
       if (take_lo) {
         if (cyc[i] < last_lo) throw std::logic_error("tessellation: face not monotone");
         last_lo = cyc[i];
-        seq.emplace_back(cyc[i], 0);
+        seq[k++] = {cyc[i], 0};
         i = i + 1 == n ? 0 : i + 1;
       } else {
         if (cyc[j] < last_up) throw std::logic_error("tessellation: face not monotone");
         last_up = cyc[j];
-        seq.emplace_back(cyc[j], 1);
+        seq[k++] = {cyc[j], 1};
         j = j == 0 ? n - 1 : j - 1;
       }
     }
-    seq.emplace_back(cyc[R], 0);
+    seq[k] = {cyc[R], 0};  // k = n - 1: the chains hold the n - 2 other positions
   }
   auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     const int o = orient3(a, b, c);
@@ -105,36 +107,34 @@ void triangulate_monotone(const Orient& orient3, const std::vector<std::uint32_t
     else
       out.push_back({a, c, b});
   };
-  stack.clear();
-  stack.push_back(seq[0]);
-  stack.push_back(seq[1]);
+  stack.resize(n);
+  std::size_t top = 0;  // stack[0, top)
+  stack[top++] = seq[0];
+  stack[top++] = seq[1];
   for (std::size_t j = 2; j + 1 < n; ++j) {
     const auto u = seq[j];
-    if (u.second != stack.back().second) {
-      for (std::size_t i = 0; i + 1 < stack.size(); ++i)
-        emit(u.first, stack[i].first, stack[i + 1].first);
-      stack.clear();
-      stack.push_back(seq[j - 1]);
-      stack.push_back(u);
+    if (u.second != stack[top - 1].second) {
+      for (std::size_t i = 0; i + 1 < top; ++i) emit(u.first, stack[i].first, stack[i + 1].first);
+      top = 0;
+      stack[top++] = seq[j - 1];
+      stack[top++] = u;
     } else {
-      auto last = stack.back();
-      stack.pop_back();
-      while (!stack.empty()) {
-        const auto top = stack.back();
-        const int o = orient3(top.first, last.first, u.first);
-        // Lower chain: the diagonal u-top is inside iff top, last, u turn left.
+      auto last = stack[--top];
+      while (top > 0) {
+        const auto t = stack[top - 1];
+        const int o = orient3(t.first, last.first, u.first);
+        // Lower chain: the diagonal u-t is inside iff t, last, u turn left.
         if (u.second == 0 ? o <= 0 : o >= 0) break;
-        emit(top.first, last.first, u.first);
-        last = top;
-        stack.pop_back();
+        emit(t.first, last.first, u.first);
+        last = t;
+        --top;
       }
-      stack.push_back(last);
-      stack.push_back(u);
+      stack[top++] = last;
+      stack[top++] = u;
     }
   }
   const auto u = seq[n - 1];
-  for (std::size_t i = 0; i + 1 < stack.size(); ++i)
-    emit(u.first, stack[i].first, stack[i + 1].first);
+  for (std::size_t i = 0; i + 1 < top; ++i) emit(u.first, stack[i].first, stack[i + 1].first);
 }
 
 // Traces the faces of the swept subdivision (edges + diagonals) and
@@ -148,18 +148,23 @@ std::vector<Triangle> triangulate_faces(const std::vector<typename K::Point>& pt
   SweepSpace& ws = s.space();
   auto& und = ws.und;
   auto& left = ws.left;  // per half-edge: filled face on its left
-  und.clear();
-  left.clear();
+  // Sized first and written by index (no push_back per element).
+  std::size_t live = 0;
+  for (std::size_t e = 0; e < s.edges.size(); ++e) live += s.live[e];
+  und.resize(live + s.diagonals.size());
+  left.resize(2 * und.size());
+  std::size_t u = 0;
   for (std::size_t e = 0; e < s.edges.size(); ++e) {
     if (!s.live[e]) continue;
-    und.push_back({s.edges[e].a, s.edges[e].b});
-    left.push_back(filled(s.wind[e]));
-    left.push_back(filled(s.wind[e] - s.edges[e].w));
+    und[u] = {s.edges[e].a, s.edges[e].b};
+    left[2 * u] = filled(s.wind[e]);
+    left[2 * u + 1] = filled(s.wind[e] - s.edges[e].w);
+    ++u;
   }
   for (const auto& d : s.diagonals) {
-    und.push_back(d);
-    left.push_back(1);
-    left.push_back(1);
+    und[u] = d;
+    left[2 * u] = left[2 * u + 1] = 1;
+    ++u;
   }
   const std::size_t H = und.size() * 2;
   auto origin = [&](std::size_t h) { return und[h / 2][h % 2]; };

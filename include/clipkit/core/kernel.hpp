@@ -87,7 +87,10 @@ inline std::string describe_value(const Rational& v) {
     m.erase(0, 1);
   }
   approx += m.substr(0, 1);
-  if (m.size() > 1) approx += "." + m.substr(1);
+  if (m.size() > 1) {  // (appended, not "." + m: GCC 12 -O3 warns falsely on that)
+    approx += '.';
+    approx.append(m, 1);
+  }
   const long e10 = static_cast<long>(exp) - 1;
   return approx + (e10 < 0 ? "e-" : "e+") + std::to_string(e10 < 0 ? -e10 : e10);
 }
