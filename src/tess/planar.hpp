@@ -283,19 +283,13 @@ class Orienter {
 // kernel's predicate.
 template <>
 class Orienter<FloatKernel> {
-  // x is an integer (inline: std::trunc is a libm call without SSE4.1). From
-  // 2^52 on every double is one; below, the conversion to int64 is exact.
-  static bool integral(double x) {
-    return std::fabs(x) >= 0x1p52 || static_cast<double>(static_cast<std::int64_t>(x)) == x;
-  }
-
  public:
   explicit Orienter(const std::vector<FloatKernel::Point>& pts) : pts_(pts) {
     double mag = 0;
     bool ints = true;
     for (const auto& p : pts) {
       mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
-      ints = ints && integral(p.x) && integral(p.y);
+      ints = ints && p.x == std::trunc(p.x) && p.y == std::trunc(p.y);
     }
     int e = 52;  // unit 2^(e - 52)
     if (!ints || mag >= 0x1p52) {
@@ -315,7 +309,7 @@ class Orienter<FloatKernel> {
       const double y = by_factor ? py * up : std::ldexp(py, 52 - e);
       const bool exact = by_factor ? x * down == px && y * down == py
                                    : std::ldexp(x, e - 52) == px && std::ldexp(y, e - 52) == py;
-      if (!(integral(x) && integral(y) && exact)) {
+      if (!(x == std::trunc(x) && y == std::trunc(y) && exact)) {
         flags_[i] = 0;
         continue;
       }
