@@ -111,12 +111,9 @@ class TaggedSegments {
   // Builds the arrangement of the pieces (one aggregated insertion).
   void insert_into(Arr& arr) {
     pieces_ = overlap_free(segments_);
-    std::vector<Curve> curves;
-    curves.reserve(pieces_.pieces.size());
-    for (std::size_t i = 0; i < pieces_.pieces.size(); ++i) {
-      const OverlapFreePiece& p = pieces_.pieces[i];
-      curves.emplace_back(SegTraits::Curve_2(to_pt(p.a), to_pt(p.b)), i);
-    }
+    const auto curves = piece_curves<Curve>(pieces_, [](const OverlapFreePiece& p, std::size_t i) {
+      return Curve(SegTraits::Curve_2(to_pt(p.a), to_pt(p.b)), i);
+    });
     CGAL::insert(arr, curves.begin(), curves.end());
   }
 

@@ -115,10 +115,12 @@ inline OverlapFreeSegments overlap_free(
   OverlapFreeSegments out;
   out.pieces.reserve(items.size());
   out.covers.reserve(items.size());
-  const auto emit = [&](const Point2<Rational>& a, const Point2<Rational>& b,
-                        const std::vector<std::size_t>& by) {
+  // A piece covered by items by[0, n).
+  const auto emit = [&](const Point2<Rational>& a, const Point2<Rational>& b, const std::size_t* by,
+                        std::size_t n) {
     const std::size_t first = out.covers.size();
-    for (std::size_t k : by) out.covers.push_back({items[k].segment, items[k].forward});
+    for (std::size_t k = 0; k < n; ++k)
+      out.covers.push_back({items[by[k]].segment, items[by[k]].forward});
     out.pieces.push_back({a, b, first, out.covers.size()});
   };
 
@@ -141,7 +143,7 @@ inline OverlapFreeSegments overlap_free(
         ++s;
       }
       if (s == r + 1) {
-        emit(items[group[r]].a, items[group[r]].b, {group[r]});
+        emit(items[group[r]].a, items[group[r]].b, &group[r], 1);
         r = s;
         continue;
       }
@@ -160,12 +162,22 @@ inline OverlapFreeSegments overlap_free(
         const Point2<Rational>& lo = stops[t];
         std::erase_if(active, [&](std::size_t k) { return !lex_less(lo, items[k].b); });
         while (next < s && items[group[next]].a == lo) active.push_back(group[next++]);
-        emit(lo, stops[t + 1], active);
+        emit(lo, stops[t + 1], active.data(), active.size());
       }
       r = s;
     }
   }
   return out;
+}
+
+// The pieces as arrangement curves, make(piece, index) -> Curve each, for one
+// aggregated CGAL::insert (each caller's curve carries its own data).
+template <class Curve, class Make>
+std::vector<Curve> piece_curves(const OverlapFreeSegments& s, Make&& make) {
+  std::vector<Curve> curves;
+  curves.reserve(s.pieces.size());
+  for (std::size_t i = 0; i < s.pieces.size(); ++i) curves.push_back(make(s.pieces[i], i));
+  return curves;
 }
 
 }  // namespace clipkit::oracle

@@ -209,23 +209,15 @@ RegionAreas region_areas(const std::vector<Ring<Rational>>& rings,
       segments.emplace_back(from_p(e->source()), from_p(e->target()));
     window_edges = segments.size();
   }
-  for (const auto& r : rings) {
-    const std::vector<P2> v = distinct_vertices(r);
-    if (v.size() < 2) continue;
-    for (std::size_t i = 0; i < v.size(); ++i)
-      segments.emplace_back(from_p(v[i]), from_p(v[(i + 1) % v.size()]));
-  }
+  // (overlap_free skips the zero-length edges of repeated vertices.)
+  for (const auto& r : rings)
+    for (std::size_t i = 0; i < r.size(); ++i) segments.emplace_back(r[i], r[(i + 1) % r.size()]);
   const OverlapFreeSegments pieces = overlap_free(segments);
   Arr arr;
-  {
-    std::vector<Curve> curves;
-    curves.reserve(pieces.pieces.size());
-    for (std::size_t i = 0; i < pieces.pieces.size(); ++i) {
-      const OverlapFreePiece& p = pieces.pieces[i];
-      curves.emplace_back(SegTraits::Curve_2(to_p(p.a), to_p(p.b)), i);
-    }
-    CGAL::insert(arr, curves.begin(), curves.end());
-  }
+  const auto curves = piece_curves<Curve>(pieces, [](const OverlapFreePiece& p, std::size_t i) {
+    return Curve(SegTraits::Curve_2(to_p(p.a), to_p(p.b)), i);
+  });
+  CGAL::insert(arr, curves.begin(), curves.end());
 
   // Winding numbers (rings, window) by breadth-first search from the
   // unbounded face. Faces lie to the left of their halfedges, so a segment

@@ -90,13 +90,11 @@ class WindingArrangement {
       }
     }
     const OverlapFreeSegments pieces = overlap_free(segments);
-    std::vector<Segment> curves;
-    curves.reserve(pieces.pieces.size());
-    for (const OverlapFreePiece& p : pieces.pieces) {
+    const auto curves = piece_curves<Segment>(pieces, [&](const OverlapFreePiece& p, std::size_t) {
       int m = 0;
       for (std::size_t k = p.first; k < p.last; ++k) m += pieces.covers[k].forward ? 1 : -1;
-      curves.emplace_back(SegTraits::Curve_2(cgal::to_p(p.a), cgal::to_p(p.b)), m);
-    }
+      return Segment(SegTraits::Curve_2(cgal::to_p(p.a), cgal::to_p(p.b)), m);
+    });
     CGAL::insert(arr_, curves.begin(), curves.end());
     assign_windings();
   }

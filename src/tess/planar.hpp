@@ -991,6 +991,20 @@ SnapSpace<K>& snap_space() {
   return space;
 }
 
+// The rounded points `pts` sorted and made distinct; remap[i] = the new index
+// of pts[i]. Out of line: rounding rarely reorders points (snap()).
+[[gnu::noinline, gnu::cold]] inline void sort_rounded(std::vector<GridPoint>& pts,
+                                                      std::vector<std::uint32_t>& remap) {
+  std::vector<std::pair<GridPoint, std::uint32_t>> keyed(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) keyed[i] = {pts[i], static_cast<std::uint32_t>(i)};
+  std::sort(keyed.begin(), keyed.end());
+  pts.clear();
+  for (const auto& [q, i] : keyed) {
+    if (pts.empty() || pts.back() != q) pts.push_back(q);
+    remap[i] = static_cast<std::uint32_t>(pts.size() - 1);
+  }
+}
+
 // Snap rounding of g in place on `grid`, in per-thread storage.
 template <Kernel K>
 void snap(Graph<K>& g, const Grid<K>& grid) {
@@ -1014,31 +1028,42 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
     for (std::size_t i = 0; i < g.pts.size(); ++i)
       if (!(grid.from_grid(in.pts[i]) == g.pts[i])) on_grid[i] = 0, all_on_grid = false;
   }
-  // Rounding keeps the order (weakly); equal neighbours merge.
+  // snap_round wants its points sorted and distinct. Rounding keeps the x
+  // order (weakly) but not the lexicographic one: points whose x round
+  // together may change their y order, so equal rounded points need not be
+  // neighbours ((0.2, 9), (0.4, 1), (0.45, 9) round to (0, 9), (0, 1),
+  // (0, 9)). In order (the usual case) equal neighbours merge; otherwise the
+  // rounded points are sorted first.
   remap.resize(g.pts.size());
-  {
+  if (std::is_sorted(in.pts.begin(), in.pts.end())) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < in.pts.size(); ++i) {
       if (n == 0 || in.pts[n - 1] != in.pts[i]) in.pts[n++] = in.pts[i];
       remap[i] = static_cast<std::uint32_t>(n - 1);
     }
     in.pts.resize(n);
+  } else {
+    sort_rounded(in.pts, remap);
   }
   std::vector<GraphEdge>& off = space.off;
   off.clear();
+  // (When the rounding reordered points, an edge's ends may come out in the
+  // other order: it is turned around, its multiplicity negated.)
   for (const GraphEdge& e : g.edges) {
     const std::uint32_t a = remap[e.a], b = remap[e.b];
     if (a == b) continue;  // inside one pixel: it meets no other hot pixel
     if (all_on_grid || (on_grid[e.a] && on_grid[e.b]))
-      in.edges.push_back({a, b, e.w});
+      in.edges.push_back(a < b ? GraphEdge{a, b, e.w} : GraphEdge{b, a, -e.w});
     else
       off.push_back(e);
   }
   merge_edges(in.edges);
   merge_edges(off);  // by original ids: equal original segments
   for (const GraphEdge& e : off) {
-    const auto &p = g.pts[e.a], &q = g.pts[e.b];
-    in.edges.push_back({remap[e.a], remap[e.b], e.w});
+    const bool keep = remap[e.a] < remap[e.b];
+    const auto &p = g.pts[keep ? e.a : e.b], &q = g.pts[keep ? e.b : e.a];
+    in.edges.push_back(keep ? GraphEdge{remap[e.a], remap[e.b], e.w}
+                            : GraphEdge{remap[e.b], remap[e.a], -e.w});
     in.orig.push_back({double(p.x), double(p.y), double(q.x), double(q.y)});
   }
   detail::snap_round(in, sn);

@@ -80,3 +80,40 @@ TEST(SnapRoundOffGrid, HalfGridUnitCoordinatesCrossOnPixelBoundaries) {
     expect_same_both_ways(a, b, [&] { return "round " + std::to_string(round); });
   }
 }
+
+// Rounding to the grid keeps the x order of the points but not the
+// lexicographic one: here the grid unit is 16 (largest magnitude 2^56), and
+// two zero-area rings of points at y = 100 and y = 20, their x interleaved
+// in (0, 7), round to (0, 6) and (0, 1) alternately. The rounded points must
+// be sorted again before snap rounding (they were merged only where equal
+// neighbours, which left duplicates; snap rounding's size estimate then
+// underflowed and the call threw std::length_error). The flat rings add no
+// area: the Boolean result is the bow-tie's alone (simplify_snapped takes out
+// the bends their hot pixels make), and the exact reference arithmetic agrees.
+TEST(SnapRoundOffGrid, RoundingThatReordersPointsIsSortedAgain) {
+  const double M = std::ldexp(1.0, 56);
+  const Ring<double> bow_tie{{-M, -M}, {M, M}, {M, -M}, {-M, M}};
+  Ring<double> high, low;
+  for (int i = 0; i < 12; ++i) {
+    high.push_back({0.5 + 0.5 * i, 100});
+    low.push_back({0.75 + 0.5 * i, 20});
+  }
+  const std::vector<Ring<double>> with_flat{bow_tie, high, low}, alone{bow_tie};
+  for (FillRule fill : {FillRule::even_odd, FillRule::nonzero}) {
+    BooleanOptions o;
+    o.fill = fill;
+    const auto got =
+        boolean_op<FloatKernel>(BooleanOp::union_, std::span<const Ring<double>>(with_flat), {}, o);
+    const auto want =
+        boolean_op<FloatKernel>(BooleanOp::union_, std::span<const Ring<double>>(alone), {}, o);
+    EXPECT_EQ(got.polygons, want.polygons);
+    tess::TessOptions to;
+    to.fill = fill;
+    const auto t = tess::triangulate<FloatKernel>(std::span<const Ring<double>>(with_flat), to);
+    // (The flat rings' hot pixels may bend the bow-tie's edges: one more
+    // triangle, same region up to the snapping bound.)
+    EXPECT_GE(t.triangles.size(), 2u);
+    EXPECT_EQ(t.path, tess::TessPath::general);
+  }
+  expect_same_both_ways(with_flat, {high}, [] { return std::string("reordered points"); });
+}
