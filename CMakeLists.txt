@@ -63,6 +63,10 @@ if(CLIPKIT_WITH_IO)
   target_link_libraries(clipkit PRIVATE PNG::PNG)
 endif()
 clipkit_warnings(clipkit)
+# Every float-kernel rounding is the one docs/ALGORITHMS.md bounds: no fused
+# multiply-add may replace a product and a sum, whatever -march a build uses
+# (the vectorized batch clip and the scalar clipper must round alike).
+target_compile_options(clipkit PRIVATE -ffp-contract=off)
 target_compile_features(clipkit PUBLIC cxx_std_20)
 set_target_properties(clipkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

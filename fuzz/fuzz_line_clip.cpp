@@ -3,6 +3,7 @@
 //   mode % 3 == 0  rectangle window:  Cohen-Sutherland, Liang-Barsky and
 //                  Cyrus-Beck (through clip_unchecked), each against the oracle,
 //                  all three identical (status, segment, t0, t1), each idempotent;
+//                  the batch clip (float: vectorized) equal to Liang-Barsky;
 //   mode % 3 == 1  convex window:     Cyrus-Beck against the oracle; Liang-Barsky
 //                  too when the window happens to be an axis-aligned rectangle;
 //   mode % 3 == 2  homogeneous:       clip_homogeneous against the oracle.
@@ -17,6 +18,9 @@
 // just outside it, so clipping again may move it; that is no violation.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <iterator>
+#include <span>
 #include <string>
 
 #include "fuzz_common.hpp"
@@ -69,6 +73,35 @@ void fuzz_rect(ckt::ByteReader& bytes) {
         ck::fuzz::same_result(got[0], got[i]),
         algorithm_name(kRectAlgorithms[0]) + " == " + algorithm_name(kRectAlgorithms[i]),
         [&] { return ck::fuzz::text(got[0]) + " vs " + ck::fuzz::text(got[i]); });
+  if constexpr (!std::is_same_v<K, ck::ExactKernel>) {
+    // The batch clip (four lanes at a time for the float kernel, then a
+    // scalar tail) on segments made of this one's coordinates: the survivors
+    // of Liang-Barsky one by one, bit for bit.
+    using Seg = ck::Segment2<typename K::FT>;
+    const Seg batch[] = {s,
+                         {s.b, s.a},
+                         {{s.a.x, s.b.y}, {s.b.x, s.a.y}},
+                         {s.a, s.a},
+                         {{s.b.x, s.a.y}, s.b},
+                         {s.b, {s.a.x, s.b.y}}};
+    Seg out[std::size(batch)];
+    std::uint32_t idx[std::size(batch)];
+    const std::size_t n = ck::clip(std::span<const Seg>(batch), w, std::span<Seg>(out),
+                                   std::span<std::uint32_t>(idx));
+    std::size_t m = 0;
+    bool same = true;
+    for (std::size_t i = 0; i < std::size(batch); ++i) {
+      const auto r = ck::liang_barsky<K>(batch[i], w);
+      if (r.status == ClipStatus::rejected) continue;
+      same &= m < n && idx[m] == i &&
+              std::memcmp(static_cast<const void*>(&out[m]), static_cast<const void*>(&r.segment),
+                          sizeof(Seg)) == 0;
+      ++m;
+    }
+    check.expect_true(same && m == n, "batch clip == liang-barsky one by one", [&] {
+      return std::to_string(n) + " survivors, " + std::to_string(m) + " one by one";
+    });
+  }
   for (int i = 0; i < 3; ++i) {
     if (got[i].status == ClipStatus::rejected) continue;
     const auto again = ck::clip_unchecked<K>(got[i].segment, w, kRectAlgorithms[i]);

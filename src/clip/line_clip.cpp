@@ -73,10 +73,15 @@ std::size_t clip_batch(std::span<const Segment2<typename K::FT>> in, const Box2<
   // One branch-free pass decides validity; only a failing batch pays for the
   // per-segment check that names the first bad segment.
   bool ok = true;
-  for (const auto& s : in) ok &= segment_in_domain<K>(s);
+  if constexpr (std::is_same_v<K, FloatKernel>)
+    ok = detail::float_segments_in_domain(in);
+  else
+    for (const auto& s : in) ok &= segment_in_domain<K>(s);
   if (!ok)
     for (std::size_t i = 0; i < in.size(); ++i)
       validate_segment<K>(in[i], "segment " + std::to_string(i + 1));
+  if constexpr (std::is_same_v<K, FloatKernel>)  // the vectorized loop: the float kernel's only
+    return detail::clip_float_batch(in, w, out.data(), kept.empty() ? nullptr : kept.data());
   std::size_t n = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
     const LineClipResult<K> r = liang_barsky<K>(in[i], w);

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <cstring>
+#include <span>
+#include <vector>
+
 #include "clipkit/testing/contracts.hpp"
 #include "clipkit/testing/generators.hpp"
 
@@ -154,6 +158,30 @@ void kernels_decide_alike() {
   RC_ASSERT(rf.status == re.status);
 }
 
+// The batch clip (vectorized for the float kernel) returns exactly the
+// survivors of the one-by-one clipper, in order, with the same endpoints.
+template <ck::Kernel K>
+void batch_equals_one_by_one() {
+  const auto w = *ckt::gen_box<K>();
+  const auto in =
+      *rc::gen::container<std::vector<ck::Segment2<typename K::FT>>>(ckt::gen_segment_near<K>(w));
+  std::vector<ck::Segment2<typename K::FT>> out(in.size());
+  std::vector<std::uint32_t> idx(in.size());
+  const std::size_t n =
+      ck::clip(std::span<const ck::Segment2<typename K::FT>>(in), w,
+               std::span<ck::Segment2<typename K::FT>>(out), std::span<std::uint32_t>(idx));
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const auto r = ck::liang_barsky<K>(in[i], w);
+    if (r.status == ClipStatus::rejected) continue;
+    RC_ASSERT(m < n);
+    RC_ASSERT(idx[m] == i);
+    RC_ASSERT(std::memcmp(&out[m], &r.segment, sizeof r.segment) == 0);
+    ++m;
+  }
+  RC_ASSERT(m == n);
+}
+
 }  // namespace
 
 #define CLIPKIT_KERNEL_PROPS(NAME)         \
@@ -175,6 +203,13 @@ CLIPKIT_KERNEL_PROPS(swapping_endpoints_gives_the_same_set)
 CLIPKIT_KERNEL_PROPS(convex_matches_oracle)
 CLIPKIT_KERNEL_PROPS(convex_window_validation_matches_oracle)
 CLIPKIT_KERNEL_PROPS(homogeneous_matches_oracle)
+
+RC_GTEST_PROP(LineClipFloat, batch_equals_one_by_one, ()) {
+  batch_equals_one_by_one<ck::FloatKernel>();
+}
+RC_GTEST_PROP(LineClipFixed, batch_equals_one_by_one, ()) {
+  batch_equals_one_by_one<ck::FixedKernel>();
+}
 
 RC_GTEST_PROP(LineClip, kernels_decide_alike, ()) {
   kernels_decide_alike();

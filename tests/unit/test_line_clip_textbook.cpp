@@ -2,8 +2,13 @@
 // algorithm and kernel, plus the degenerate cases and bad-input errors.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <random>
+#include <span>
+#include <vector>
 
 #include "clipkit/clipkit.hpp"
 #include "clipkit/oracle/line_oracle.hpp"
@@ -273,6 +278,95 @@ TEST(BatchClip, MatchesSingleClipsAndValidatesFirst) {
     EXPECT_EQ(std::string(e.what()), "segment 3: coordinate nan is not a number");
   }
   for (const auto& s : out) EXPECT_EQ(s, ck::Segment2<double>{});  // nothing half-written
+}
+
+// The float batch clip decides four segments at a time in vector registers;
+// on every instruction set the processor has, its output must be the scalar
+// Liang-Barsky clipper's, bit for bit (signed zeros included), with the same
+// survivors and indices. The inputs mix uniform data, half-integer grid
+// points (endpoints on the window's edges and corners, axis-parallel and
+// point segments: the lanes the scalar clipper must take over) and scales
+// from 2^-60 to 2^60 (where the interpolation's certificate fails).
+TEST(BatchClip, EveryInstructionSetEqualsTheScalarClipperBitForBit) {
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  std::uniform_int_distribution<int> grid(-3, 3), pick(0, 9);
+  const double special[] = {-1, 1, 0, -0.0, 0.5, -2, 2, 0x1p-150, 3, -0x1p-199};
+  std::vector<ck::Segment2<double>> in;
+  for (int i = 0; i < 200003; ++i) {  // not a multiple of 4: the scalar tail too
+    ck::Segment2<double> g;
+    for (double* c : {&g.a.x, &g.a.y, &g.b.x, &g.b.y}) {
+      switch (i % 4) {
+        case 0:
+          *c = u(rng);
+          break;
+        case 1:
+          *c = grid(rng) * 0.5;
+          break;
+        case 2:
+          *c = pick(rng) < 4 ? special[pick(rng)] : u(rng);
+          break;
+        default:
+          *c = std::ldexp(u(rng), grid(rng) * 20);
+      }
+    }
+    if (i % 7 == 0) g.b = g.a;
+    if (i % 11 == 0) g.b.y = g.a.y;
+    in.push_back(g);
+  }
+  auto bits = [](const ck::Segment2<double>& s) {
+    std::array<std::uint64_t, 4> b{};
+    std::memcpy(b.data(), &s, sizeof b);
+    return b;
+  };
+  struct Isa {
+    ck::detail::LineBatchIsa isa;
+    bool present;
+  };
+  const Isa isas[] = {{ck::detail::LineBatchIsa::scalar, true},
+                      {ck::detail::LineBatchIsa::avx2, __builtin_cpu_supports("avx2") != 0},
+                      {ck::detail::LineBatchIsa::avx512,
+                       __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq")}};
+  const ck::Box2<double> windows[] = {{-1, -1, 1, 1}, {0, 0, 1, 0.5}, {-1e-50, -1, 1e50, 1e-10}};
+  int tested = 0;
+  for (const auto& [isa, present] : isas) {
+    if (!present) continue;
+    ++tested;
+    ck::detail::set_line_batch_isa(isa);
+    for (const auto& w : windows) {
+      std::vector<ck::Segment2<double>> out(in.size());
+      std::vector<std::uint32_t> idx(in.size());
+      const std::size_t n =
+          ck::clip(std::span<const ck::Segment2<double>>(in), w,
+                   std::span<ck::Segment2<double>>(out), std::span<std::uint32_t>(idx));
+      std::size_t m = 0, mismatches = 0;
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        const auto r = ck::liang_barsky<ck::FloatKernel>(in[i], w);
+        if (r.status == ClipStatus::rejected) continue;
+        if (m < n && (idx[m] != i || bits(out[m]) != bits(r.segment)) && ++mismatches <= 3)
+          ADD_FAILURE() << "isa " << int(isa) << ": segment " << i << " differs";
+        ++m;
+      }
+      EXPECT_EQ(n, m) << "isa " << int(isa);
+      EXPECT_EQ(mismatches, 0u) << "isa " << int(isa);
+    }
+    // The vectorized validation: a bad value anywhere in a block of four, or
+    // in the tail, is found and named.
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), 0x1p-201, -0x1p201,
+                             std::numeric_limits<double>::infinity()}) {
+      for (const std::size_t at : {std::size_t(0), std::size_t(5), in.size() - 1}) {
+        auto copy = in;
+        copy[at].b.y = bad;
+        std::vector<ck::Segment2<double>> out(copy.size());
+        EXPECT_THROW(ck::clip(std::span<const ck::Segment2<double>>(copy), windows[0],
+                              std::span<ck::Segment2<double>>(out)),
+                     ck::InvalidInput)
+            << bad << " at " << at;
+      }
+    }
+  }
+  ck::detail::set_line_batch_isa(ck::detail::LineBatchIsa::automatic);
+  EXPECT_GE(tested, 1);
 }
 
 TEST(Homogeneous, ClipsBeforeDivision) {

@@ -15,25 +15,6 @@
 
 namespace clipkit {
 
-// Outcode bits b0 b1 b2 b3 of the seed: above, below, right, left.
-enum Outcode : std::uint8_t {
-  kInside = 0,
-  kAbove = 1,  // y > ymax
-  kBelow = 2,  // y < ymin
-  kRight = 4,  // x > xmax
-  kLeft = 8,   // x < xmin
-};
-
-template <Kernel K>
-std::uint8_t outcode(const typename K::Point& p, const Box2<typename K::FT>& w) {
-  std::uint8_t c = kInside;
-  if (K::compare(p.y, w.ymax) > 0) c |= kAbove;
-  if (K::compare(p.y, w.ymin) < 0) c |= kBelow;
-  if (K::compare(p.x, w.xmax) > 0) c |= kRight;
-  if (K::compare(p.x, w.xmin) < 0) c |= kLeft;
-  return c;
-}
-
 template <Kernel K>
 LineClipResult<K> cohen_sutherland(const Segment2<typename K::FT>& s,
                                    const Box2<typename K::FT>& w) {

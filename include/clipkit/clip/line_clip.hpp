@@ -93,6 +93,20 @@ HClipResult<K> clip(const HSegment<T>& s) {
 // written.
 std::size_t clip(std::span<const Segment2<double>> in, const Box2<double>& w,
                  std::span<Segment2<double>> out, std::span<std::uint32_t> kept = {});
+
+namespace detail {
+// The float batch clip's instruction set: chosen at run time (AVX-512VL where
+// the processor has it, else AVX2, else the scalar loop); tests force each to
+// compare them. Forcing one the processor lacks is the caller's error.
+enum class LineBatchIsa : std::uint8_t { automatic, scalar, avx2, avx512 };
+void set_line_batch_isa(LineBatchIsa isa);
+LineBatchIsa line_batch_isa();
+// FloatKernel::in_domain of every coordinate, vectorized.
+bool float_segments_in_domain(std::span<const Segment2<double>> in);
+// The unchecked float batch loop (src/clip/line_batch.cpp); kept may be null.
+std::size_t clip_float_batch(std::span<const Segment2<double>> in, const Box2<double>& w,
+                             Segment2<double>* out, std::uint32_t* kept);
+}  // namespace detail
 std::size_t clip(std::span<const Segment2<std::int32_t>> in, const Box2<std::int32_t>& w,
                  std::span<Segment2<std::int32_t>> out, std::span<std::uint32_t> kept = {});
 

@@ -4,7 +4,33 @@
 // results in every kernel.
 #pragma once
 
+#include <cstdint>
+
 #include "clipkit/clip/line_result.hpp"
+
+namespace clipkit {
+
+// Outcode bits b0 b1 b2 b3 of the seed: above, below, right, left.
+enum Outcode : std::uint8_t {
+  kInside = 0,
+  kAbove = 1,  // y > ymax
+  kBelow = 2,  // y < ymin
+  kRight = 4,  // x > xmax
+  kLeft = 8,   // x < xmin
+};
+
+// Four exact comparisons, combined without a branch (on random data each is a
+// coin flip).
+template <Kernel K>
+CLIPKIT_ALWAYS_INLINE std::uint8_t outcode(const typename K::Point& p,
+                                           const Box2<typename K::FT>& w) {
+  return static_cast<std::uint8_t>(unsigned(K::compare(p.y, w.ymax) > 0) * kAbove |
+                                   unsigned(K::compare(p.y, w.ymin) < 0) * kBelow |
+                                   unsigned(K::compare(p.x, w.xmax) > 0) * kRight |
+                                   unsigned(K::compare(p.x, w.xmin) < 0) * kLeft);
+}
+
+}  // namespace clipkit
 
 namespace clipkit::detail {
 
@@ -13,7 +39,7 @@ template <Kernel K>
 struct RectHit {
   const typename K::FT* xb = nullptr;
   const typename K::FT* yb = nullptr;
-  bool any() const { return xb || yb; }
+  bool any() const { return (xb != nullptr) | (yb != nullptr); }  // (no short-circuit branch)
 };
 
 template <Kernel K>
@@ -31,14 +57,20 @@ typename K::Param param_of_point_on_line(const typename K::Point& p, const typen
   return K::compare(p.x, q.x) != 0 ? K::param_x(p, q, r.x) : K::param_y(p, q, r.y);
 }
 
+// The endpoint on boundary h of segment pq and its parameter; a corner (both
+// set, rare) is the corner itself. (Selecting the axis's operands instead of
+// branching on it measured slower: the branch is cheaper than the longer
+// dependency chain.)
 template <Kernel K>
 CLIPKIT_ALWAYS_INLINE void build_hit(const typename K::Point& p, const typename K::Point& q,
                                      const RectHit<K>& h, const Box2<typename K::FT>& w,
                                      typename K::Point& out, typename K::Param& t) {
-  if (h.xb && h.yb) {
+  if (h.xb && h.yb) [[unlikely]] {
     out = {*h.xb, *h.yb};
     t = param_of_point_on_line<K>(p, q, out);
-  } else if (h.xb) {
+    return;
+  }
+  if (h.xb) {
     out = {*h.xb, clamp_kernel<K>(K::y_at_x(p, q, *h.xb), w.ymin, w.ymax)};
     t = K::param_x(p, q, *h.xb);
   } else {
@@ -50,6 +82,16 @@ CLIPKIT_ALWAYS_INLINE void build_hit(const typename K::Point& p, const typename 
 template <Kernel K>
 LineClipResult<K> rejected_clip(const Segment2<typename K::FT>& s) {
   LineClipResult<K> r;
+  r.segment = s;
+  return r;
+}
+
+template <Kernel K>
+LineClipResult<K> accepted_clip(const Segment2<typename K::FT>& s) {
+  LineClipResult<K> r;
+  r.status = ClipStatus::accepted;
+  r.t0 = typename K::Param(0);
+  r.t1 = typename K::Param(1);
   r.segment = s;
   return r;
 }

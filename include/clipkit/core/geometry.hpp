@@ -2,7 +2,10 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <compare>
+#include <cstdint>
+#include <type_traits>
 
 // Hot inner-loop helpers are forced inline: the compiler's heuristics keep them
 // out of line inside the (large) explicitly instantiated algorithms.
@@ -13,6 +16,29 @@
 #endif
 
 namespace clipkit {
+
+// c ? a : b without a branch, for pointers, integers and doubles: on random
+// data such choices are coin flips, and a mispredicted branch costs more than
+// computing both sides. (Compilers turn a plain ?: into a branch more often
+// than not.)
+template <class T>
+CLIPKIT_ALWAYS_INLINE T select(bool c, T a, T b) {
+  if constexpr (std::is_pointer_v<T>) {
+    const std::uintptr_t m = -std::uintptr_t(c);
+    return reinterpret_cast<T>((reinterpret_cast<std::uintptr_t>(a) & m) |
+                               (reinterpret_cast<std::uintptr_t>(b) & ~m));
+  } else if constexpr (std::is_floating_point_v<T>) {
+    static_assert(sizeof(T) == sizeof(std::uint64_t));
+    const std::uint64_t m = -std::uint64_t(c);
+    return std::bit_cast<T>((std::bit_cast<std::uint64_t>(a) & m) |
+                            (std::bit_cast<std::uint64_t>(b) & ~m));
+  } else {
+    static_assert(std::is_integral_v<T>);
+    using U = std::make_unsigned_t<T>;
+    const U m = -U(c);
+    return static_cast<T>((U(a) & m) | (U(b) & ~m));
+  }
+}
 
 // 128-bit integers for exact fixed-point predicates (GCC and Clang).
 __extension__ typedef __int128 int128;

@@ -171,8 +171,9 @@ struct FloatKernel {
   static HP hpoint(const HP& p, const HP& q, int plane);
   static double hparam(const HP& p, const HP& q, int plane);
 
- private:
-  // The v-coordinate at u on the line through (u1, v1), (u2, v2).
+  // The v-coordinate at u on the line through (u1, v1), (u2, v2) (u1 != u2,
+  // u between them): y_at_x with the points as given, x_at_y with their
+  // coordinates swapped. (src/clip/line_batch.cpp repeats it on vectors.)
   static double coord_at(double u1, double v1, double u2, double v2, double u) {
     // Canonical order (direction-independent result), then interpolate from the
     // end nearer to u (|t| <= 1/2; t = 0 exactly at an endpoint). Selects, not
@@ -196,13 +197,19 @@ struct FloatKernel {
       return clamp_between(vt, v1, v2);
     return clamp_between(coord_at_exact(au, av, bu, bv, u), v1, v2);
   }
+  // (x - a) / (b - a) with three roundings: |error| <= 3u|t| + O(u^2).
+  static double param_at(double a, double b, double x) { return (x - a) / (b - a); }
+  // Predicates and constructions are a few machine operations, allocation-free:
+  // an algorithm may evaluate one it might not need rather than branch on
+  // data to skip it.
+  static constexpr bool kCheapPredicates = true;
+
+ private:
   static double clamp_between(double v, double a, double b) {
     return std::clamp(v, std::min(a, b), std::max(a, b));
   }
   // v1 + (u - u1)(v2 - v1)/(u2 - u1) from exact expansions, one final rounding.
   static double coord_at_exact(double u1, double v1, double u2, double v2, double u);
-  // (x - a) / (b - a) with three roundings: |error| <= 3u|t| + O(u^2).
-  static double param_at(double a, double b, double x) { return (x - a) / (b - a); }
 };
 
 // ---------------------------------------------------------------------------
@@ -269,12 +276,10 @@ struct FixedKernel {
   static std::int32_t x_at_y(Point p, Point q, std::int32_t y) {
     return coord_at(p.y, p.x, q.y, q.x, y);
   }
-  static double param_x(Point p, Point q, std::int32_t x) {
-    return double(i64(x) - p.x) / double(i64(q.x) - p.x);  // both exact doubles: one rounding
-  }
-  static double param_y(Point p, Point q, std::int32_t y) {
-    return double(i64(y) - p.y) / double(i64(q.y) - p.y);
-  }
+  static double param_x(Point p, Point q, std::int32_t x) { return param_at(p.x, q.x, x); }
+  static double param_y(Point p, Point q, std::int32_t y) { return param_at(p.y, q.y, y); }
+  // (x - a) / (b - a): both differences are exact doubles, so one rounding.
+  static double param_at(i64 a, i64 b, i64 x) { return double(x - a) / double(b - a); }
   static Point intersect_lines(Point p, Point q, Point a, Point b);
   static Point crossing_point(Point p, Point q, Point a, Point b) {
     return intersect_lines(p, q, a, b);
@@ -286,16 +291,23 @@ struct FixedKernel {
   // Correctly rounded n/d for any int128 pair.
   static double ratio_to_double(i128 n, i128 d);
 
- private:
+  // The v-coordinate at u on the line through (u1, v1), (u2, v2) (u1 != u2,
+  // u between them), rounded to the nearest grid unit, ties to even.
   static std::int32_t coord_at(i64 u1, i64 v1, i64 u2, i64 v2, i64 u) {
-    if (u1 > u2) {
-      std::swap(u1, u2);
-      std::swap(v1, v2);
-    }
-    const i128 den = u2 - u1;
-    const i128 num = i128(v1) * den + i128(u - u1) * (v2 - v1);
+    const bool swap = u1 > u2;  // on random data a coin flip
+    const i64 a = select(swap, u2, u1), av = select(swap, v2, v1);
+    const i64 b = select(swap, u1, u2), bv = select(swap, v1, v2);
+    const i64 den = b - a;  // in (0, 2^32)
+    // 0 <= u - a <= den. With den < 2^30 and |av|, |bv - av| < 2^31 both
+    // products are below 2^61 and the numerator fits int64.
+    const i64 du = u - a, dv = bv - av;
+    constexpr i64 k30 = i64(1) << 30, k31 = i64(1) << 31;
+    if ((den < k30) & (dv < k31) & (dv > -k31) & (av < k31) & (av > -k31)) [[likely]]
+      return static_cast<std::int32_t>(round_div_nearest_even_i64(av * den + du * dv, den));
+    const i128 num = i128(av) * den + i128(du) * dv;
     return static_cast<std::int32_t>(round_div_nearest_even(num, den));
   }
+  static constexpr bool kCheapPredicates = true;  // see FloatKernel
 };
 
 // ---------------------------------------------------------------------------
@@ -370,6 +382,8 @@ struct ExactKernel {
   static Rational coord_at(const Rational& u1, const Rational& v1, const Rational& u2,
                            const Rational& v2, const Rational& u);
   static Rational param_at(const Rational& a, const Rational& b, const Rational& x);
+  // Every predicate may allocate: algorithms evaluate only those they need.
+  static constexpr bool kCheapPredicates = false;
   static Point intersect_lines(const Point& p, const Point& q, const Point& a, const Point& b);
   static Point crossing_point(const Point& p, const Point& q, const Point& a, const Point& b) {
     return intersect_lines(p, q, a, b);
@@ -389,6 +403,7 @@ concept Kernel = requires(typename K::FT a, typename K::Point p, typename K::HP 
   { K::y_at_x(p, p, a) } -> std::convertible_to<typename K::FT>;
   { K::x_at_y(p, p, a) } -> std::convertible_to<typename K::FT>;
   { K::param_x(p, p, a) } -> std::convertible_to<typename K::Param>;
+  { K::kCheapPredicates } -> std::convertible_to<bool>;
   { K::intersect_lines(p, p, p, p) } -> std::convertible_to<typename K::Point>;
   { K::param_line(p, p, p, p) } -> std::convertible_to<typename K::Param>;
   { K::hpoint(h, h, 0) } -> std::convertible_to<typename K::HP>;

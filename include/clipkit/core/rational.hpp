@@ -94,21 +94,26 @@ constexpr T ceil_div(T n, T d) {
   return (n % d != 0 && n > 0) ? q + 1 : q;
 }
 
+// Nearest integer to n/d for 0 < d < 2^62 and |n| < 2^63, ties to even.
+// Branch-free after the division (on random data the sign of the remainder
+// and the rounding direction are coin flips).
+inline std::int64_t round_div_nearest_even_i64(std::int64_t n, std::int64_t d) {
+  std::int64_t q = n / d, r = n % d;  // truncation toward zero
+  const std::int64_t neg = r >> 63;   // -1 when r < 0
+  q += neg;
+  r += d & neg;  // now floor division: 0 <= r < d
+  const std::int64_t twice = 2 * r;
+  return q + (std::int64_t(twice > d) | (std::int64_t(twice == d) & (q & 1)));
+}
+
 // Nearest integer to num/den (den != 0), ties to even. Exact for all inputs.
 inline int128 round_div_nearest_even(int128 num, int128 den) {
   // 64-bit fast path: the common case in the fixed kernel, and much cheaper
   // than a 128-bit division.
   constexpr int128 k62 = int128(1) << 62;
-  if (num > -k62 && num < k62 && den > 0 && den < k62) {
-    const std::int64_t n = static_cast<std::int64_t>(num), d = static_cast<std::int64_t>(den);
-    std::int64_t q = n / d, r = n % d;
-    if (r < 0) {
-      q -= 1;
-      r += d;
-    }
-    if (2 * r > d || (2 * r == d && (q & 1) != 0)) q += 1;
-    return q;
-  }
+  if (num > -k62 && num < k62 && den > 0 && den < k62)
+    return round_div_nearest_even_i64(static_cast<std::int64_t>(num),
+                                      static_cast<std::int64_t>(den));
   if (den < 0) {
     num = -num;
     den = -den;
