@@ -49,15 +49,33 @@ LineAlgorithm parse_line_algorithm(std::string_view name) {
 
 namespace {
 
-template <Kernel K>
-bool segment_in_domain(const Segment2<typename K::FT>& s) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    return (int(FloatKernel::in_domain(s.a.x)) & int(FloatKernel::in_domain(s.a.y)) &
-            int(FloatKernel::in_domain(s.b.x)) & int(FloatKernel::in_domain(s.b.y))) != 0;
-  } else {
-    return (int(s.a.x >= -FixedKernel::kMaxUnits) & int(s.a.y >= -FixedKernel::kMaxUnits) &
-            int(s.b.x >= -FixedKernel::kMaxUnits) & int(s.b.y >= -FixedKernel::kMaxUnits)) != 0;
+// Per kernel (by coordinate type, not by a branch on the kernel): whether
+// every coordinate of a batch is in the kernel's domain, and the unchecked
+// loop. The float kernel's are vectorized (src/clip/line_batch.cpp).
+bool all_in_domain(std::span<const Segment2<double>> in) {
+  return detail::float_segments_in_domain(in);
+}
+bool all_in_domain(std::span<const Segment2<std::int32_t>> in) {
+  bool ok = true;
+  for (const auto& s : in)
+    ok &= (int(s.a.x >= -FixedKernel::kMaxUnits) & int(s.a.y >= -FixedKernel::kMaxUnits) &
+           int(s.b.x >= -FixedKernel::kMaxUnits) & int(s.b.y >= -FixedKernel::kMaxUnits)) != 0;
+  return ok;
+}
+std::size_t clip_all(std::span<const Segment2<double>> in, const Box2<double>& w,
+                     Segment2<double>* out, std::uint32_t* kept) {
+  return detail::clip_float_batch(in, w, out, kept);
+}
+std::size_t clip_all(std::span<const Segment2<std::int32_t>> in, const Box2<std::int32_t>& w,
+                     Segment2<std::int32_t>* out, std::uint32_t* kept) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const LineClipResult<FixedKernel> r = liang_barsky<FixedKernel>(in[i], w);
+    out[n] = r.segment;  // overwritten by the next survivor if this one is rejected
+    if (kept) kept[n] = static_cast<std::uint32_t>(i);
+    n += r.status != ClipStatus::rejected;
   }
+  return n;
 }
 
 template <Kernel K>
@@ -72,24 +90,10 @@ std::size_t clip_batch(std::span<const Segment2<typename K::FT>> in, const Box2<
                        " entries, input has " + std::to_string(in.size()));
   // One branch-free pass decides validity; only a failing batch pays for the
   // per-segment check that names the first bad segment.
-  bool ok = true;
-  if constexpr (std::is_same_v<K, FloatKernel>)
-    ok = detail::float_segments_in_domain(in);
-  else
-    for (const auto& s : in) ok &= segment_in_domain<K>(s);
-  if (!ok)
+  if (!all_in_domain(in))
     for (std::size_t i = 0; i < in.size(); ++i)
       validate_segment<K>(in[i], "segment " + std::to_string(i + 1));
-  if constexpr (std::is_same_v<K, FloatKernel>)  // the vectorized loop: the float kernel's only
-    return detail::clip_float_batch(in, w, out.data(), kept.empty() ? nullptr : kept.data());
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const LineClipResult<K> r = liang_barsky<K>(in[i], w);
-    out[n] = r.segment;  // overwritten by the next survivor if this one is rejected
-    if (!kept.empty()) kept[n] = static_cast<std::uint32_t>(i);
-    n += r.status != ClipStatus::rejected;
-  }
-  return n;
+  return clip_all(in, w, out.data(), kept.empty() ? nullptr : kept.data());
 }
 
 }  // namespace
