@@ -15,6 +15,7 @@
 
 #include "clipkit/clip/boolean.hpp"
 #include "clipkit/clip/simple_rings.hpp"
+#include "clipkit/core/workspace.hpp"
 
 namespace clipkit {
 
@@ -273,6 +274,33 @@ class Clipper {
 
   // Split mode: the pieces of the loaded polygon inside the window.
   MultiPolygon<FT> split();
+
+  // Releases the working buffers (not the window) when together they exceed
+  // a quarter of the thread's workspace budget (core/workspace.hpp): a
+  // thread keeps its buffers between calls on small polygons, and nothing
+  // large after a call on a big one.
+  void trim() {
+    const std::size_t vx = abuf_.capacity() + ring_buf_.capacity() + kept_.capacity() +
+                           pipe_tmp_.capacity() + clean_tmp_.capacity() + jv_.capacity();
+    const std::size_t words = order_.capacity() + next_arc_.capacity() + stack_.capacity() +
+                              outer_ids_.capacity() + hole_ids_.capacity() + jedge_.capacity() +
+                              jstart_.capacity() + jends_.capacity() + jfill_.capacity() +
+                              cov_.capacity();
+    const std::size_t bytes =
+        vx * sizeof(Vx) + words * sizeof(std::size_t) + arcs_.capacity() * sizeof(Arc) +
+        bedges_.capacity() * sizeof(BEdge) + refs_.capacity() * sizeof(JRef) +
+        kept_rings_.capacity() * sizeof(KeptRing) + keys_.capacity() * sizeof(Key) +
+        pts_.capacity() * sizeof(Point) +
+        (jid_.capacity() + nxt_.capacity() + ring_begin_.capacity()) * sizeof(std::int32_t) +
+        out_taken_.capacity() + stacked_.capacity() + side_.capacity() + skip_.capacity() +
+        ring_is_hole_.capacity() / 8;
+    if (bytes <= workspace_budget() / 4) return;
+    auto release = [](auto&... v) { ((v = std::remove_reference_t<decltype(v)>{}), ...); };
+    release(abuf_, ring_buf_, kept_, pipe_tmp_, clean_tmp_, jv_, order_, next_arc_, stack_,
+            outer_ids_, hole_ids_, jedge_, jstart_, jends_, jfill_, cov_, arcs_, bedges_, refs_,
+            kept_rings_, keys_, pts_, jid_, nxt_, ring_begin_, out_taken_, stacked_, side_, skip_,
+            ring_is_hole_);
+  }
 
   // Exact point of a vertex (for fallbacks).
   Point2<Rational> exact(const Vx& v) const {
@@ -562,12 +590,71 @@ class Clipper {
     return inside ? 1 : -1;
   }
 
+  // ----- split mode's steps (see split()) -----
+
+  // Arcs: chains and boundary intervals, vertices [begin, end) of abuf_
+  // (from the start junction vertex to the end junction vertex).
+  struct Arc {
+    std::size_t begin = 0, end = 0;
+    std::int32_t j0 = -1, j1 = -1;
+    std::size_t r0 = 0, r1 = 0;  // chains: the junction refs of their ends
+    bool used = false;
+  };
+  // An edge along the window boundary, between two junction refs.
+  struct BEdge {
+    std::size_t ru, rv;
+    std::int32_t line;
+  };
+  // A junction ref: a boundary-edge endpoint or a window-boundary vertex of
+  // a chain, located on the window boundary.
+  struct JRef {
+    std::size_t edge;
+    int corner;  // 1: the corner starting `edge`; 0: inside the edge
+    Vx v;
+  };
+  // A finished ring: vertices [begin, end) of kept_.
+  struct KeptRing {
+    std::size_t begin, end;
+    bool outer;
+  };
+  JRef corner_ref(std::size_t c) const {
+    return JRef{c, 1, Vx{win_[c], kNoLine, kNoLine, kNoLine, 1}};
+  }
+  // The corner shared by window lines f and e (adjacent).
+  std::size_t shared_corner(std::size_t f, std::size_t e) const {
+    return (f + 1) % win_.size() == e ? e : f;
+  }
+  void keep_ring(const VRing& r, bool outer) {
+    kept_rings_.push_back({kept_.size(), kept_.size() + r.size(), outer});
+    kept_.insert(kept_.end(), r.begin(), r.end());
+  }
+  JRef locate(const Vx& v, std::int32_t line) const;
+  std::pair<int, int> along_axis(std::size_t e) const;
+  int ref_cmp(std::size_t a, std::size_t b) const;
+  Dir ray_dir(std::size_t code) const;
+  void cut_into_arcs();                    // step 1
+  std::int32_t order_junctions();          // step 2
+  void add_boundary_arcs(std::int32_t J);  // step 3
+  void link_arcs(std::int32_t J);          // step 4
+  void trace_rings();                      // step 5
+  MultiPolygon<FT> assemble_pieces();      // step 6
+
   std::vector<Point> win_;
   bool rect_ = false;
   double win_mag_ = 0;
   // Scratch buffers of split(), kept between calls.
-  VRing abuf_, ring_buf_;
+  VRing abuf_, ring_buf_, kept_;
   mutable VRing pipe_tmp_, clean_tmp_;
+  std::vector<Arc> arcs_;
+  std::vector<BEdge> bedges_;
+  std::vector<JRef> refs_;
+  std::vector<KeptRing> kept_rings_;
+  std::vector<std::size_t> order_, next_arc_, stack_, outer_ids_, hole_ids_;
+  std::vector<std::int32_t> jid_;
+  std::vector<Vx> jv_;              // representative vertex of each junction
+  std::vector<std::size_t> jedge_;  // window edge of the interval starting there
+  std::vector<long> cov_;
+  std::vector<char> out_taken_, stacked_;
   std::vector<std::size_t> jstart_, jends_, jfill_;
   struct Key {
     double pos, err;  // position along the window edge and its rounding bound
@@ -647,66 +734,64 @@ void Clipper<K>::cleanup(VRing& r, bool boundary_dirs) const {
   r.swap(s);
 }
 
+// Split mode, in six steps over the clipper's buffers (kept between calls,
+// so a call allocates only its output): the pipeline cuts the rings into
+// arcs (1), the arcs' ends on the window boundary become junctions (2), the
+// boundary between junctions gets arcs by its net coverage (3), the arcs are
+// linked at every junction (4) and traced into rings (5), and the holes go
+// into the pieces that contain them (6). A polygon none of whose rings
+// reaches the window boundary skips steps 2 to 5.
 template <Kernel K>
 MultiPolygon<typename K::FT> Clipper<K>::split() {
-  const std::size_t m = win_.size();
-  // Arcs: chains and boundary intervals, vertices [begin, end) of abuf
-  // (from the start junction vertex to the end junction vertex).
-  struct Arc {
-    std::size_t begin = 0, end = 0;
-    std::int32_t j0 = -1, j1 = -1;
-    std::size_t r0 = 0, r1 = 0;  // chains: the junction refs of their ends
-    bool used = false;
-  };
-  VRing& abuf = abuf_;
-  abuf.clear();
-  struct BEdge {
-    std::size_t ru, rv;  // junction refs of its ends
-    std::int32_t line;
-  };
-  std::vector<VRing> outers, holes;
-  std::vector<Arc> arcs;
-  std::vector<BEdge> bedges;
-  // Junction refs: boundary-edge endpoints and window-boundary vertices of
-  // chains, located on the window boundary (see locate below).
-  struct JRef {
-    std::size_t edge;
-    int corner;  // 1: the corner starting `edge`; 0: inside the edge
-    Vx v;
-  };
-  std::vector<JRef> refs;
-  auto corner_ref = [&](std::size_t c) {
-    return JRef{c, 1, Vx{win_[c], kNoLine, kNoLine, kNoLine, 1}};
-  };
-  // The corner shared by window lines f and e (adjacent).
-  auto shared_corner = [&](std::size_t f, std::size_t e) { return (f + 1) % m == e ? e : f; };
-  auto locate = [&](const Vx& v, std::int32_t line) {
-    const std::size_t e = static_cast<std::size_t>(~line);
-    const std::size_t e1 = (e + 1) % m;
-    if (v.b == kNoLine) {
-      for (std::size_t c : {e, e1})
-        if (K::compare(v.p.x, win_[c].x) == 0 && K::compare(v.p.y, win_[c].y) == 0)
-          return corner_ref(c);
-      return JRef{e, 0, v};
-    }
-    const std::size_t fb = static_cast<std::size_t>(~v.b);
-    if (v.a < 0) return corner_ref(shared_corner(static_cast<std::size_t>(~v.a), fb));
-    if (fb != e) return corner_ref(shared_corner(fb, e));  // on two window lines
-    // On window line e: a corner iff line a passes through it.
-    for (std::size_t c : {e, e1})
-      if (orient<K>(la(v.a), lb(v.a), win_[c]) == 0) return corner_ref(c);
-    return JRef{e, 0, v};
-  };
-  auto add_ref = [&](const Vx& v, std::int32_t line) {
-    refs.push_back(locate(v, line));
-    return refs.size() - 1;
-  };
-  auto boundary_line = [](const Vx& v) { return v.b != kNoLine ? v.b : v.on; };
+  abuf_.clear();
+  arcs_.clear();
+  bedges_.clear();
+  refs_.clear();
+  kept_.clear();
+  kept_rings_.clear();
+  cut_into_arcs();
+  if (!arcs_.empty() || !bedges_.empty()) {
+    const auto junctions = order_junctions();
+    add_boundary_arcs(junctions);
+    link_arcs(junctions);
+    trace_rings();
+  }
+  return assemble_pieces();
+}
 
-  // 1. The pipeline on every ring; rings that never touch the window boundary
-  // are kept whole, the others are cut into chains (runs of edges inside the
-  // window between window-boundary vertices) and boundary edges (along a
-  // window edge).
+// The window-boundary location of v, which lies on window line `line`: a
+// corner, or a point inside window edge ~line.
+template <Kernel K>
+auto Clipper<K>::locate(const Vx& v, std::int32_t line) const -> JRef {
+  const std::size_t m = win_.size();
+  const std::size_t e = static_cast<std::size_t>(~line);
+  const std::size_t e1 = (e + 1) % m;
+  if (v.b == kNoLine) {
+    for (std::size_t c : {e, e1})
+      if (K::compare(v.p.x, win_[c].x) == 0 && K::compare(v.p.y, win_[c].y) == 0)
+        return corner_ref(c);
+    return JRef{e, 0, v};
+  }
+  const std::size_t fb = static_cast<std::size_t>(~v.b);
+  if (v.a < 0) return corner_ref(shared_corner(static_cast<std::size_t>(~v.a), fb));
+  if (fb != e) return corner_ref(shared_corner(fb, e));  // on two window lines
+  // On window line e: a corner iff line a passes through it.
+  for (std::size_t c : {e, e1})
+    if (orient<K>(la(v.a), lb(v.a), win_[c]) == 0) return corner_ref(c);
+  return JRef{e, 0, v};
+}
+
+// 1. The pipeline on every ring; rings that never touch the window boundary
+// are kept whole, the others are cut into chains (runs of edges inside the
+// window between window-boundary vertices) and boundary edges (along a
+// window edge).
+template <Kernel K>
+void Clipper<K>::cut_into_arcs() {
+  auto boundary_line = [](const Vx& v) { return v.b != kNoLine ? v.b : v.on; };
+  auto add_ref = [&](const Vx& v, std::int32_t line) {
+    refs_.push_back(locate(v, line));
+    return refs_.size() - 1;
+  };
   for (std::size_t r = 0; r < num_rings(); ++r) {
     VRing& ring = ring_buf_;
     input_ring(r, ring);
@@ -720,11 +805,11 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     for (std::size_t i = 0; i < n && first == n; ++i)
       if (ring[i].out < 0 || boundary_line(ring[i]) != kNoLine) first = i;
     if (first == n) {
-      (ring_is_hole(r) ? holes : outers).push_back(ring);
+      keep_ring(ring, !ring_is_hole(r));
       continue;
     }
     std::rotate(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(first), ring.end());
-    // ring[0] is on the window boundary. Walk the ring once; `at_ref` is the
+    // ring[0] is on the window boundary. Walk the ring once; `here` is the
     // junction ref of the current vertex when it is on the boundary.
     std::size_t start_ref = 0, first_ref = 0;
     std::size_t chain_begin = 0;
@@ -735,182 +820,204 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
       if (i == n) {
         here = first_ref;
       } else if (i > 0 && ring[i - 1].out < 0) {
-        here = bedges.back().rv;  // the end of the boundary edge just walked
+        here = bedges_.back().rv;  // the end of the boundary edge just walked
       } else if (v.out < 0 || boundary_line(v) != kNoLine) {
         here = add_ref(v, v.out < 0 && boundary_line(v) == kNoLine ? v.out : boundary_line(v));
       }
       if (i == 0) first_ref = here;
       if (here != SIZE_MAX && in_chain) {
-        abuf.push_back(v);
+        abuf_.push_back(v);
         Arc a;
         a.begin = chain_begin;
-        a.end = abuf.size();
+        a.end = abuf_.size();
         a.r0 = start_ref;
         a.r1 = here;
-        arcs.push_back(a);
+        arcs_.push_back(a);
         in_chain = false;
       }
       if (i == n) break;
       if (v.out < 0) {
         const std::size_t rv = add_ref(ring[i + 1 == n ? 0 : i + 1], v.out);
-        bedges.push_back({here, rv, v.out});
+        bedges_.push_back({here, rv, v.out});
       } else {
         if (!in_chain) {
           start_ref = here;
-          chain_begin = abuf.size();
+          chain_begin = abuf_.size();
           in_chain = true;
         }
-        abuf.push_back(v);
+        abuf_.push_back(v);
       }
     }
   }
+}
 
-  // 2. Junctions: the refs and the window corners, sorted counter-clockwise
-  // from corner 0 and merged where they coincide.
-  for (std::size_t c = 0; c < m; ++c) refs.push_back(corner_ref(c));
-  auto along_axis = [&](std::size_t e) {
-    const Point& a = win_[e];
-    const Point& b = win_[(e + 1) % m];
-    const int cx = K::compare(b.x, a.x);
-    return cx != 0 ? std::pair<int, int>{0, cx} : std::pair<int, int>{1, K::compare(b.y, a.y)};
-  };
+// The axis along window edge e and the sense (+1 / -1) in which the
+// counter-clockwise walk moves along it.
+template <Kernel K>
+std::pair<int, int> Clipper<K>::along_axis(std::size_t e) const {
+  const Point& a = win_[e];
+  const Point& b = win_[(e + 1) % win_.size()];
+  const int cx = K::compare(b.x, a.x);
+  return cx != 0 ? std::pair<int, int>{0, cx} : std::pair<int, int>{1, K::compare(b.y, a.y)};
+}
+
+// Counter-clockwise order of junction refs a and b from corner 0 (-1, 0, 1),
+// by the sort keys where they decide and exactly otherwise.
+template <Kernel K>
+int Clipper<K>::ref_cmp(std::size_t a, std::size_t b) const {
+  const JRef& x = refs_[a];
+  const JRef& y = refs_[b];
+  if (x.edge != y.edge) return x.edge < y.edge ? -1 : 1;
+  if (x.corner != y.corner) return x.corner > y.corner ? -1 : 1;
+  if (x.corner) return 0;
+  if constexpr (!std::is_same_v<K, ExactKernel>) {
+    const double d = keys_[a].pos - keys_[b].pos;
+    if constexpr (std::is_same_v<K, FixedKernel>) {
+      if (d != 0) return d > 0 ? 1 : -1;  // rounding to the grid is monotone
+    } else {
+      const double bound = 2.0 * (keys_[a].err + keys_[b].err);
+      if (d > bound) return 1;
+      if (-d > bound) return -1;
+    }
+  }
+  const auto [axis, sense] = along_axis(x.edge);
+  return compare_coord(x.v, y.v, axis) * sense;
+}
+
+// 2. Junctions: the refs and the window corners, sorted counter-clockwise
+// from corner 0 and merged where they coincide. Returns their number (at
+// least m; junction 0 is corner 0).
+template <Kernel K>
+std::int32_t Clipper<K>::order_junctions() {
+  const std::size_t m = win_.size();
+  for (std::size_t c = 0; c < m; ++c) refs_.push_back(corner_ref(c));
   // Sort keys: the position along the edge as a double (signed so that it
   // grows counter-clockwise) with its rounding bound; ties within the bound
   // are decided exactly.
-  std::vector<Key>& keys = keys_;
-  keys.resize(refs.size());
-  for (std::size_t i = 0; i < refs.size(); ++i) {
-    const JRef& x = refs[i];
+  keys_.resize(refs_.size());
+  for (std::size_t i = 0; i < refs_.size(); ++i) {
+    const JRef& x = refs_[i];
     if (x.corner || std::is_same_v<K, ExactKernel>) {
-      keys[i] = {0, 0};
+      keys_[i] = {0, 0};
       continue;
     }
     const auto [axis, sense] = along_axis(x.edge);
     const FT& c = axis == 0 ? x.v.p.x : x.v.p.y;
     if constexpr (!std::is_same_v<K, ExactKernel>) {
-      keys[i].pos = sense * double(c);  // exact: |int32| < 2^53, or a double
+      keys_[i].pos = sense * double(c);  // exact: |int32| < 2^53, or a double
       if constexpr (std::is_same_v<K, FloatKernel>) {
-        keys[i].err = float_err(x.v);
+        keys_[i].err = float_err(x.v);
       } else {
-        keys[i].err = 0;
+        keys_[i].err = 0;
       }
     }
   }
-  auto ref_cmp_keyed = [&](std::size_t a, std::size_t b) {
-    const JRef& x = refs[a];
-    const JRef& y = refs[b];
-    if (x.edge != y.edge) return x.edge < y.edge ? -1 : 1;
-    if (x.corner != y.corner) return x.corner > y.corner ? -1 : 1;
-    if (x.corner) return 0;
-    if constexpr (!std::is_same_v<K, ExactKernel>) {
-      const double d = keys[a].pos - keys[b].pos;
-      if constexpr (std::is_same_v<K, FixedKernel>) {
-        if (d != 0) return d > 0 ? 1 : -1;  // rounding to the grid is monotone
-      } else {
-        const double bound = 2.0 * (keys[a].err + keys[b].err);
-        if (d > bound) return 1;
-        if (-d > bound) return -1;
-      }
+  order_.resize(refs_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  std::sort(order_.begin(), order_.end(),
+            [&](std::size_t a, std::size_t b) { return ref_cmp(a, b) < 0; });
+  jid_.resize(refs_.size());
+  jv_.clear();
+  jedge_.clear();
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    const JRef& x = refs_[order_[k]];
+    if (k == 0 || ref_cmp(order_[k - 1], order_[k]) != 0) {
+      jv_.push_back(x.v);
+      jedge_.push_back(x.edge);
     }
-    const auto [axis, sense] = along_axis(x.edge);
-    return compare_coord(x.v, y.v, axis) * sense;
-  };
-  std::vector<std::size_t> order(refs.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return ref_cmp_keyed(a, b) < 0; });
-  std::vector<std::int32_t> jid(refs.size());
-  std::vector<Vx> jv;              // representative vertex of each junction
-  std::vector<std::size_t> jedge;  // window edge of the interval starting there
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const JRef& x = refs[order[k]];
-    if (k == 0 || ref_cmp_keyed(order[k - 1], order[k]) != 0) {
-      jv.push_back(x.v);
-      jedge.push_back(x.edge);
-    }
-    jid[order[k]] = static_cast<std::int32_t>(jv.size() - 1);
+    jid_[order_[k]] = static_cast<std::int32_t>(jv_.size() - 1);
   }
-  const auto J = static_cast<std::int32_t>(jv.size());  // >= m; junction 0 is corner 0
+  return static_cast<std::int32_t>(jv_.size());
+}
 
-  // 3. Net coverage of each interval (junction k to k + 1) by the boundary
-  // edges, counter-clockwise positive: the winding number just inside the
-  // window there. Emit |coverage| boundary arcs in its direction.
-  std::vector<long> cov(static_cast<std::size_t>(J) + 1, 0);
-  for (std::size_t i = 0; i < bedges.size(); ++i) {
-    std::int32_t ju = jid[bedges[i].ru], jw = jid[bedges[i].rv];
-    if (static_cast<std::size_t>(~bedges[i].line) == m - 1) {  // ends at corner 0 = J
+// 3. Net coverage of each interval (junction k to k + 1) by the boundary
+// edges, counter-clockwise positive: the winding number just inside the
+// window there. Emits |coverage| boundary arcs in its direction, and gives
+// the chains their junctions.
+template <Kernel K>
+void Clipper<K>::add_boundary_arcs(std::int32_t J) {
+  const std::size_t m = win_.size();
+  cov_.assign(static_cast<std::size_t>(J) + 1, 0);
+  for (const BEdge& be : bedges_) {
+    std::int32_t ju = jid_[be.ru], jw = jid_[be.rv];
+    if (static_cast<std::size_t>(~be.line) == m - 1) {  // ends at corner 0 = J
       if (ju == 0) ju = J;
       if (jw == 0) jw = J;
     }
     if (ju == jw) continue;
     const int d = ju < jw ? 1 : -1;
-    cov[static_cast<std::size_t>(std::min(ju, jw))] += d;
-    cov[static_cast<std::size_t>(std::max(ju, jw))] -= d;
+    cov_[static_cast<std::size_t>(std::min(ju, jw))] += d;
+    cov_[static_cast<std::size_t>(std::max(ju, jw))] -= d;
   }
   long c = 0;
   for (std::int32_t k = 0; k < J; ++k) {
-    c += cov[static_cast<std::size_t>(k)];
+    c += cov_[static_cast<std::size_t>(k)];
     if (c == 0) continue;
     const std::int32_t k1 = (k + 1) % J;
-    const auto e = static_cast<std::int32_t>(jedge[static_cast<std::size_t>(k)]);
+    const auto e = static_cast<std::int32_t>(jedge_[static_cast<std::size_t>(k)]);
     for (long t = 0; t < std::labs(c); ++t) {
       Arc a;
       a.j0 = c > 0 ? k : k1;
       a.j1 = c > 0 ? k1 : k;
-      Vx s = jv[static_cast<std::size_t>(a.j0)];
+      Vx s = jv_[static_cast<std::size_t>(a.j0)];
       s.out = ~e;
       s.dir = c > 0 ? 1 : -1;
-      a.begin = abuf.size();
-      abuf.push_back(s);
-      abuf.push_back(jv[static_cast<std::size_t>(a.j1)]);
-      a.end = abuf.size();
-      arcs.push_back(a);
+      a.begin = abuf_.size();
+      abuf_.push_back(s);
+      abuf_.push_back(jv_[static_cast<std::size_t>(a.j1)]);
+      a.end = abuf_.size();
+      arcs_.push_back(a);
     }
   }
-  for (auto& a : arcs)
+  for (auto& a : arcs_)
     if (a.j0 < 0) {
-      a.j0 = jid[a.r0];
-      a.j1 = jid[a.r1];
+      a.j0 = jid_[a.r0];
+      a.j1 = jid_[a.r1];
     }
+}
 
-  // 4. At each junction every incoming arc continues with the first outgoing
-  // arc clockwise from its reversed direction (the sharpest left turn): the
-  // region stays on the left and pieces touching at a point stay apart.
-  // Matched as parentheses in clockwise order (twice around the junction).
-  // The arc ends at each junction, bucketed by junction (counting sort).
+// The direction of arc end `code` (2 arc: its start, outgoing; 2 arc + 1:
+// its end, pointing back along the arc).
+template <Kernel K>
+auto Clipper<K>::ray_dir(std::size_t code) const -> Dir {
+  const Arc& a = arcs_[code / 2];
+  if (code % 2 == 0) return {abuf_[a.begin].out, abuf_[a.begin].dir};
+  const Vx& from = abuf_[a.end - 2];
+  return {from.out, -from.dir};
+}
+
+// 4. At each junction every incoming arc continues with the first outgoing
+// arc clockwise from its reversed direction (the sharpest left turn): the
+// region stays on the left and pieces touching at a point stay apart.
+// Matched as parentheses in clockwise order (twice around the junction).
+// The arc ends at each junction are bucketed by junction (counting sort);
+// only junctions with more than one way on are sorted.
+template <Kernel K>
+void Clipper<K>::link_arcs(std::int32_t J) {
   std::vector<std::size_t>& start = jstart_;
   std::vector<std::size_t>& ends = jends_;
   start.assign(static_cast<std::size_t>(J) + 1, 0);
-  for (const auto& a : arcs) {
+  for (const auto& a : arcs_) {
     ++start[static_cast<std::size_t>(a.j0) + 1];
     ++start[static_cast<std::size_t>(a.j1) + 1];
   }
   for (std::size_t j = 0; j < static_cast<std::size_t>(J); ++j) start[j + 1] += start[j];
-  ends.resize(2 * arcs.size());
-  {
-    std::vector<std::size_t>& fill = jfill_;
-    fill.assign(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < arcs.size(); ++i) {
-      ends[fill[static_cast<std::size_t>(arcs[i].j0)]++] = 2 * i;      // outgoing
-      ends[fill[static_cast<std::size_t>(arcs[i].j1)]++] = 2 * i + 1;  // incoming
-    }
+  ends.resize(2 * arcs_.size());
+  jfill_.assign(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < arcs_.size(); ++i) {
+    ends[jfill_[static_cast<std::size_t>(arcs_[i].j0)]++] = 2 * i;      // outgoing
+    ends[jfill_[static_cast<std::size_t>(arcs_[i].j1)]++] = 2 * i + 1;  // incoming
   }
-  auto ray_dir = [&](std::size_t code) -> Dir {
-    const Arc& a = arcs[code / 2];
-    if (code % 2 == 0) return {abuf[a.begin].out, abuf[a.begin].dir};
-    const Vx& from = abuf[a.end - 2];
-    return {from.out, -from.dir};  // pointing back along the arc
-  };
-  std::vector<std::size_t> next_arc(arcs.size(), SIZE_MAX);
-  std::vector<char> out_taken(arcs.size(), 0), stacked(arcs.size(), 0);
-  std::vector<std::size_t> stack;
+  next_arc_.assign(arcs_.size(), SIZE_MAX);
+  out_taken_.assign(arcs_.size(), 0);
+  stacked_.assign(arcs_.size(), 0);
   for (std::size_t j = 0; j < static_cast<std::size_t>(J); ++j) {
     const std::span<std::size_t> rays(ends.data() + start[j], start[j + 1] - start[j]);
     if (rays.size() == 2) {  // one in, one out: nothing to choose
       const std::size_t in = rays[0] % 2 ? rays[0] : rays[1];
       const std::size_t outc = rays[0] % 2 ? rays[1] : rays[0];
       if (in % 2 == 1 && outc % 2 == 0) {
-        next_arc[in / 2] = outc / 2;
+        next_arc_[in / 2] = outc / 2;
         continue;
       }
     }
@@ -920,41 +1027,45 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
       if (dir_less(dx, dy)) return false;
       return (x % 2) > (y % 2);  // incoming first on ties
     });
-    stack.clear();
+    stack_.clear();
     for (int pass = 0; pass < 2; ++pass)
       for (std::size_t code : rays) {
         const std::size_t arc = code / 2;
         if (code % 2 == 1) {
-          if (next_arc[arc] == SIZE_MAX && !stacked[arc]) {
-            stack.push_back(arc);
-            stacked[arc] = 1;
+          if (next_arc_[arc] == SIZE_MAX && !stacked_[arc]) {
+            stack_.push_back(arc);
+            stacked_[arc] = 1;
           }
-        } else if (!out_taken[arc] && !stack.empty()) {
-          next_arc[stack.back()] = arc;
-          out_taken[arc] = 1;
-          stacked[stack.back()] = 0;
-          stack.pop_back();
+        } else if (!out_taken_[arc] && !stack_.empty()) {
+          next_arc_[stack_.back()] = arc;
+          out_taken_[arc] = 1;
+          stacked_[stack_.back()] = 0;
+          stack_.pop_back();
         }
       }
   }
+}
 
-  // 5. Trace the rings; counter-clockwise ones are outer rings, clockwise
-  // ones holes.
-  for (std::size_t i = 0; i < arcs.size(); ++i) {
-    if (arcs[i].used) continue;
-    VRing ring;
+// 5. Trace the rings; counter-clockwise ones are outer rings, clockwise
+// ones holes.
+template <Kernel K>
+void Clipper<K>::trace_rings() {
+  VRing& ring = ring_buf_;
+  for (std::size_t i = 0; i < arcs_.size(); ++i) {
+    if (arcs_[i].used) continue;
+    ring.clear();
     std::size_t a = i;
-    while (a != SIZE_MAX && !arcs[a].used) {
-      arcs[a].used = true;
-      const Vx& junction = jv[static_cast<std::size_t>(arcs[a].j0)];
-      Vx first = abuf[arcs[a].begin];
+    while (a != SIZE_MAX && !arcs_[a].used) {
+      arcs_[a].used = true;
+      const Vx& junction = jv_[static_cast<std::size_t>(arcs_[a].j0)];
+      Vx first = abuf_[arcs_[a].begin];
       first.p = junction.p;
       first.a = junction.a;
       first.b = junction.b;
       ring.push_back(first);
-      ring.insert(ring.end(), abuf.begin() + static_cast<std::ptrdiff_t>(arcs[a].begin + 1),
-                  abuf.begin() + static_cast<std::ptrdiff_t>(arcs[a].end - 1));
-      a = next_arc[a];
+      ring.insert(ring.end(), abuf_.begin() + static_cast<std::ptrdiff_t>(arcs_[a].begin + 1),
+                  abuf_.begin() + static_cast<std::ptrdiff_t>(arcs_[a].end - 1));
+      a = next_arc_[a];
     }
     if (a != i) continue;  // not closed: impossible for balanced input
     cleanup(ring, true);
@@ -962,53 +1073,68 @@ MultiPolygon<typename K::FT> Clipper<K>::split() {
     // Outer rings are the counter-clockwise ones (exact area sign; for valid
     // input the pieces' outer rings, and for a self-crossing ring the sign
     // canonicalize() orients it by).
-    (area_sign(ring) >= 0 ? outers : holes).push_back(std::move(ring));
+    keep_ring(ring, area_sign(ring) >= 0);
   }
+}
 
-  // 6. Holes into the pieces that contain them.
-  auto coords = [](const VRing& r) {
+// 6. Holes into the pieces that contain them; the pieces in canonical form.
+template <Kernel K>
+MultiPolygon<typename K::FT> Clipper<K>::assemble_pieces() {
+  auto coords = [&](const KeptRing& k) {
     Ring<FT> c;
-    c.reserve(r.size());
-    for (const auto& v : r) c.push_back(v.p);
+    c.reserve(k.end - k.begin);
+    for (std::size_t i = k.begin; i < k.end; ++i) c.push_back(kept_[i].p);
     return c;
   };
+  outer_ids_.clear();
+  hole_ids_.clear();
+  for (std::size_t r = 0; r < kept_rings_.size(); ++r)
+    (kept_rings_[r].outer ? outer_ids_ : hole_ids_).push_back(r);
   // With one piece every hole is its hole (for valid input it lies inside;
   // for invalid input the even-odd region of the rings is the same either
   // way); with several, each goes to the piece that contains it.
-  std::vector<std::vector<Ring<FT>>> hole_of(outers.size());
-  if (outers.size() == 1) {
-    for (const auto& h : holes) hole_of[0].push_back(coords(h));
-  } else if (!holes.empty()) {
-    std::vector<std::vector<Point2<Rational>>> ex(outers.size());
-    for (std::size_t o = 0; o < outers.size(); ++o)
-      for (const auto& v : outers[o]) ex[o].push_back(exact(v));
-    const std::size_t num_pieces = outers.size();
-    for (auto& h : holes) {
+  std::vector<std::vector<Ring<FT>>> hole_of(outer_ids_.size());
+  std::vector<Ring<FT>> extra_outers;  // holes inside no piece (invalid input only)
+  if (outer_ids_.size() == 1) {
+    for (std::size_t h : hole_ids_) hole_of[0].push_back(coords(kept_rings_[h]));
+  } else if (!hole_ids_.empty()) {
+    std::vector<std::vector<Point2<Rational>>> ex(outer_ids_.size());
+    for (std::size_t o = 0; o < outer_ids_.size(); ++o) {
+      const KeptRing& k = kept_rings_[outer_ids_[o]];
+      for (std::size_t i = k.begin; i < k.end; ++i) ex[o].push_back(exact(kept_[i]));
+    }
+    for (std::size_t h : hole_ids_) {
+      const KeptRing& k = kept_rings_[h];
       std::size_t found = SIZE_MAX;
-      for (std::size_t o = 0; o < num_pieces && found == SIZE_MAX; ++o) {
-        for (const auto& v : h) {
-          const int s = point_in_ring(exact(v), ex[o]);
+      for (std::size_t o = 0; o < outer_ids_.size() && found == SIZE_MAX; ++o) {
+        for (std::size_t i = k.begin; i < k.end; ++i) {
+          const int s = point_in_ring(exact(kept_[i]), ex[o]);
           if (s == 0) continue;
           if (s > 0) found = o;
           break;
         }
       }
       if (found != SIZE_MAX) {
-        hole_of[found].push_back(coords(h));
+        hole_of[found].push_back(coords(k));
       } else {
         // Inside no piece (only for invalid input): a piece of its own.
-        std::reverse(h.begin(), h.end());
-        outers.push_back(h);
-        hole_of.emplace_back();
+        Ring<FT> c = coords(k);
+        std::reverse(c.begin(), c.end());
+        extra_outers.push_back(std::move(c));
       }
     }
   }
   MultiPolygon<FT> out;
-  out.reserve(outers.size());
-  for (std::size_t o = 0; o < outers.size(); ++o) {
-    Ring<FT> outer = coords(outers[o]);
+  out.reserve(outer_ids_.size() + extra_outers.size());
+  for (std::size_t o = 0; o < outer_ids_.size(); ++o) {
+    Ring<FT> outer = coords(kept_rings_[outer_ids_[o]]);
     canonical_ring_order<K>(outer, hole_of[o]);
     out.emplace_back(std::move(outer), std::move(hole_of[o]));
+  }
+  for (auto& outer : extra_outers) {
+    std::vector<Ring<FT>> none;
+    canonical_ring_order<K>(outer, none);
+    out.emplace_back(std::move(outer), std::move(none));
   }
   sort_polygons<K>(out);
   return out;
@@ -1026,6 +1152,13 @@ Clipper<K>& thread_clipper(std::span<const typename K::Point> window, bool rect)
   c.set_window(window, rect);
   return c;
 }
+
+// Trims a clipper when the call using it returns, normally or by an exception.
+template <Kernel K>
+struct TrimOnExit {
+  Clipper<K>& c;
+  ~TrimOnExit() { c.trim(); }
+};
 
 // Box fast paths. Rejected: the extent is disjoint from the window.
 // Accepted: the extent lies in the closed window; `strictly` when it does not
@@ -1106,6 +1239,7 @@ MultiPolygon<typename K::FT> clip_impl(const Polygon<typename K::FT>& p, const W
   if (opt.mode == PolygonClipMode::raw) {
     if (path == PolygonPath::accepted_by_box) return {p};
     Clipper<K>& c = thread_clipper<K>(wv, rect);
+    const TrimOnExit<K> trim{c};
     c.load(p, false);
     Ring<FT> outer;
     std::vector<Ring<FT>> holes;
@@ -1128,6 +1262,7 @@ MultiPolygon<typename K::FT> clip_impl(const Polygon<typename K::FT>& p, const W
     out = canonicalize<K>(p);
   } else {
     Clipper<K>& c = thread_clipper<K>(wv, rect);
+    const TrimOnExit<K> trim{c};
     c.load(p, true);
     out = c.split();
   }

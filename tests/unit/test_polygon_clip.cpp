@@ -2,11 +2,15 @@
 // bounding-box cases, degenerate input, and canonicalize().
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "clipkit/clip/polygon_clip.hpp"
 #include "clipkit/clip/simple_rings.hpp"
+#include "clipkit/core/workspace.hpp"
 #include "clipkit/testing/seed_cases.hpp"
+#include "heap_bytes.hpp"
 
 namespace clipkit {
 namespace {
@@ -338,6 +342,50 @@ TEST(Canonicalize, RemovesDegeneraciesAndOrders) {
   EXPECT_EQ(cm[0].outer()[0], (Point2<FT>{0, 0}));
   EXPECT_EQ(cm[1].outer()[0], (Point2<FT>{5, 0}));
   EXPECT_EQ(area<K>(cm), Rational(1));
+}
+
+// The per-thread clipper keeps its buffers between calls on small polygons,
+// and releases them after a big one (ALGORITHMS.md section 7): after
+// clipping a 200,000-vertex comb (several MiB of working arrays) a thread
+// holds less than 1 MiB more than before, in split and raw mode; inside a
+// KeepWorkspace it keeps them.
+TEST(PolygonClipMemory, KeepsLittleAfterTheCall) {
+  Ring<std::int32_t> comb;
+  const int teeth = 50000;
+  for (int i = 0; i < teeth; ++i) {
+    comb.push_back({4 * i, 0});
+    comb.push_back({4 * i, 1000});
+    comb.push_back({4 * i + 2, 1000});
+    comb.push_back({4 * i + 2, 10});
+  }
+  comb.push_back({4 * teeth, 10});
+  comb.push_back({4 * teeth, -10});
+  std::reverse(comb.begin(), comb.end());  // clockwise as built: any orientation is accepted
+  const Polygon<std::int32_t> p(comb, {});
+  const Box2<std::int32_t> w{-5, 500, 4 * teeth + 5, 2000};  // cuts every tooth
+  for (const auto mode : {PolygonClipMode::split, PolygonClipMode::raw}) {
+    std::size_t kept = 0, kept_inside = 0;
+    std::thread t([&] {
+      const std::size_t before = clipkit_test::allocated_bytes();
+      {
+        PolygonClipOptions o;
+        o.mode = mode;
+        o.assume_simple = true;
+        const auto r = clip_polygon<FixedKernel>(p, w, o);
+        EXPECT_EQ(r.size(), mode == PolygonClipMode::split ? std::size_t(teeth) : 1u);
+      }
+      const std::size_t after = clipkit_test::allocated_bytes();
+      kept = after > before ? after - before : 0;
+      {
+        KeepWorkspace keep;
+        const auto r = clip_polygon<FixedKernel>(p, w);
+        kept_inside = clipkit_test::allocated_bytes() - before;
+      }
+    });
+    t.join();
+    EXPECT_LE(kept, std::size_t(1) << 20) << to_string(mode);
+    EXPECT_GT(kept_inside, std::size_t(4) << 20) << to_string(mode);
+  }
 }
 
 }  // namespace
