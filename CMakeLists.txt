@@ -67,6 +67,10 @@ clipkit_warnings(clipkit)
 # multiply-add may replace a product and a sum, whatever -march a build uses
 # (the vectorized batch clip and the scalar clipper must round alike).
 target_compile_options(clipkit PRIVATE -ffp-contract=off)
+# line_batch.cpp passes AVX vectors between inlined internal functions; GCC's
+# note that such a calling convention changed in GCC 4.6 does not apply.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/clip/line_batch.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_compile_features(clipkit PUBLIC cxx_std_20)
 set_target_properties(clipkit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

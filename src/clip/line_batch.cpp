@@ -22,7 +22,8 @@
 
 // Every function taking or returning a vector is internal and inlined, so the
 // calling convention GCC warns about (-Wpsabi: AVX vectors by value in an SSE2
-// build) never crosses a call.
+// build) never crosses a call (CMakeLists.txt compiles this file with
+// -Wno-psabi, which also silences GCC's accompanying note).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace clipkit::detail {
