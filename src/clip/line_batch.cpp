@@ -240,24 +240,20 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t run_avx512(
   return kept ? run<4, true>(in, w, out, kept) : run<4, false>(in, w, out, kept);
 }
 
-// FloatKernel::in_domain of every coordinate, four at a time (NaN fails both
-// comparisons).
+// FloatKernel::in_domain of every coordinate, one segment (four doubles) at
+// a time (NaN fails both comparisons).
 CLIPKIT_ALWAYS_INLINE bool in_domain(std::span<const Segment2<double>> in) {
   using V = Lanes<4>::d;
   using M = Lanes<4>::m;
-  const double* v = &in.data()->a.x;
-  const std::size_t count = in.size() * 4;
+  static_assert(sizeof(Segment2<double>) == sizeof(V));
   M ok = M{} - 1;
-  std::size_t i = 0;
-  for (; i + 4 <= count; i += 4) {
+  for (const Segment2<double>& s : in) {
     V x;
-    std::memcpy(&x, v + i, sizeof x);
+    std::memcpy(&x, static_cast<const void*>(&s), sizeof x);
     const V a = vabs(x);
     ok &= (a <= FloatKernel::kMaxMagnitude) & ((a >= FloatKernel::kMinMagnitude) | (a == 0.0));
   }
-  bool all = (ok[0] & ok[1] & ok[2] & ok[3]) != 0;
-  for (; i < count; ++i) all &= FloatKernel::in_domain(v[i]);
-  return all;
+  return (ok[0] & ok[1] & ok[2] & ok[3]) != 0;
 }
 
 __attribute__((target("avx2"))) bool in_domain_avx2(std::span<const Segment2<double>> in) {

@@ -350,8 +350,11 @@ TEST(BatchClip, EveryInstructionSetEqualsTheScalarClipperBitForBit) {
       EXPECT_EQ(n, m) << "isa " << int(isa);
       EXPECT_EQ(mismatches, 0u) << "isa " << int(isa);
     }
-    // The vectorized validation: a bad value anywhere in a block of four, or
-    // in the tail, is found and named.
+    // An empty batch, and the vectorized validation: a bad value anywhere in
+    // a block of four, or in the tail, is found and named.
+    EXPECT_EQ(ck::clip(std::span<const ck::Segment2<double>>(), windows[0],
+                       std::span<ck::Segment2<double>>()),
+              0u);
     for (const double bad : {std::numeric_limits<double>::quiet_NaN(), 0x1p-201, -0x1p201,
                              std::numeric_limits<double>::infinity()}) {
       for (const std::size_t at : {std::size_t(0), std::size_t(5), in.size() - 1}) {
