@@ -201,28 +201,8 @@ CLIPKIT_ALWAYS_INLINE std::size_t run(std::span<const Segment2<double>> in, cons
       n += keep[j] != 0;
     }
   }
-  for (; i < in.size(); ++i) {
-    const LineClipResult<FloatKernel> r = liang_barsky<FloatKernel>(in[i], w);
-    out[n] = r.segment;
-    if constexpr (kKeepIndex) kept[n] = static_cast<std::uint32_t>(i);
-    n += r.status != ClipStatus::rejected;
-  }
-  return n;
-}
-
-// The baseline: one segment at a time. (GCC's generic vectors need SSE4's
-// 64-bit compares and blends; on SSE2 alone it splits them into scalar code
-// that is three times slower than this loop.)
-std::size_t run_scalar(std::span<const Segment2<double>> in, const Box2<double>& w,
-                       Segment2<double>* out, std::uint32_t* kept) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const LineClipResult<FloatKernel> r = liang_barsky<FloatKernel>(in[i], w);
-    out[n] = r.segment;  // overwritten by the next survivor if this one is rejected
-    if (kept) kept[n] = static_cast<std::uint32_t>(i);
-    n += r.status != ClipStatus::rejected;
-  }
-  return n;
+  return n + clip_one_by_one<FloatKernel>(in.subspan(i), w, out + n,
+                                          kKeepIndex ? kept + n : nullptr, i);
 }
 
 __attribute__((target("avx2"))) std::size_t run_avx2(std::span<const Segment2<double>> in,
@@ -295,7 +275,10 @@ std::size_t clip_float_batch(std::span<const Segment2<double>> in, const Box2<do
     case LineBatchIsa::avx2:
       return run_avx2(in, w, out, kept);
     default:
-      return run_scalar(in, w, out, kept);
+      // The baseline: one segment at a time. (GCC's generic vectors need
+      // SSE4's 64-bit compares and blends; on SSE2 alone it splits them into
+      // scalar code three times slower than this loop.)
+      return clip_one_by_one<FloatKernel>(in, w, out, kept);
   }
 }
 

@@ -68,14 +68,7 @@ std::size_t clip_all(std::span<const Segment2<double>> in, const Box2<double>& w
 }
 std::size_t clip_all(std::span<const Segment2<std::int32_t>> in, const Box2<std::int32_t>& w,
                      Segment2<std::int32_t>* out, std::uint32_t* kept) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const LineClipResult<FixedKernel> r = liang_barsky<FixedKernel>(in[i], w);
-    out[n] = r.segment;  // overwritten by the next survivor if this one is rejected
-    if (kept) kept[n] = static_cast<std::uint32_t>(i);
-    n += r.status != ClipStatus::rejected;
-  }
-  return n;
+  return detail::clip_one_by_one<FixedKernel>(in, w, out, kept);
 }
 
 template <Kernel K>

@@ -103,6 +103,23 @@ void set_line_batch_isa(LineBatchIsa isa);
 LineBatchIsa line_batch_isa();
 // FloatKernel::in_domain of every coordinate, vectorized.
 bool float_segments_in_domain(std::span<const Segment2<double>> in);
+// Liang-Barsky on every segment of `in`, the survivors written to the front
+// of `out` (elements past the count may be written too) and, when `kept` is
+// not null, their indices plus `first` to `kept`; returns their number. The
+// batch loops of every kernel, and the scalar tail of the vectorized one.
+template <Kernel K>
+std::size_t clip_one_by_one(std::span<const Segment2<typename K::FT>> in,
+                            const Box2<typename K::FT>& w, Segment2<typename K::FT>* out,
+                            std::uint32_t* kept, std::size_t first = 0) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const LineClipResult<K> r = liang_barsky<K>(in[i], w);
+    out[n] = r.segment;  // overwritten by the next survivor if this one is rejected
+    if (kept) kept[n] = static_cast<std::uint32_t>(first + i);
+    n += r.status != ClipStatus::rejected;
+  }
+  return n;
+}
 // The unchecked float batch loop (src/clip/line_batch.cpp); kept may be null.
 std::size_t clip_float_batch(std::span<const Segment2<double>> in, const Box2<double>& w,
                              Segment2<double>* out, std::uint32_t* kept);
