@@ -11,7 +11,11 @@
 //   clipkit_fixed  clipkit::raster::fill_rings<FixedKernel>: the grid integers
 //                  (subpixel_bits 8, the default FillOptions: nonzero, tie
 //                  rule bottom-left)
-//   clipkit_float  fill_rings<FloatKernel>: the same values as doubles (v / 256)
+//                  on one thread (FillOptions::threads = 1)
+//   clipkit_fixed_mt  the same on every hardware thread (threads = 0: bands
+//                  of rows); compare its wall time ("Time")
+//   clipkit_float  fill_rings<FloatKernel>: the same values as doubles (v / 256),
+//                  one thread
 //   cairo          Cairo image surface (ARGB32), CAIRO_ANTIALIAS_NONE,
 //                  CAIRO_FILL_RULE_WINDING, the same path (y' = 2048 - y)
 //                  built and filled per iteration (raster_anchors.cpp)
@@ -220,15 +224,19 @@ struct Prepared {
   double items = 0;  // pixels per fill, for items_per_second
 };
 
+// threads: FillOptions::threads (1: the single-thread rows; 0: every
+// hardware thread, the _mt row, bands of rows).
 template <clipkit::Kernel K>
-Prepared clipkit_impl(const char* name, const Ring<typename K::FT>& star) {
+Prepared clipkit_impl(const char* name, const Ring<typename K::FT>& star, unsigned threads) {
   auto fb = std::make_shared<Framebuffer>(kSize, kSize);
   auto rings = std::make_shared<std::vector<Ring<typename K::FT>>>(1, star);
+  clipkit::raster::FillOptions o;
+  o.threads = threads;
   Prepared p;
-  p.pass = [fb, rings] { clipkit::raster::fill_rings<K>(*fb, *rings, kColor); };
-  p.check = [fb, rings, name] {
+  p.pass = [fb, rings, o] { clipkit::raster::fill_rings<K>(*fb, *rings, kColor, o); };
+  p.check = [fb, rings, name, o] {
     fb->clear(Rgba8{});
-    clipkit::raster::fill_rings<K>(*fb, *rings, kColor);
+    clipkit::raster::fill_rings<K>(*fb, *rings, kColor, o);
     const CoverageMask m = coverage_of(*fb);
     Verdict v;
     v.covered = count(m);
@@ -294,8 +302,10 @@ struct Impl {
 
 const std::vector<Impl>& impls() {
   static const std::vector<Impl> v = {
-      {"clipkit_fixed", [] { return clipkit_impl<FixedKernel>("clipkit_fixed", fixed_star()); }},
-      {"clipkit_float", [] { return clipkit_impl<FloatKernel>("clipkit_float", float_star()); }},
+      {"clipkit_fixed", [] { return clipkit_impl<FixedKernel>("clipkit_fixed", fixed_star(), 1); }},
+      {"clipkit_fixed_mt",
+       [] { return clipkit_impl<FixedKernel>("clipkit_fixed_mt", fixed_star(), 0); }},
+      {"clipkit_float", [] { return clipkit_impl<FloatKernel>("clipkit_float", float_star(), 1); }},
       {"cairo", [] { return cairo_impl(); }},
       {"memset", [] { return memset_impl(); }},
   };

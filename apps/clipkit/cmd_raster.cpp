@@ -53,6 +53,9 @@ options:
   --stipple PATTERN   LINESTRING: glLineStipple pattern, 16 bits, bit 0 first
                       (0x00FF: dashes of 8); the count runs on across vertices
   --stipple-factor N  glLineStipple factor, 1..256 (default 1)
+  --jobs N            fill polygons on N threads (default, and 0: every
+                      hardware thread; at most 256): bands of rows, each
+                      filled by one thread; the image is the same for any N
   -h, --help          this text
 
 Numbers are read as exact decimals or p/q rationals and converted per kernel:
@@ -224,7 +227,8 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
                                    {"logic-op", true},
                                    {"color-end", true},
                                    {"stipple", true},
-                                   {"stipple-factor", true}});
+                                   {"stipple-factor", true},
+                                   {"jobs", true}});
   if (a.help) {
     out = kRasterHelp;
     return 0;
@@ -297,6 +301,7 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
                      "expected a 16-bit pattern (0x00FF or 255), got '" + excerpt(t) + "'"};
     s.line_style.stipple.pattern = static_cast<std::uint16_t>(v);
   }
+  s.fill.threads = parse_jobs(a);
   if (a.has("stipple-factor"))
     s.line_style.stipple.factor =
         static_cast<int>(parse_count("--stipple-factor", a.get("stipple-factor", ""), 1, 256));

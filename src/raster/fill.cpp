@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/parallel.hpp"
 #include "clipkit/core/rational.hpp"
 
 namespace clipkit::raster {
@@ -224,16 +225,24 @@ void check_vertex(const typename K::Point& p, std::size_t ring, std::size_t vert
   }
 }
 
-// The edge table: every non-horizontal edge meeting a row of the
-// framebuffer, its state set up at its first row, sorted by first row.
+template <Kernel K>
+void check_rings(std::span<const Ring<typename K::FT>> rings) {
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    for (std::size_t v = 0; v < rings[r].size(); ++v) check_vertex<K>(rings[r][v], r, v);
+}
+
+// The edge table of rows [r0, r1): every non-horizontal edge meeting one of
+// them, its rows cut to [r0, r1), its state set up at its first row there
+// (every state is exact when set up at any row: the same as stepping to
+// it), sorted by first row.
 template <Kernel K>
 std::vector<Edge<typename StateOf<K>::type>> edge_table(std::span<const Ring<typename K::FT>> rings,
-                                                        int height, const FillOptions& o) {
+                                                        i64 r0, i64 r1, int height,
+                                                        const FillOptions& o) {
   using State = typename StateOf<K>::type;
   std::vector<Edge<State>> edges;
   for (std::size_t r = 0; r < rings.size(); ++r) {
     const auto& ring = rings[r];
-    for (std::size_t v = 0; v < ring.size(); ++v) check_vertex<K>(ring[v], r, v);
     if (ring.size() < 2) continue;
     for (std::size_t v = 0; v < ring.size(); ++v) {
       const auto& p = ring[v];
@@ -242,8 +251,8 @@ std::vector<Edge<typename StateOf<K>::type>> edge_table(std::span<const Ring<typ
       if (c == 0) continue;  // horizontal: never meets a perturbed row
       const auto& lo = c < 0 ? p : q;
       const auto& hi = c < 0 ? q : p;
-      const i64 b = first_row(lo.y, o.tie, o.subpixel_bits, height);
-      const i64 e = first_row(hi.y, o.tie, o.subpixel_bits, height);
+      const i64 b = std::max(first_row(lo.y, o.tie, o.subpixel_bits, height), r0);
+      const i64 e = std::min(first_row(hi.y, o.tie, o.subpixel_bits, height), r1);
       if (b >= e) continue;
       edges.push_back(Edge<State>{0, static_cast<std::int32_t>(b), static_cast<std::int32_t>(e),
                                   c > 0 ? 1 : -1, State(lo, hi, b, o.subpixel_bits)});
@@ -254,21 +263,17 @@ std::vector<Edge<typename StateOf<K>::type>> edge_table(std::span<const Ring<typ
   return edges;
 }
 
-// Walks the rows: the active edge list gains the edges starting at the row,
-// is kept sorted by crossing index (insertion sort: the order changes only
-// where edges cross), and is swept left to right accumulating the winding
-// number; emit(y, x0, x1) gets each maximal run of filled pixels.
-template <Kernel K, class Emit>
-void walk(std::span<const Ring<typename K::FT>> rings, int width, int height, const FillOptions& o,
-          Emit&& emit) {
-  check_size(width, height);
-  if constexpr (std::is_same_v<K, FixedKernel>) FixedKernel::check_frac_bits(o.subpixel_bits);
-  auto table = edge_table<K>(rings, height, o);
-  using E = typename decltype(table)::value_type;
+// Walks rows [r0, r1) of the table: the active edge list gains the edges
+// starting at the row, is kept sorted by crossing index (insertion sort: the
+// order changes only where edges cross), and is swept left to right
+// accumulating the winding number; emit(y, x0, x1) gets each maximal run of
+// filled pixels.
+template <class E, class Emit>
+void walk_rows(std::vector<E>& table, i64 r1, int width, FillRule fill, Emit&& emit) {
   std::vector<E> active;
   std::size_t next = 0;
-  i64 j = table.empty() ? height : table.front().begin;
-  while (j < height) {
+  i64 j = table.empty() ? r1 : table.front().begin;
+  while (j < r1) {
     if (active.empty()) {
       if (next == table.size()) break;
       j = std::max<i64>(j, table[next].begin);
@@ -289,7 +294,7 @@ void walk(std::span<const Ring<typename K::FT>> rings, int width, int height, co
       w += active[k].winding;
       const i64 pos = active[k].index;
       if (k + 1 < active.size() && active[k + 1].index == pos) continue;
-      const bool in = fills(o.fill, w);
+      const bool in = fills(fill, w);
       if (in && start < 0) {
         start = pos;
       } else if (!in && start >= 0) {
@@ -313,15 +318,70 @@ void walk(std::span<const Ring<typename K::FT>> rings, int width, int height, co
   }
 }
 
+// Bands of rows for the options: one band [0, height) on one thread, or
+// about 4 per thread of at least kMinBandRows rows, for fills of at least
+// g_min_banded_rows rows and g_min_banded_edges edges (below that, starting
+// the threads costs more than they save; tests lower the limits).
+constexpr int kMinBandRows = 16;
+int g_min_banded_rows = 128;
+std::size_t g_min_banded_edges = 512;
+
+template <Kernel K>
+int band_rows(std::span<const Ring<typename K::FT>> rings, int height, unsigned threads) {
+  std::size_t edges = 0;
+  for (const auto& r : rings) edges += r.size();
+  if (threads <= 1 || height < g_min_banded_rows || edges < g_min_banded_edges) return height;
+  const int bands = static_cast<int>(std::min<unsigned>(4 * threads, 1u << 16));
+  return std::max(kMinBandRows, (height + bands - 1) / bands);
+}
+
+// Validates, then scan-converts in bands of rows (band_rows), on up to
+// options.threads threads: emit(band, y, x0, x1) for each maximal run, rows
+// bottom-up within a band. bands(n) is called first with the band count.
+template <Kernel K, class Bands, class Emit>
+void walk(std::span<const Ring<typename K::FT>> rings, int width, int height, const FillOptions& o,
+          Bands&& bands, Emit&& emit) {
+  check_size(width, height);
+  if constexpr (std::is_same_v<K, FixedKernel>) FixedKernel::check_frac_bits(o.subpixel_bits);
+  check_rings<K>(rings);
+  const unsigned threads = resolve_jobs(o.threads);
+  const int rows = band_rows<K>(rings, height, threads);
+  const std::size_t n = static_cast<std::size_t>((height + rows - 1) / rows);
+  bands(n);
+  const auto band = [&](std::size_t k) {
+    const i64 r0 = static_cast<i64>(k) * rows, r1 = std::min<i64>(r0 + rows, height);
+    auto table = edge_table<K>(rings, r0, r1, height, o);
+    walk_rows(table, r1, width, o.fill,
+              [&](std::int32_t y, std::int32_t x0, std::int32_t x1) { emit(k, y, x0, x1); });
+  };
+  if (n == 1)
+    band(0);
+  else
+    parallel_for(n, threads, band);
+}
+
 }  // namespace
+
+void detail::set_fill_band_limits(int min_rows, std::size_t min_edges) {
+  g_min_banded_rows = min_rows;
+  g_min_banded_edges = min_edges;
+}
 
 template <Kernel K>
 std::vector<Span> scan_convert(std::span<const Ring<typename K::FT>> rings, int width, int height,
                                const FillOptions& options) {
+  std::vector<std::vector<Span>> per_band;
+  walk<K>(
+      rings, width, height, options, [&](std::size_t n) { per_band.resize(n); },
+      [&](std::size_t band, std::int32_t y, std::int32_t x0, std::int32_t x1) {
+        per_band[band].push_back(Span{y, x0, x1});
+      });
+  if (per_band.size() == 1) return std::move(per_band[0]);
+  std::size_t total = 0;
+  for (const auto& b : per_band) total += b.size();
   std::vector<Span> spans;
-  walk<K>(rings, width, height, options, [&](std::int32_t y, std::int32_t x0, std::int32_t x1) {
-    spans.push_back(Span{y, x0, x1});
-  });
+  spans.reserve(total);
+  for (const auto& b : per_band) spans.insert(spans.end(), b.begin(), b.end());
   return spans;
 }
 
@@ -330,18 +390,24 @@ CoverageMask coverage(std::span<const Ring<typename K::FT>> rings, int width, in
                       const FillOptions& options) {
   check_size(width, height);
   CoverageMask mask(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
-  walk<K>(rings, width, height, options, [&](std::int32_t y, std::int32_t x0, std::int32_t x1) {
-    auto* row = mask.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-    std::fill(row + x0, row + x1, std::uint8_t{1});
-  });
+  walk<K>(
+      rings, width, height, options, [](std::size_t) {},
+      [&](std::size_t, std::int32_t y, std::int32_t x0, std::int32_t x1) {
+        auto* row = mask.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+        std::fill(row + x0, row + x1, std::uint8_t{1});
+      });
   return mask;
 }
 
 template <Kernel K>
 void fill_rings(Framebuffer& fb, std::span<const Ring<typename K::FT>> rings, Rgba8 c,
                 const FillOptions& options) {
-  walk<K>(rings, fb.width(), fb.height(), options,
-          [&](std::int32_t y, std::int32_t x0, std::int32_t x1) { fb.write_span(y, x0, x1, c); });
+  // Bands write distinct rows (write_span keeps no state between calls).
+  walk<K>(
+      rings, fb.width(), fb.height(), options, [](std::size_t) {},
+      [&](std::size_t, std::int32_t y, std::int32_t x0, std::int32_t x1) {
+        fb.write_span(y, x0, x1, c);
+      });
 }
 
 #define CLIPKIT_FILL_INSTANTIATE(K)                                                              \

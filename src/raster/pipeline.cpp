@@ -420,6 +420,7 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
   // The assembled vertices are valid by construction (positions snapped into
   // int32, z in the depth range, w > 0, colours clamped to [0, 1]).
   detail::check_raster_args(fb.width(), fb.height(), o.draw.subpixel_bits);
+  detail::check_bin_size(o.draw.bin_size);
   detail::draw_triangles_unchecked(fb, a.vertices, a.indices, o.draw);
   return a.stats;
 }

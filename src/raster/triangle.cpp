@@ -11,6 +11,9 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/parallel.hpp"
@@ -24,18 +27,18 @@ using i64 = std::int64_t;
 using i128 = clipkit::int128;
 
 constexpr int kTile = 8;
-// draw_triangles on several threads (draw_banded): for draws of at least
-// kMinThreadedTriangles triangles into at least 2 kMinBand rows;
-// kBandsPerThread uniform bands per thread, each at least kMinBand rows.
-// Measured with 2 threads (raster_triangles small / large, pipeline/mesh):
-// 32-row bands 40.4 / 59.8 / 12.2 ms, 128 rows 36.5 / 57.2 / 11.6, 256 rows
-// (2 per thread) 34.7 / 57.4 / 11.8, and with the busiest band first 35.0 /
-// 54.9 / 11.3; bands of equal triangle counts (the mesh crowds into a few
-// rows) 38.0 / 55.9 / 11.8, not kept. Fewer bands cut fewer small triangles
-// in two, which are then set up twice.
-constexpr int kMinBand = 32;
-constexpr unsigned kBandsPerThread = 2;
-constexpr std::size_t kMinThreadedTriangles = 64;
+// draw_triangles bins draws of at least kMinBinnedTriangles triangles into
+// screen tiles of at least DrawOptions::bin_size pixels (draw_binned);
+// smaller draws, Binning::never, and coherent ones on one thread under
+// Binning::automatic take the one-thread loop. Bins never hold more than
+// kBinEntriesPerTriangle entries per triangle (plus kBinEntriesSlack): the
+// tiles grow until they do, or until one tile is the framebuffer.
+constexpr std::size_t kMinBinnedTriangles = 64;
+constexpr std::size_t kBinEntriesPerTriangle = 4;
+constexpr std::size_t kBinEntriesSlack = std::size_t{1} << 16;
+// On one thread, a draw whose consecutive triangles mostly share a tile is
+// not binned (coherent(): judged on this many pairs).
+constexpr std::size_t kCoherenceSamples = 256;
 
 void check_size(int width, int height) {
   if (width < 1 || height < 1 || width > 65536 || height > 65536)
@@ -65,6 +68,15 @@ void traverse_tiled(const detail::FixedSetup& s, detail::SpanFn fn, void* ctx) {
     lo_off[k] = static_cast<T>(std::min<T>(au, 0) + std::min<T>(bv, 0));
     hi_off[k] = static_cast<T>(std::max<T>(au, 0) + std::max<T>(bv, 0));
   }
+#if defined(__SSE2__)
+  // a c for the columns c = 0..3 and 4..7 of a tile (int32 path).
+  __m128i col_lo[3], col_hi[3];
+  if constexpr (std::is_same_v<T, std::int32_t>)
+    for (int k = 0; k < 3; ++k) {
+      col_lo[k] = _mm_setr_epi32(0, a[k], 2 * a[k], 3 * a[k]);
+      col_hi[k] = _mm_setr_epi32(4 * a[k], 5 * a[k], 6 * a[k], 7 * a[k]);
+    }
+#endif
   const int ncols = s.ix1 - s.ix0 + 1, nrows = s.jy1 - s.jy0 + 1;
   for (int ty = 0; ty < s.nty; ++ty) {
     const int v = ty * kTile;
@@ -100,12 +112,32 @@ void traverse_tiled(const detail::FixedSetup& s, detail::SpanFn fn, void* ctx) {
         const T r0 = static_cast<T>(t[0] + b[0] * r), r1 = static_cast<T>(t[1] + b[1] * r),
                 r2 = static_cast<T>(t[2] + b[2] * r);
         unsigned mask = 0;
-        for (int c = 0; c < kTile; ++c) {
-          const T e = static_cast<T>(static_cast<T>(r0 + a[0] * c) | static_cast<T>(r1 + a[1] * c) |
-                                     static_cast<T>(r2 + a[2] * c));
-          mask |= static_cast<unsigned>(e >= 0) << c;
+#if defined(__SSE2__)
+        if constexpr (std::is_same_v<T, std::int32_t>) {
+          // The row's 8 pixels as two vectors of 4 lanes: the sign bits of
+          // the three edge values ORed (the same sums as below, in range).
+          const __m128i e_lo =
+              _mm_or_si128(_mm_or_si128(_mm_add_epi32(_mm_set1_epi32(r0), col_lo[0]),
+                                        _mm_add_epi32(_mm_set1_epi32(r1), col_lo[1])),
+                           _mm_add_epi32(_mm_set1_epi32(r2), col_lo[2]));
+          const __m128i e_hi =
+              _mm_or_si128(_mm_or_si128(_mm_add_epi32(_mm_set1_epi32(r0), col_hi[0]),
+                                        _mm_add_epi32(_mm_set1_epi32(r1), col_hi[1])),
+                           _mm_add_epi32(_mm_set1_epi32(r2), col_hi[2]));
+          const unsigned neg = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(e_lo))) |
+                               static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(e_hi))) << 4;
+          mask = ~neg & colmask;
+        } else
+#endif
+        {
+          for (int c = 0; c < kTile; ++c) {
+            const T e =
+                static_cast<T>(static_cast<T>(r0 + a[0] * c) | static_cast<T>(r1 + a[1] * c) |
+                               static_cast<T>(r2 + a[2] * c));
+            mask |= static_cast<unsigned>(e >= 0) << c;
+          }
+          mask &= colmask;
         }
-        mask &= colmask;
         if (mask == 0) continue;
         lo[r] = std::min(lo[r], u + std::countr_zero(mask));
         hi[r] = std::max(hi[r], u + 32 - std::countl_zero(mask));
@@ -501,6 +533,12 @@ void check_raster_args(int width, int height, int subpixel_bits) {
   FixedKernel::check_frac_bits(subpixel_bits);
 }
 
+void check_bin_size(int bin_size) {
+  if (bin_size < kTile || bin_size > 65536 || bin_size % kTile != 0)
+    throw InvalidInput("draw_triangles: bin_size " + std::to_string(bin_size) +
+                       " is not a multiple of 8 in 8 .. 65536");
+}
+
 void check_vertex(const Vertex& v, std::size_t index) {
   check_fixed_coordinate(v.x, index, "x");
   check_fixed_coordinate(v.y, index, "y");
@@ -793,106 +831,214 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
   return less ? SpanTable<float, 1>::table[p][variant] : SpanTable<float, -1>::table[p][variant];
 }
 
-// draw_triangles_unchecked on several threads (kept out of line, so the
-// one-thread loop compiles as it did). The framebuffer in bands of rows,
-// each band drawn by one thread with the triangles that can reach it, in
-// submission order. Every pixel belongs to one band, so it sees the same
-// fragments in the same order as in the one-thread loop, from the same
-// set-up (planes relative to the same box origin, the whole framebuffer's):
-// the output is bit-identical, whatever the bands: kBandsPerThread per
-// thread, whole 8-row tile rows, at least kMinBand rows, handed out busiest
-// first. Bins: a counting sort of (band, triangle) by band, from each
-// triangle's vertex y extent (conservative: one row more on each side).
-[[gnu::noinline]] void draw_banded(const SpanCtx& ctx, std::span<const Vertex> vertices,
-                                   std::span<const std::uint32_t> indices, const DrawOptions& o,
-                                   detail::SpanFn fn_p, detail::SpanFn fn_s, unsigned threads) {
-  const int width = ctx.fb->width(), height = ctx.fb->height();
-  const std::size_t num_triangles = indices.size() / 3;
-  const int B = o.subpixel_bits;
-  // Rows jlo .. jhi that triangle t can cover, clipped; false if none.
-  auto rows = [&](std::size_t t, int& jlo, int& jhi) {
-    const std::int32_t y0 = vertices[indices[3 * t]].y, y1 = vertices[indices[3 * t + 1]].y,
-                       y2 = vertices[indices[3 * t + 2]].y;
-    const i64 lo = (i64(std::min({y0, y1, y2})) >> B) - 1;
-    const i64 hi = (i64(std::max({y0, y1, y2})) >> B) + 1;
-    if (hi < 0 || lo >= height) return false;
-    jlo = static_cast<int>(std::max<i64>(lo, 0));
-    jhi = static_cast<int>(std::min<i64>(hi, height - 1));
-    return true;
-  };
-  // Uniform bands of about height / (kBandsPerThread threads) rows, whole
-  // tile rows, at least kMinBand.
-  const unsigned n_bands = kBandsPerThread * threads;
-  const int per_band = static_cast<int>((static_cast<unsigned>(height) + n_bands - 1) / n_bands);
-  const int band_h = std::max(kMinBand, (per_band + kTile - 1) / kTile * kTile);
-  const int bands = (height + band_h - 1) / band_h;  // band b: rows b band_h ..
-  std::vector<std::uint32_t> band_start(static_cast<std::size_t>(bands) + 1, 0);
-  auto band_range = [&](std::size_t t, int& b0, int& b1) {
-    int jlo, jhi;
-    if (!rows(t, jlo, jhi)) return false;
-    b0 = jlo / band_h;
-    b1 = jhi / band_h;
-    return true;
-  };
-  for (std::size_t t = 0; t < num_triangles; ++t) {
-    int b0, b1;
-    if (!band_range(t, b0, b1)) continue;
-    for (int b = b0; b <= b1; ++b) ++band_start[static_cast<std::size_t>(b) + 1];
+// The traversal box of s cut to the pixels [x_lo, x_hi] x [y_lo, y_hi]
+// (which it meets), with the same edge values at every pixel: f0 moves to
+// the cut's first pixel, f0 + a du + b dv, exact in int64 because that pixel
+// lies in the box (so |F| <= S there). The int32 bound of the traversal (|F|
+// <= S over the box's padded tiles) does not cover a cut whose padded tiles
+// reach past the box's own (up to 7 pixels, right or up): the cut takes
+// int64 then.
+bool meets(const detail::FixedSetup& s, int x_lo, int x_hi, int y_lo, int y_hi) {
+  return s.ix1 >= x_lo && s.ix0 <= x_hi && s.jy1 >= y_lo && s.jy0 <= y_hi;
+}
+
+detail::FixedSetup cut_box(const detail::FixedSetup& s, int x_lo, int x_hi, int y_lo, int y_hi) {
+  detail::FixedSetup cut = s;
+  const int du = std::max(s.ix0, x_lo) - s.ix0, dv = std::max(s.jy0, y_lo) - s.jy0;
+  cut.ix0 = s.ix0 + du;
+  cut.ix1 = std::min(s.ix1, x_hi);
+  cut.jy0 = s.jy0 + dv;
+  cut.jy1 = std::min(s.jy1, y_hi);
+  cut.ntx = (cut.ix1 - cut.ix0 + kTile) / kTile;
+  cut.nty = (cut.jy1 - cut.jy0 + kTile) / kTile;
+  for (auto& e : cut.edge) e.f0 += e.a * du + e.b * dv;
+  cut.int32 = s.int32 && cut.ix0 + kTile * cut.ntx <= s.ix0 + kTile * s.ntx &&
+              cut.jy0 + kTile * cut.nty <= s.jy0 + kTile * s.nty;
+  return cut;
+}
+
+// Whether consecutive triangles mostly land in the same screen tile (of
+// `tile` pixels), judged on up to kCoherenceSamples pairs spread over the
+// draw: a mesh drawn in its own order keeps its colour and depth in the cache
+// without bins, and binning it on one thread costs more than it saves
+// (pipeline/mesh, docs/BENCHMARKS.md). True when more than a quarter of the
+// pairs' first vertices share a tile.
+bool coherent(std::span<const Vertex> vertices, std::span<const std::uint32_t> indices, int tile,
+              int subpixel_bits) {
+  const std::size_t n = indices.size() / 3;
+  const std::size_t samples = std::min<std::size_t>(kCoherenceSamples, n - 1);
+  const i64 unit = i64(tile) << subpixel_bits;  // subpixels per tile
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const std::size_t t = k * (n - 1) / samples;
+    const Vertex& a = vertices[indices[3 * t]];
+    const Vertex& b = vertices[indices[3 * t + 3]];
+    same += floor_div<i64>(a.x, unit) == floor_div<i64>(b.x, unit) &&
+            floor_div<i64>(a.y, unit) == floor_div<i64>(b.y, unit);
   }
-  for (int b = 0; b < bands; ++b)
-    band_start[static_cast<std::size_t>(b) + 1] += band_start[static_cast<std::size_t>(b)];
-  std::vector<std::uint32_t> binned(band_start.back());
+  return 4 * same > samples;
+}
+
+// draw_triangles_unchecked by screen tiles (sort-middle; kept out of line,
+// so the one-thread loop compiles as it did). Each triangle is listed in
+// the bins of the tiles its vertex extent meets (conservative: one pixel
+// more on each side), in submission order; then each tile draws its
+// triangles with its colour and depth rows resident in the cache, on up to
+// `threads` threads, one tile at a time (busiest first when threaded). Every
+// pixel belongs to one tile, so it sees the same fragments in the same order
+// as in the one-thread loop, from the same set-up (edge functions and planes
+// relative to the whole traversal box): the output is bit-identical,
+// whatever the tile size and thread count. Tiles are multiples of 8 pixels
+// wide (or whole rows: `bands`), so each coarse-depth row segment lies in
+// one tile.
+[[gnu::noinline]] void draw_binned(const SpanCtx& ctx, std::span<const Vertex> vertices,
+                                   std::span<const std::uint32_t> indices, const DrawOptions& o,
+                                   detail::SpanFn fn_p, detail::SpanFn fn_s, unsigned threads,
+                                   bool bands) {
+  const int width = ctx.fb->width(), height = ctx.fb->height();
+  const std::size_t n = indices.size() / 3;
+  const int B = o.subpixel_bits;
+  // The tile size: bin_size, doubled while the triangles meet more than 1.5
+  // tiles on average (each extra tile is an extra set-up and cut spans; a
+  // draw of large triangles ends with one tile, the unbinned loop's order)
+  // as long as the doubled tiles still number 4 per thread, and always
+  // while the bins would hold more than kBinEntriesPerTriangle entries per
+  // triangle (plus kBinEntriesSlack): the bins stay O(triangles).
+  // Incremental depth accumulates from the start of each row's span, so a
+  // span must not be cut: its tiles are then whole rows of the framebuffer
+  // (bands), tile_w = width. So are they when the caller asks for bands.
+  const bool whole_rows = bands || o.depth_step == DepthStep::incremental;
+  const auto width_of = [&](int t) { return whole_rows ? width : t; };
+  const auto tiles_of = [&](int t) {
+    return std::size_t((width + width_of(t) - 1) / width_of(t)) * std::size_t((height + t - 1) / t);
+  };
+  const std::size_t hard_cap = kBinEntriesPerTriangle * n + kBinEntriesSlack;
+  int tile = o.bin_size;
+  while ((tile < width || tile < height) && tiles_of(tile) > hard_cap) tile *= 2;
+  // Pass 1: pixel extents (x0 > x1 for a triangle that misses the
+  // framebuffer), with the bins' counts at the first tile size.
+  std::vector<std::array<std::int32_t, 4>> ext(n);
+  std::vector<std::size_t> start(tiles_of(tile) + 1, 0);
+  std::size_t entries = 0;
   {
-    std::vector<std::uint32_t> fill(band_start.begin(), band_start.end() - 1);
-    for (std::size_t t = 0; t < num_triangles; ++t) {
-      int b0, b1;
-      if (!band_range(t, b0, b1)) continue;
-      for (int b = b0; b <= b1; ++b)
-        binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(t);
+    const int tw = width_of(tile);
+    const std::size_t tiles_x = std::size_t((width + tw - 1) / tw);
+    for (std::size_t t = 0; t < n; ++t) {
+      const Vertex& a = vertices[indices[3 * t]];
+      const Vertex& b = vertices[indices[3 * t + 1]];
+      const Vertex& c = vertices[indices[3 * t + 2]];
+      const i64 x0 = (i64(std::min({a.x, b.x, c.x})) >> B) - 1;
+      const i64 x1 = (i64(std::max({a.x, b.x, c.x})) >> B) + 1;
+      const i64 y0 = (i64(std::min({a.y, b.y, c.y})) >> B) - 1;
+      const i64 y1 = (i64(std::max({a.y, b.y, c.y})) >> B) + 1;
+      if (x1 < 0 || x0 >= width || y1 < 0 || y0 >= height) {
+        ext[t] = {1, 1, 0, 0};
+        continue;
+      }
+      const auto& e = ext[t] = {static_cast<std::int32_t>(std::max<i64>(x0, 0)),
+                                static_cast<std::int32_t>(std::max<i64>(y0, 0)),
+                                static_cast<std::int32_t>(std::min<i64>(x1, width - 1)),
+                                static_cast<std::int32_t>(std::min<i64>(y1, height - 1))};
+      for (int ty = e[1] / tile; ty <= e[3] / tile; ++ty)
+        for (int tx = e[0] / tw; tx <= e[2] / tw; ++tx) {
+          ++start[std::size_t(ty) * tiles_x + std::size_t(tx) + 1];
+          ++entries;
+        }
     }
   }
-  // Bands handed out busiest first (longest processing time first: the
-  // threads finish together); any order gives the same output.
-  std::vector<std::uint32_t> order(static_cast<std::size_t>(bands));
-  for (std::size_t b = 0; b < order.size(); ++b) order[b] = static_cast<std::uint32_t>(b);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return band_start[x + 1] - band_start[x] > band_start[y + 1] - band_start[y];
-  });
-  parallel_for(order.size(), threads, [&](std::size_t n) {
-    const std::size_t band = order[n];
+  const std::size_t min_tiles = threads > 1 ? 4 * std::size_t{threads} : 1;
+  bool grown = false;
+  while (tile < width || tile < height) {
+    // The bins' start offsets count too.
+    if (entries + tiles_of(tile) <= hard_cap &&
+        (2 * entries <= 3 * n || tiles_of(2 * tile) < min_tiles))
+      break;
+    tile *= 2;
+    grown = true;
+    const int tw = width_of(tile);
+    entries = 0;
+    for (const auto& e : ext)
+      if (e[0] <= e[2])
+        entries +=
+            std::size_t(e[2] / tw - e[0] / tw + 1) * std::size_t(e[3] / tile - e[1] / tile + 1);
+  }
+  const int tile_w = width_of(tile);
+  const int tiles_x = (width + tile_w - 1) / tile_w, tiles_y = (height + tile - 1) / tile;
+  const std::size_t tiles = std::size_t(tiles_x) * std::size_t(tiles_y);
+  if (grown) {
+    start.assign(tiles + 1, 0);
+    for (const auto& e : ext) {
+      if (e[0] > e[2]) continue;
+      for (int ty = e[1] / tile; ty <= e[3] / tile; ++ty)
+        for (int tx = e[0] / tile_w; tx <= e[2] / tile_w; ++tx)
+          ++start[std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx) + 1];
+    }
+  }
+  for (std::size_t k = 0; k < tiles; ++k) start[k + 1] += start[k];
+  // Each entry is the triangle's three vertex indices (no second indirection
+  // through `indices` when the tile is drawn).
+  std::vector<std::array<std::uint32_t, 3>> binned(start.back());
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < n; ++t) {
+      const auto& e = ext[t];
+      if (e[0] > e[2]) continue;
+      for (int ty = e[1] / tile; ty <= e[3] / tile; ++ty)
+        for (int tx = e[0] / tile_w; tx <= e[2] / tile_w; ++tx)
+          binned[fill[std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx)]++] = {
+              indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
+    }
+  }
+  ext.clear();
+  ext.shrink_to_fit();
+  const auto draw_tile = [&](std::size_t k) {
     SpanCtx c = ctx;
-    const int row_lo = static_cast<int>(band) * band_h;
-    const int row_hi = std::min(height, row_lo + band_h) - 1;
-    for (std::uint32_t k = band_start[band]; k < band_start[band + 1]; ++k) {
-      const std::size_t t = 3 * std::size_t{binned[k]};
-      const Vertex& v0 = vertices[indices[t]];
-      const Vertex& v1 = vertices[indices[t + 1]];
-      const Vertex& v2 = vertices[indices[t + 2]];
+    const int tx = static_cast<int>(k % std::size_t(tiles_x));
+    const int ty = static_cast<int>(k / std::size_t(tiles_x));
+    const int x_lo = tx * tile_w, x_hi = std::min(width, x_lo + tile_w) - 1;
+    const int y_lo = ty * tile, y_hi = std::min(height, y_lo + tile) - 1;
+    const std::size_t end = start[k + 1];
+    for (std::size_t m = start[k]; m < end; ++m) {
+      // A tile's triangles are scattered over the vertex array: fetch the
+      // vertices 8 triangles ahead (not for bands: their draws are coherent).
+      if (!bands && m + 8 < end)
+        for (const std::uint32_t q : binned[m + 8]) {
+          __builtin_prefetch(&vertices[q]);
+          __builtin_prefetch(reinterpret_cast<const char*>(&vertices[q]) + sizeof(Vertex) - 1);
+        }
+      const Vertex& v0 = vertices[binned[m][0]];
+      const Vertex& v1 = vertices[binned[m][1]];
+      const Vertex& v2 = vertices[binned[m][2]];
       detail::FixedSetup s;
       if (!detail::setup_fixed({v0.x, v0.y}, {v1.x, v1.y}, {v2.x, v2.y}, width, height, o.tie,
                                o.subpixel_bits, EdgeArithmetic::automatic, s) ||
-          s.jy1 < row_lo || s.jy0 > row_hi)
+          !meets(s, x_lo, x_hi, y_lo, y_hi))
         continue;
+      // Most boxes lie inside their tile: traversed as they are.
+      const bool inside = s.ix0 >= x_lo && s.ix1 <= x_hi && s.jy0 >= y_lo && s.jy1 <= y_hi;
       detail::VaryingSetup vs;
       detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
-      // The traversal box cut to the band, with the same edge values at
-      // every pixel (f0 moved to the band's first row: exact in int64, that
-      // pixel is in the box); the shading keeps the whole box's set-up.
-      detail::FixedSetup cut = s;
-      const int dv = std::max(s.jy0, row_lo) - s.jy0;
-      cut.jy0 = s.jy0 + dv;
-      cut.jy1 = std::min(s.jy1, row_hi);
-      cut.nty = (cut.jy1 - cut.jy0 + kTile) / kTile;
-      for (auto& e : cut.edge) e.f0 += e.b * dv;
-      // The cut's last tile row may reach up to 7 rows past the whole box's
-      // padded tiles, where the int32 bound (|F| <= S over the padded box)
-      // is not established: int64 then.
-      cut.int32 = s.int32 && cut.jy0 + kTile * cut.nty <= s.jy0 + kTile * s.nty;
       c.s = &s;
       c.vs = &vs;
-      detail::traverse_fixed(cut, Traversal::tiled, vs.perspective ? fn_p : fn_s, &c);
+      const detail::SpanFn fn = vs.perspective ? fn_p : fn_s;
+      if (inside)
+        detail::traverse_fixed(s, Traversal::tiled, fn, &c);
+      else
+        detail::traverse_fixed(cut_box(s, x_lo, x_hi, y_lo, y_hi), Traversal::tiled, fn, &c);
     }
+  };
+  if (threads <= 1 || tiles == 1) {
+    for (std::size_t k = 0; k < tiles; ++k) draw_tile(k);
+    return;
+  }
+  // Busiest first (longest processing time first: the threads finish
+  // together); any order gives the same output.
+  std::vector<std::uint32_t> order(tiles);
+  for (std::size_t k = 0; k < tiles; ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return start[x + 1] - start[x] > start[y + 1] - start[y];
   });
+  parallel_for(tiles, threads, [&](std::size_t k) { draw_tile(order[k]); });
 }
 
 }  // namespace
@@ -900,6 +1046,7 @@ detail::SpanFn span_fn(int variant, bool perspective, bool fixed_depth, bool les
 void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
                     std::span<const std::uint32_t> indices, const DrawOptions& o) {
   detail::check_raster_args(fb.width(), fb.height(), o.subpixel_bits);
+  detail::check_bin_size(o.bin_size);
   if (indices.size() % 3 != 0)
     throw InvalidInput("draw_triangles: " + std::to_string(indices.size()) +
                        " indices is not a multiple of 3");
@@ -943,10 +1090,17 @@ void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> v
     ctx.segmax = segmax.data();
   }
   const unsigned threads = resolve_jobs(o.threads);
-  if (threads > 1 && indices.size() / 3 >= kMinThreadedTriangles && height >= 2 * kMinBand) {
-    draw_banded(ctx, vertices, indices, o, span_fn(variant, true, fixed_depth, less),
-                span_fn(variant, false, fixed_depth, less), threads);
-    return;
+  if (o.binning != Binning::never && indices.size() / 3 >= kMinBinnedTriangles) {
+    // A coherent draw under Binning::automatic: unbinned on one thread, in
+    // bands of whole rows on several (fewer cut triangles and bins than
+    // square tiles; its colour and depth stay in the cache without them).
+    const bool coherent_draw =
+        o.binning == Binning::automatic && coherent(vertices, indices, o.bin_size, o.subpixel_bits);
+    if (threads > 1 || !coherent_draw) {
+      draw_binned(ctx, vertices, indices, o, span_fn(variant, true, fixed_depth, less),
+                  span_fn(variant, false, fixed_depth, less), threads, coherent_draw);
+      return;
+    }
   }
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const Vertex& v0 = vertices[indices[t]];

@@ -101,4 +101,23 @@ expect_error "DDA outside its range" 'LINESTRING(0 0, 100000000 0)' \
 checks=$((checks + 1))
 [[ ! -e "$WORK/x.pbm" ]] || fail "an image was written despite an error"
 
+# --jobs: a 600-point self-intersecting star (enough edges and rows for bands
+# of rows) fills the same image on 1, 2, 3 and every thread, in every kernel.
+star=$(awk 'BEGIN { printf "POLYGON(("; for (k = 0; k <= 600; ++k) { a = (k % 600) * 2 * 3.14159265358979 * 37 / 600; r = (k % 2) ? 70 : 35; printf "%s%.3f %.3f", (k ? ", " : ""), 100 + r * cos(a), 75 + r * sin(a) } print "))" }')
+for k in float fixed exact; do
+  for j in 1 2 3 0; do
+    checks=$((checks + 1))
+    run "$star" raster --size 200x150 --kernel $k --fill even-odd --jobs $j -o "$WORK/star$j.ppm"
+    [[ $rc -eq 0 ]] || fail "--jobs $j ($k): exit status $rc; stderr: $(cat "$WORK/err")"
+  done
+  for j in 2 3 0; do
+    checks=$((checks + 1))
+    cmp -s "$WORK/star1.ppm" "$WORK/star$j.ppm" || fail "--jobs $j ($k) differs from --jobs 1"
+  done
+done
+checks=$((checks + 1))
+grep -q 'fragments' "$WORK/out" && ! grep -q ' 0 fragments' "$WORK/out" || fail "the star covers nothing"
+expect_error "--jobs out of range" "$square" "clipkit: error: --jobs" raster --size 8x8 --jobs 999 \
+  -o "$WORK/x.pbm"
+
 finish

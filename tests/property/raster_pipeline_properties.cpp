@@ -125,12 +125,13 @@ RC_GTEST_PROP(RasterZBuffer, image_is_the_nearest_fragment_with_the_tie_rule, ()
         RC_ASSERT(fb2.pixel(i, j) == fb.pixel(i, j));
 }
 
-// The threaded draw (bands of at least 32 rows, each by one thread): equal,
-// colour and depth bit for bit, to the one-thread draw for any options, and
-// the z-buffer contract above holds for it. Framebuffers of 65-200 rows (2-7
-// bands), 64-160 triangles (at least kMinThreadedTriangles), triangles
-// crossing band boundaries, the framebuffer's edges and each other.
-RC_GTEST_PROP(RasterZBuffer, threaded_draw_is_the_one_thread_draw, ()) {
+// The binned draw (screen tiles of 8-128 pixels, on 1-7 threads, each tile
+// by one thread): equal, colour and depth bit for bit, to the unbinned
+// one-thread loop for any options, and the z-buffer contract above holds for
+// it. Framebuffers of 8-48 x 65-200 pixels, 64-160 triangles (at least
+// kMinBinnedTriangles), triangles crossing tile edges, the framebuffer's
+// edges and each other.
+RC_GTEST_PROP(RasterZBuffer, binned_threaded_draw_is_the_unbinned_draw, ()) {
   const int w = *rc::gen::inRange(8, 48), h = *rc::gen::inRange(65, 200);
   const int n = *rc::gen::inRange(64, 160);
   const bool coarse_z = *rc::gen::arbitrary<bool>();
@@ -163,16 +164,21 @@ RC_GTEST_PROP(RasterZBuffer, threaded_draw_is_the_one_thread_draw, ()) {
   const auto fmt = static_cast<DepthFormat>(*rc::gen::inRange(0, 3));
   const auto op =
       *rc::gen::element(raster::LogicOp::copy, raster::LogicOp::xor_, raster::LogicOp::or_);
-  auto draw = [&](unsigned threads) {
+  auto draw = [&](unsigned threads, int bin_size) {
     Framebuffer fb(w, h, fmt);
     fb.clear({10, 20, 30, 255});
     fb.set_logic_op(op);
     o.threads = threads;
+    o.binning = bin_size == 0 ? raster::Binning::never : raster::Binning::always;
+    o.bin_size = bin_size == 0 ? 128 : bin_size;
     raster::draw_triangles(fb, v, idx, o);
     return fb;
   };
-  const Framebuffer one = draw(1);
-  const Framebuffer many = draw(*rc::gen::element(2u, 3u, 4u, 7u));
+  // The unbinned one-thread loop (bin_size 0 here: Binning::never) against
+  // screen tiles of any size, on one thread or several (Binning::always).
+  const Framebuffer one = draw(1, 0);
+  const Framebuffer many =
+      draw(*rc::gen::element(1u, 2u, 3u, 4u, 7u), *rc::gen::element(8, 16, 24, 32, 64, 128));
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       RC_ASSERT(many.pixel(i, j) == one.pixel(i, j));

@@ -16,8 +16,12 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <type_traits>
 #include <vector>
 
+#include "clipkit/core/rational.hpp"
+#include "clipkit/raster/fill.hpp"
+#include "clipkit/raster/framebuffer.hpp"
 #include "clipkit/raster/line.hpp"
 #include "clipkit/raster/triangle.hpp"
 #include "clipkit/testing/raster_cases.hpp"
@@ -52,7 +56,64 @@ void fill_is_watertight() {
   expect_ok(ckt::check_watertight(m, cover, std::string(K::name) + " fill"), "mesh");
 }
 
+// Scan conversion in bands of rows on several threads (FillOptions::threads)
+// gives the spans of the one-thread walk, and fill_rings the same picture
+// through a logic op: dense random rings (2-4 rings of 32-120 vertices, 24-48
+// for the exact kernel, whose GMP crossings cost the most), vertices on the
+// 1/8 grid in and around the framebuffer (half-integer rows: edge ends on
+// sample rows, the tie rule), any fill rule, either tie rule, every kernel, 2, 3 or 7 threads.
+template <ck::Kernel K>
+void banded_fill_is_the_one_band_fill() {
+  // Bands from 32 rows and 64 edges here (the library's limits are 128 and
+  // 512), so that these small cases take the banded path.
+  ck::raster::detail::set_fill_band_limits(32, 64);
+  struct Restore {
+    ~Restore() { ck::raster::detail::set_fill_band_limits(128, 512); }
+  } restore;
+  constexpr bool kExact = std::is_same_v<K, ck::ExactKernel>;
+  const int w = *rc::gen::inRange(8, 81);
+  const int h = kExact ? *rc::gen::inRange(32, 81) : *rc::gen::inRange(32, 151);
+  std::vector<ckt::RRing> rings(static_cast<std::size_t>(*rc::gen::inRange(2, 5)));
+  for (auto& r : rings) {
+    const int n = kExact ? *rc::gen::inRange(24, 49) : *rc::gen::inRange(32, 121);
+    for (int k = 0; k < n; ++k)
+      // (At full size: rapidcheck scales inRange down in early cases, which
+      // would put every vertex near the lower bound, outside the framebuffer.)
+      r.push_back({ck::Rational(*rc::gen::resize(100, rc::gen::inRange(-32, 8 * w + 33)), 8),
+                   ck::Rational(*rc::gen::resize(100, rc::gen::inRange(-32, 8 * h + 33)), 8)});
+  }
+  ck::raster::FillOptions o;
+  o.fill = *rc::gen::element(ck::FillRule::nonzero, ck::FillRule::even_odd, ck::FillRule::positive,
+                             ck::FillRule::abs_geq_two);
+  o.tie = *rc::gen::element(ck::raster::TieRule::bottom_left, ck::raster::TieRule::top_left);
+  const auto in = ckt::to_kernel<K>(rings, o.subpixel_bits);
+  o.threads = 1;
+  const auto one = ck::raster::scan_convert<K>(in.rings, w, h, o);
+  RC_CLASSIFY(one.empty(), "nothing covered");
+  o.threads = *rc::gen::element(2u, 3u, 7u);
+  RC_ASSERT(ck::raster::scan_convert<K>(in.rings, w, h, o) == one);
+  const auto picture = [&](unsigned threads) {
+    ck::raster::Framebuffer fb(w, h);
+    fb.clear({10, 20, 30, 255});
+    fb.set_logic_op(ck::raster::LogicOp::xor_);
+    o.threads = threads;
+    ck::raster::fill_rings<K>(fb, in.rings, {200, 100, 50, 255}, o);
+    return fb.colors();
+  };
+  RC_ASSERT(picture(o.threads) == picture(1));
+}
+
 }  // namespace
+
+RC_GTEST_PROP(RasterFillBands, exact, ()) {
+  banded_fill_is_the_one_band_fill<ck::ExactKernel>();
+}
+RC_GTEST_PROP(RasterFillBands, float_kernel, ()) {
+  banded_fill_is_the_one_band_fill<ck::FloatKernel>();
+}
+RC_GTEST_PROP(RasterFillBands, fixed, ()) {
+  banded_fill_is_the_one_band_fill<ck::FixedKernel>();
+}
 
 // On grid input the three kernels agree pixel for pixel (each equals the
 // oracle on the same exact input; this checks it directly, without CGAL).

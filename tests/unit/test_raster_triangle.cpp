@@ -11,6 +11,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clipkit/core/error.hpp"
@@ -1149,19 +1150,40 @@ TEST(RasterTriangleDepth, CoarseDepthRejectionChangesNothing) {
 
 namespace {
 
-// The threaded draw cuts each triangle's traversal box to a band of rows. A
-// band's last tile row can reach up to 7 rows past the box's own padded
-// tiles, where the int32 path's bound (|F| <= S over the padded box) does
-// not hold; there the cut must take int64. The case: at 16 subpixel bits, a
-// triangle much larger than a 256 x 67 framebuffer whose only edge in it is
-// nearly horizontal, near the bottom (its edge values reach about S at the
-// top), with S just inside the int32 range (its right end found by
-// bisection); the box starts at row 3, so the last band (rows 64..66) is cut
-// 61 rows in and its tile row reaches row 71, past the box's padding (66).
-// (With the cut kept on int32, this test fails: the wrapped tile test drops
-// the top rows.)
-TEST(RasterTriangleThreads, BandsOfATriangleAtTheInt32LimitAreTheOneThreadDraw) {
-  constexpr int W = 256, H = 67, B = 16;
+// The triangles (v[3t], v[3t + 1], v[3t + 2]) drawn into a cleared W x H
+// framebuffer on `threads` threads, in screen tiles of bin_size pixels
+// (Binning::always), or by the unbinned loop for bin_size 0.
+raster::Framebuffer draw_in_order(int W, int H, int B, const std::vector<raster::Vertex>& v,
+                                  unsigned threads, int bin_size) {
+  std::vector<std::uint32_t> idx(v.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = static_cast<std::uint32_t>(k);
+  raster::Framebuffer fb(W, H);
+  fb.clear({0, 0, 0, 255});
+  raster::DrawOptions o;
+  o.subpixel_bits = B;
+  o.threads = threads;
+  o.binning = bin_size == 0 ? raster::Binning::never : raster::Binning::always;
+  o.bin_size = bin_size == 0 ? 128 : bin_size;
+  raster::draw_triangles(fb, v, idx, o);
+  return fb;
+}
+
+// The binned draw cuts each triangle's traversal box to a screen tile. A
+// cut's last tile row (or column) can reach up to 7 pixels past the box's
+// own padded tiles, where the int32 path's bound (|F| <= S over the padded
+// box) does not hold; there the cut must take int64. The case: at 16
+// subpixel bits, a triangle much larger than a 256 x 67 framebuffer whose
+// only edge in it is nearly horizontal, near the bottom (its edge values
+// reach about S at the top), with S just inside the int32 range (its right
+// end found by bisection); the box starts at row 3, so with 32-pixel tiles
+// the top tile (rows 64..66) is cut 61 rows in and its tile row reaches row
+// 71, past the box's padding (66). (With the cut kept on int32, this test
+// fails: the wrapped tile test drops the top rows.)
+// transposed: x and y swapped (a 67 x 256 framebuffer, the cut in x).
+void int32_limit_tiles_case(bool transposed) {
+  const int W = transposed ? 67 : 256, H = transposed ? 256 : 67;
+  constexpr int B = 16;
+  const auto swap_xy = [&](P32 p) { return transposed ? P32{p.y, p.x} : p; };
   TriangleOptions to;
   to.subpixel_bits = B;
   auto px = [](double v) { return static_cast<std::int32_t>(std::lround(v * 65536)); };
@@ -1170,7 +1192,8 @@ TEST(RasterTriangleThreads, BandsOfATriangleAtTheInt32LimitAreTheOneThreadDraw) 
     // framebuffer's row 3 samples; the other two edges lie left and right
     // of it (dropped: they pass every pixel).
     const double y1 = 3.0 + (x1 / 65536.0 + 100) / 400;
-    return std::array<P32, 3>{P32{px(-100), px(3.0)}, P32{x1, px(y1)}, P32{px(130), px(10000)}};
+    return std::array<P32, 3>{swap_xy(P32{px(-100), px(3.0)}), swap_xy(P32{x1, px(y1)}),
+                              swap_xy(P32{px(130), px(10000)})};
   };
   std::int32_t lo = px(300), hi = px(3000);  // int32 at lo, int64 at hi
   ASSERT_EQ(raster::fixed_triangle_path(tri(lo)[0], tri(lo)[1], tri(lo)[2], W, H, to),
@@ -1192,37 +1215,98 @@ TEST(RasterTriangleThreads, BandsOfATriangleAtTheInt32LimitAreTheOneThreadDraw) 
     v.push_back(x);
   }
   std::mt19937_64 rng(11);
-  while (v.size() < 3 * 80) {  // enough triangles for the threaded path
+  while (v.size() < 3 * 400) {  // enough triangles for the binned path
     const auto cx = static_cast<std::int32_t>(rng() % (W << B)),
                cy = static_cast<std::int32_t>(rng() % (H << B));
     for (int k = 0; k < 3; ++k) {
       raster::Vertex x;
-      x.x = cx + static_cast<std::int32_t>(rng() % (8 << B));
-      x.y = cy + static_cast<std::int32_t>(rng() % (8 << B));
+      x.x = cx + static_cast<std::int32_t>(rng() % (2 << B));  // small: few meet two tiles
+      x.y = cy + static_cast<std::int32_t>(rng() % (2 << B));
       x.z = static_cast<double>(rng() % 1000) / 1000.0;
       x.attr = {0.2f, 0.3f, static_cast<float>(rng() % 256) / 255.0f, 1.0f};
       v.push_back(x);
     }
   }
-  std::vector<std::uint32_t> idx(v.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = static_cast<std::uint32_t>(k);
-  auto draw = [&](unsigned threads) {
-    raster::Framebuffer fb(W, H);
-    fb.clear({0, 0, 0, 255});
-    raster::DrawOptions o;
-    o.subpixel_bits = B;
-    o.threads = threads;
-    raster::draw_triangles(fb, v, idx, o);
-    return fb;
+  auto draw = [&](unsigned threads, int bin_size) {
+    return draw_in_order(W, H, B, v, threads, bin_size);
   };
-  const raster::Framebuffer one = draw(1), three = draw(3);
+  const raster::Framebuffer one = draw(1, 0);
+  const P32 top = swap_xy(P32{128, 66});
+  EXPECT_EQ(one.pixel(top.x, top.y),
+            (raster::Rgba8{229, 128, 64, 255}));  // the big one, at the top
+  for (const auto& [threads, bin_size] :
+       {std::pair{1u, 32}, std::pair{3u, 32}, std::pair{1u, 8}, std::pair{2u, 128}}) {
+    const raster::Framebuffer other = draw(threads, bin_size);
+    for (int j = 0; j < H; ++j)
+      for (int i = 0; i < W; ++i) {
+        ASSERT_EQ(one.pixel(i, j), other.pixel(i, j))
+            << i << " " << j << ", " << threads << " threads, bins of " << bin_size;
+        ASSERT_EQ(one.depth(i, j), other.depth(i, j))
+            << i << " " << j << ", " << threads << " threads, bins of " << bin_size;
+      }
+  }
+}
+
+TEST(RasterTriangleBins, TilesOfATriangleAtTheInt32LimitAreTheUnbinnedDraw) {
+  int32_limit_tiles_case(false);
+}
+
+TEST(RasterTriangleBins, TilesOfATriangleAtTheInt32LimitTransposed) {
+  int32_limit_tiles_case(true);
+}
+
+// Draws of triangles that each cover the framebuffer many times over: the
+// tiles grow (here from 8 pixels) until the bins hold at most about four
+// entries per triangle, and the picture is still the unbinned loop's.
+TEST(RasterTriangleBins, HugeTrianglesGrowTheTilesAndDrawAsUnbinned) {
+  constexpr int W = 300, H = 200, B = 4;
+  std::mt19937_64 rng(5);
+  std::vector<raster::Vertex> v;
+  for (int t = 0; t < 200; ++t)
+    for (int k = 0; k < 3; ++k) {
+      raster::Vertex x;
+      x.x = static_cast<std::int32_t>(rng() % (4 * W << B)) - (2 * W << B);
+      x.y = static_cast<std::int32_t>(rng() % (4 * H << B)) - (2 * H << B);
+      x.z = static_cast<double>(rng() % 1024) / 1024.0;
+      x.attr = {static_cast<float>(rng() % 256) / 255.0f, 0.5f, 0.25f, 1.0f};
+      v.push_back(x);
+    }
+  auto draw = [&](unsigned threads, int bin_size) {
+    return draw_in_order(W, H, B, v, threads, bin_size);
+  };
+  const raster::Framebuffer one = draw(1, 0), binned = draw(1, 8), threaded = draw(4, 8);
+  std::size_t drawn = 0;
   for (int j = 0; j < H; ++j)
     for (int i = 0; i < W; ++i) {
-      ASSERT_EQ(one.pixel(i, j), three.pixel(i, j)) << i << " " << j;
-      ASSERT_EQ(one.depth(i, j), three.depth(i, j)) << i << " " << j;
+      ASSERT_EQ(one.pixel(i, j), binned.pixel(i, j)) << i << " " << j;
+      ASSERT_EQ(one.pixel(i, j), threaded.pixel(i, j)) << i << " " << j;
+      ASSERT_EQ(one.depth(i, j), binned.depth(i, j)) << i << " " << j;
+      ASSERT_EQ(one.depth(i, j), threaded.depth(i, j)) << i << " " << j;
+      drawn += one.depth(i, j) < 1.0f;
     }
-  EXPECT_EQ(one.pixel(W / 2, H - 1),
-            (raster::Rgba8{229, 128, 64, 255}));  // the big one, at the top
+  EXPECT_GT(drawn, std::size_t{W * H / 2});  // not a vacuous comparison
+}
+
+TEST(RasterTriangleBins, BinSizeIsValidated) {
+  raster::Framebuffer fb(16, 16);
+  const std::vector<raster::Vertex> v(3);
+  const std::vector<std::uint32_t> idx = {0, 1, 2};
+  for (const int bad : {-8, 0, 4, 12, 65544}) {
+    raster::DrawOptions o;
+    o.bin_size = bad;
+    try {
+      raster::draw_triangles(fb, v, idx, o);
+      ADD_FAILURE() << bad;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(std::string(e.what()), "draw_triangles: bin_size " + std::to_string(bad) +
+                                           " is not a multiple of 8 in 8 .. 65536");
+    }
+  }
+  for (const int good : {8, 64, 65536}) {
+    raster::DrawOptions o;
+    o.bin_size = good;
+    EXPECT_NO_THROW(raster::draw_triangles(fb, v, idx, o)) << good;
+  }
 }
 
 }  // namespace

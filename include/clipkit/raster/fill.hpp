@@ -73,6 +73,14 @@ struct FillOptions {
   // Fixed kernel only: a coordinate v is v / 2^subpixel_bits pixels, 0 <=
   // subpixel_bits <= FixedKernel::kMaxFracBits (24). Default 8, as GL hardware.
   int subpixel_bits = 8;
+  // Threads (1: the calling thread; 0: every hardware thread,
+  // clipkit::resolve_jobs). With more than one, and at least 128 rows and 512
+  // edges, the rows are cut into bands (about 4 per thread, at least 16 rows
+  // each), each scan-converted by one thread with the edges that meet it,
+  // their crossing steppers set up at the band's first row (exact in every
+  // kernel: the same crossings as stepping there). The result is the same
+  // for any count (docs/ALGORITHMS.md, scan conversion in bands).
+  unsigned threads = 0;
 };
 
 // A run of covered pixels (x0 .. x1 - 1) in row y; 0 <= x0 < x1 <= width.
@@ -102,5 +110,11 @@ CoverageMask coverage(std::span<const Ring<typename K::FT>> rings, int width, in
 template <Kernel K>
 void fill_rings(Framebuffer& fb, std::span<const Ring<typename K::FT>> rings, Rgba8 c,
                 const FillOptions& options = {});
+
+namespace detail {
+// Tests only (not thread-safe): the smallest fill (rows, edges) that is cut
+// into bands on several threads; the defaults are 128 and 512.
+void set_fill_band_limits(int min_rows, std::size_t min_edges);
+}  // namespace detail
 
 }  // namespace clipkit::raster

@@ -200,10 +200,10 @@ class Framebuffer {
     // COPY: fixed-size copies of a block of c (compilers emit wide stores
     // for them, where a loop over 4-byte structs stores a pixel at a time);
     // the last copy may overlap the previous one, harmless as every pixel
-    // gets the same value.
-    if (!(block_[0] == c)) {
-      for (auto& q : block_) q = c;
-    }
+    // gets the same value. The block is local, so threads may write spans of
+    // distinct rows at once (the banded fill does).
+    Rgba8 block_[16];
+    for (auto& q : block_) q = c;
     if (n >= 16) {
       std::size_t k = 0;
       for (; k + 16 <= n; k += 16) std::memcpy(p + k, block_, sizeof block_);
@@ -253,7 +253,6 @@ class Framebuffer {
   std::vector<Rgba8> color_;
   std::vector<float> depth_;                // float32
   std::vector<std::uint32_t> depth_fixed_;  // fixed24, fixed32
-  Rgba8 block_[16] = {};  // write_span's copy source: 16 pixels of its last colour
 };
 
 }  // namespace clipkit::raster

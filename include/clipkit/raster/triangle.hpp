@@ -226,6 +226,9 @@ struct VaryingSetup {
 void setup_varyings(const Vertex& v0, const Vertex& v1, const Vertex& v2, const FixedSetup& s,
                     int subpixel_bits, Interpolation interpolation, VaryingSetup& out);
 
+// InvalidInput unless DrawOptions::bin_size is a multiple of 8 in 8 .. 65536.
+void check_bin_size(int bin_size);
+
 // InvalidInput unless the vertex is in range (see the header comment).
 void check_vertex(const Vertex& v, std::size_t index);
 void check_raster_args(int width, int height, int subpixel_bits);
@@ -286,6 +289,8 @@ void rasterize_triangle(const Vertex& v0, const Vertex& v1, const Vertex& v2, in
   detail::rasterize_unchecked(v0, v1, v2, width, height, options, fragment);
 }
 
+enum class Binning : std::uint8_t { automatic, always, never };
+
 struct DrawOptions {
   TieRule tie = TieRule::bottom_left;
   int subpixel_bits = 8;
@@ -305,13 +310,25 @@ struct DrawOptions {
   // either way (per-pixel z is monotone along a row, so its extremes over a
   // part are at the ends). Costs width * height / 8 floats per draw.
   bool coarse_depth = true;
-  // Threads that draw (1: the calling thread only; 0: every hardware thread,
-  // clipkit::resolve_jobs). With more than one, and a draw of at least 64
-  // triangles into at least 64 rows, the framebuffer is cut into bands of
-  // about height / (2 threads) rows (a multiple of 8, at least 32), each
-  // drawn by one thread (busiest first) with the triangles that reach it in
-  // submission order: the output is bit-identical to one thread's, whatever
-  // the count (docs/ALGORITHMS.md, the renderer on several threads).
+  // Screen tiles (sort-middle binning): a binned draw of at least 64
+  // triangles is drawn tile by tile, every tile (at least bin_size x bin_size
+  // pixels; tiles grow, doubled, while triangles meet more than 1.5 tiles on
+  // average and 4 tiles per thread remain, or the bins would hold more than
+  // about 4 entries per triangle) with the triangles that can reach it in
+  // submission order, so its colour and depth stay in the cache
+  // (docs/ALGORITHMS.md, binned drawing). The output is bit-identical to the
+  // unbinned loop's, whatever the size, the threads and the choice.
+  //   automatic  bin on several threads, and on one thread unless
+  //              consecutive triangles mostly share a tile (a mesh in its
+  //              own order is already cache-friendly)
+  //   always     bin (draws of at least 64 triangles)
+  //   never      the unbinned loop, on the calling thread only
+  Binning binning = Binning::automatic;
+  int bin_size = 128;  // a multiple of 8 in 8 .. 65536
+  // Threads that draw the tiles (1: the calling thread only; 0: every
+  // hardware thread, clipkit::resolve_jobs), one tile at a time, the tiles
+  // with the most triangles first. Only binned draws use more than one
+  // thread. The output is bit-identical to one thread's, whatever the count.
   unsigned threads = 0;
 };
 
