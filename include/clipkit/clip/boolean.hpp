@@ -135,6 +135,20 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op, const MultiPolygon<typena
                                          const MultiPolygon<typename K::FT>& clip,
                                          const BooleanOptions& opts = {});
 
+// The same with the kernel deduced from the coordinates (KernelFor_t:
+// double -> float, std::int32_t -> fixed, Rational -> exact), e.g.
+// boolean_op(BooleanOp::intersection, a, b) for MultiPolygon<double> a, b.
+template <class T, Kernel K = KernelFor_t<T>>
+BooleanResult<T> boolean_op(BooleanOp op, std::span<const Ring<T>> subject,
+                            std::span<const Ring<T>> clip, const BooleanOptions& opts = {}) {
+  return boolean_op<K>(op, subject, clip, opts);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+BooleanResult<T> boolean_op(BooleanOp op, const MultiPolygon<T>& subject,
+                            const MultiPolygon<T>& clip, const BooleanOptions& opts = {}) {
+  return boolean_op<K>(op, subject, clip, opts);
+}
+
 // Open polylines against the region of `rings` under `fill`: the parts of
 // each polyline inside the closed region (on its boundary counts as inside)
 // and the parts outside, each part in the polyline's own direction, cut at

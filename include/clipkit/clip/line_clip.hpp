@@ -25,22 +25,7 @@ enum class LineAlgorithm : std::uint8_t { cohen_sutherland, liang_barsky, cyrus_
 std::string_view to_string(LineAlgorithm a);
 LineAlgorithm parse_line_algorithm(std::string_view name);  // throws InvalidInput
 
-template <class T>
-struct KernelFor;
-template <>
-struct KernelFor<double> {
-  using type = FloatKernel;
-};
-template <>
-struct KernelFor<std::int32_t> {
-  using type = FixedKernel;
-};
-template <>
-struct KernelFor<Rational> {
-  using type = ExactKernel;
-};
-template <class T>
-using KernelFor_t = typename KernelFor<T>::type;
+// KernelFor / KernelFor_t (the kernel of a coordinate type): core/kernel.hpp.
 
 // The rectangle as a 4-vertex convex window (counter-clockwise).
 template <Kernel K>

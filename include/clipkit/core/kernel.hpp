@@ -442,4 +442,26 @@ int plane_param_det(const typename K::HP& p, const typename K::HP& q, int i, int
   return K::diff_det_sign(p.w, off(p, j), q.w, off(q, i), p.w, off(p, i), q.w, off(q, j));
 }
 
+// The kernel of a coordinate type: double -> FloatKernel, std::int32_t ->
+// FixedKernel, Rational -> ExactKernel. Every entry point that takes a
+// kernel as a template argument also has a form that deduces it from the
+// coordinates through this (clip, boolean_op, triangulate, convex_partition,
+// scan_convert, coverage, fill_rings, triangle_spans, triangle_coverage).
+template <class T>
+struct KernelFor;
+template <>
+struct KernelFor<double> {
+  using type = FloatKernel;
+};
+template <>
+struct KernelFor<std::int32_t> {
+  using type = FixedKernel;
+};
+template <>
+struct KernelFor<Rational> {
+  using type = ExactKernel;
+};
+template <class T>
+using KernelFor_t = typename KernelFor<T>::type;
+
 }  // namespace clipkit

@@ -111,6 +111,24 @@ template <Kernel K>
 void fill_rings(Framebuffer& fb, std::span<const Ring<typename K::FT>> rings, Rgba8 c,
                 const FillOptions& options = {});
 
+// The same three with the kernel deduced from the coordinates (KernelFor_t:
+// double -> float, std::int32_t -> fixed, Rational -> exact).
+template <class T, Kernel K = KernelFor_t<T>>
+std::vector<Span> scan_convert(std::span<const Ring<T>> rings, int width, int height,
+                               const FillOptions& options = {}) {
+  return scan_convert<K>(rings, width, height, options);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+CoverageMask coverage(std::span<const Ring<T>> rings, int width, int height,
+                      const FillOptions& options = {}) {
+  return coverage<K>(rings, width, height, options);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+void fill_rings(Framebuffer& fb, std::span<const Ring<T>> rings, Rgba8 c,
+                const FillOptions& options = {}) {
+  fill_rings<K>(fb, rings, c, options);
+}
+
 namespace detail {
 // Tests only (not thread-safe): the smallest fill (rows, edges) that is cut
 // into bands on several threads; the defaults are 128 and 512.

@@ -112,6 +112,18 @@ CoverageMask triangle_coverage(const Point2<typename K::FT>& a, const Point2<typ
                                const Point2<typename K::FT>& c, int width, int height,
                                const TriangleOptions& options = {});
 
+// The same two with the kernel deduced from the coordinates (KernelFor_t).
+template <class T, Kernel K = KernelFor_t<T>>
+std::vector<Span> triangle_spans(const Point2<T>& a, const Point2<T>& b, const Point2<T>& c,
+                                 int width, int height, const TriangleOptions& options = {}) {
+  return triangle_spans<K>(a, b, c, width, height, options);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+CoverageMask triangle_coverage(const Point2<T>& a, const Point2<T>& b, const Point2<T>& c,
+                               int width, int height, const TriangleOptions& options = {}) {
+  return triangle_coverage<K>(a, b, c, width, height, options);
+}
+
 // Which fixed-path arithmetic triangle_spans<FixedKernel> uses for these
 // arguments: empty (nothing covered, decided in setup), int32 or int64.
 enum class FixedPath : std::uint8_t { empty, int32, int64 };

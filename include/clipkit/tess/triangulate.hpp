@@ -103,6 +103,16 @@ template <Kernel K>
 Triangulation<typename K::FT> triangulate(const MultiPolygon<typename K::FT>& mp,
                                           const TessOptions& opts = {});
 
+// The same with the kernel deduced from the coordinates (KernelFor_t).
+template <class T, Kernel K = KernelFor_t<T>>
+Triangulation<T> triangulate(std::span<const Ring<T>> rings, const TessOptions& opts = {}) {
+  return triangulate<K>(rings, opts);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+Triangulation<T> triangulate(const MultiPolygon<T>& mp, const TessOptions& opts = {}) {
+  return triangulate<K>(mp, opts);
+}
+
 // Convex pieces: each a counter-clockwise vertex index cycle (weakly convex:
 // interior angles <= 180 degrees, a vertex at exactly 180 degrees is kept so
 // that pieces meet without T-junctions), interiors disjoint, union the
@@ -126,6 +136,19 @@ ConvexPartition<typename K::FT> convex_partition(const MultiPolygon<typename K::
 // Hertel-Mehlhorn on an existing triangulation.
 template <Kernel K>
 ConvexPartition<typename K::FT> convex_partition(const Triangulation<typename K::FT>& t);
+// The same three with the kernel deduced from the coordinates (KernelFor_t).
+template <class T, Kernel K = KernelFor_t<T>>
+ConvexPartition<T> convex_partition(std::span<const Ring<T>> rings, const TessOptions& opts = {}) {
+  return convex_partition<K>(rings, opts);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+ConvexPartition<T> convex_partition(const MultiPolygon<T>& mp, const TessOptions& opts = {}) {
+  return convex_partition<K>(mp, opts);
+}
+template <class T, Kernel K = KernelFor_t<T>>
+ConvexPartition<T> convex_partition(const Triangulation<T>& t) {
+  return convex_partition<K>(t);
+}
 
 // Each triangle (piece) as a one-ring polygon, counter-clockwise, in output order.
 template <class T>
