@@ -164,21 +164,24 @@ RC_GTEST_PROP(RasterZBuffer, binned_threaded_draw_is_the_unbinned_draw, ()) {
   const auto fmt = static_cast<DepthFormat>(*rc::gen::inRange(0, 3));
   const auto op =
       *rc::gen::element(raster::LogicOp::copy, raster::LogicOp::xor_, raster::LogicOp::or_);
-  auto draw = [&](unsigned threads, int bin_size) {
+  auto draw = [&](unsigned threads, int bin_size, raster::Binning binning) {
     Framebuffer fb(w, h, fmt);
     fb.clear({10, 20, 30, 255});
     fb.set_logic_op(op);
     o.threads = threads;
-    o.binning = bin_size == 0 ? raster::Binning::never : raster::Binning::always;
-    o.bin_size = bin_size == 0 ? 128 : bin_size;
+    o.binning = binning;
+    o.bin_size = bin_size;
     raster::draw_triangles(fb, v, idx, o);
     return fb;
   };
-  // The unbinned one-thread loop (bin_size 0 here: Binning::never) against
-  // screen tiles of any size, on one thread or several (Binning::always).
-  const Framebuffer one = draw(1, 0);
+  // The unbinned one-thread loop against screen tiles of any size, on one
+  // thread or several: Binning::always, or automatic, where a draw whose
+  // consecutive triangles share a tile (most draws here with large tiles) is
+  // unbinned on one thread and cut into whole-row bands on several.
+  const Framebuffer one = draw(1, 128, raster::Binning::never);
   const Framebuffer many =
-      draw(*rc::gen::element(1u, 2u, 3u, 4u, 7u), *rc::gen::element(8, 16, 24, 32, 64, 128));
+      draw(*rc::gen::element(1u, 2u, 3u, 4u, 7u), *rc::gen::element(8, 16, 24, 32, 64, 128),
+           *rc::gen::element(raster::Binning::always, raster::Binning::automatic));
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       RC_ASSERT(many.pixel(i, j) == one.pixel(i, j));
