@@ -94,7 +94,7 @@ inline std::int64_t wind_b(std::int64_t w) {
 struct OpFill {
   BooleanOp op;
   FillRule fa, fb;
-  bool operator()(std::int64_t w) const {
+  CLIPKIT_ALWAYS_INLINE bool operator()(std::int64_t w) const {
     return boolean_keeps(op, fills(fa, wind_a(w)), fills(fb, static_cast<int>(wind_b(w))));
   }
 };
@@ -168,10 +168,14 @@ struct TraceSpace {
   std::vector<std::uint32_t> nxt, prv, size_of, cycle_at, cell_start, cand, first_at, next_at;
   std::vector<SimplifySpace::Item> cell_items;
   std::vector<std::uint8_t> occ;
+  // assemble
+  std::vector<std::uint32_t> ring_verts, ring_start, shells, hole_start, hole_list, poly_of,
+      hole_index;
   void trim(std::size_t& budget) {
     tess::detail::keep_within_all(budget, bd, rstart, rays, fill, next, at, stack, below_of,
                                   above_of, used, seen, nxt, prv, size_of, cycle_at, cell_start,
-                                  cell_items, cand, first_at, next_at, occ);
+                                  cell_items, cand, first_at, next_at, occ, ring_verts, ring_start,
+                                  shells, hole_start, hole_list, poly_of, hole_index);
   }
 };
 
@@ -602,54 +606,85 @@ Nesting nest_cycles(const Cycles& cy, const SweepLog& log, std::size_t num_edges
 
 // Assembles the canonical result from the cycles (graph ids are in
 // lexicographic point order, so ordering id sequences orders the rings).
+// Working storage is flat (one array of ring vertices, one of holes by
+// shell): the only allocations are the result's own rings.
 template <Kernel K, class Orient>
 BooleanResult<typename K::FT> assemble(const std::vector<typename K::Point>& pts, const Cycles& cy,
-                                       const Nesting& nest, const Orient& orient3) {
+                                       const Nesting& nest, const Orient& orient3, TraceSpace& ws) {
   using FT = typename K::FT;
-  const std::size_t C = cy.count();
-  // Each cycle without its straight-through vertices, from its smallest.
-  std::vector<std::vector<std::uint32_t>> ring(C);
+  const std::uint32_t C = static_cast<std::uint32_t>(cy.count());
+  // Each cycle without its straight-through vertices, from its smallest:
+  // ring c is rv[rs[c] .. rs[c + 1]).
+  std::vector<std::uint32_t>&rv = ws.ring_verts, &rs = ws.ring_start;
+  rv.clear();
+  rv.reserve(cy.verts.size());
+  rs.resize(C + 1);
+  rs[0] = 0;
   for (std::uint32_t c = 0; c < C; ++c) {
     const std::uint32_t b = cy.start[c], e = cy.start[c + 1], len = e - b;
-    auto& r = ring[c];
+    const std::size_t first = rv.size();
+    std::uint32_t p = cy.verts[e - 1];
     for (std::uint32_t i = 0; i < len; ++i) {
-      const std::uint32_t p = cy.verts[b + (i + len - 1) % len], v = cy.verts[b + i],
-                          q = cy.verts[b + (i + 1) % len];
-      if (orient3(p, v, q) != 0) r.push_back(v);
+      const std::uint32_t v = cy.verts[b + i], q = cy.verts[i + 1 == len ? b : b + i + 1];
+      if (orient3(p, v, q) != 0) rv.push_back(v);
+      p = v;
     }
-    if (r.size() < 3) throw std::logic_error("boolean: a boundary cycle with under 3 corners");
-    std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
+    if (rv.size() - first < 3)
+      throw std::logic_error("boolean: a boundary cycle with under 3 corners");
+    const auto r0 = rv.begin() + static_cast<std::ptrdiff_t>(first);
+    std::rotate(r0, std::min_element(r0, rv.end()), rv.end());
+    rs[c + 1] = static_cast<std::uint32_t>(rv.size());
   }
-  // Shells and their holes.
-  std::vector<std::uint32_t> shells;
-  std::vector<std::vector<std::uint32_t>> holes_of(C);
+  auto ring_less = [&](std::uint32_t x, std::uint32_t y) {
+    return std::lexicographical_compare(rv.begin() + rs[x], rv.begin() + rs[x + 1],
+                                        rv.begin() + rs[y], rv.begin() + rs[y + 1]);
+  };
+  // Shells in ring order; the holes of each shell (hs[sh] .. hs[sh + 1]
+  // in hl, by shell id), in ring order.
+  std::vector<std::uint32_t>&shells = ws.shells, &hs = ws.hole_start, &hl = ws.hole_list;
+  shells.clear();
+  hs.assign(C + 1, 0);
   for (std::uint32_t c = 0; c < C; ++c) {
     if (nest.ccw[c])
       shells.push_back(c);
     else
-      holes_of[nest.parent[c]].push_back(c);
+      ++hs[nest.parent[c] + 1];
   }
-  auto ring_less = [&](std::uint32_t x, std::uint32_t y) { return ring[x] < ring[y]; };
-  for (auto& h : holes_of) std::sort(h.begin(), h.end(), ring_less);
+  std::partial_sum(hs.begin(), hs.end(), hs.begin());
+  hl.resize(hs[C]);
+  {
+    std::vector<std::uint32_t>& fill = ws.fill;
+    fill.assign(hs.begin(), hs.end() - 1);
+    for (std::uint32_t c = 0; c < C; ++c)
+      if (!nest.ccw[c]) hl[fill[nest.parent[c]]++] = c;
+  }
+  for (std::uint32_t c = 0; c < C; ++c)
+    if (hs[c + 1] - hs[c] > 1) std::sort(hl.begin() + hs[c], hl.begin() + hs[c + 1], ring_less);
   std::sort(shells.begin(), shells.end(), ring_less);  // distinct shells differ
-  std::vector<std::uint32_t> poly_of(C, kNone), hole_index(C, kNone);
+  // poly_of: a shell's index in the result; hole_index: a hole's index among
+  // its shell's holes.
+  std::vector<std::uint32_t>&poly_of = ws.poly_of, &hole_index = ws.hole_index;
+  poly_of.assign(C, kNone);
+  hole_index.assign(C, kNone);
   for (std::uint32_t i = 0; i < shells.size(); ++i) {
-    poly_of[shells[i]] = i;
-    const auto& h = holes_of[shells[i]];
-    for (std::uint32_t j = 0; j < h.size(); ++j) hole_index[h[j]] = j;
+    const std::uint32_t sh = shells[i];
+    poly_of[sh] = i;
+    for (std::uint32_t j = hs[sh]; j < hs[sh + 1]; ++j) hole_index[hl[j]] = j - hs[sh];
   }
   BooleanResult<FT> res;
   res.polygons.reserve(shells.size());
+  res.parent.reserve(shells.size());
+  res.parent_hole.reserve(shells.size());
   auto points = [&](std::uint32_t c) {
     Ring<FT> r;
-    r.reserve(ring[c].size());
-    for (std::uint32_t v : ring[c]) r.push_back(pts[v]);
+    r.reserve(rs[c + 1] - rs[c]);
+    for (std::uint32_t k = rs[c]; k < rs[c + 1]; ++k) r.push_back(pts[rv[k]]);
     return r;
   };
   for (std::uint32_t sh : shells) {
     std::vector<Ring<FT>> holes;
-    holes.reserve(holes_of[sh].size());
-    for (std::uint32_t h : holes_of[sh]) holes.push_back(points(h));
+    holes.reserve(hs[sh + 1] - hs[sh]);
+    for (std::uint32_t j = hs[sh]; j < hs[sh + 1]; ++j) holes.push_back(points(hl[j]));
     res.polygons.emplace_back(points(sh), std::move(holes));
     const std::uint32_t hole = nest.parent[sh];
     if (hole == kNone) {
@@ -772,7 +807,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
     if constexpr (!std::is_same_v<K, ExactKernel>)
       if (s.tracks_sources() && opts.simplify_snapped)
         simplify_cycles<K>(g.pts, s.src, cy, orient3, ws);
-    BooleanResult<typename K::FT> res = assemble<K>(g.pts, cy, nest, orient3);
+    BooleanResult<typename K::FT> res = assemble<K>(g.pts, cy, nest, orient3, ws);
     res.path = path;
     return res;
   };

@@ -352,14 +352,15 @@ template <>
 class Orienter<FixedKernel> {
  public:
   explicit Orienter(const std::vector<FixedKernel::Point>& pts) : pts_(pts) {
-    small_.resize(pts.size());
     constexpr std::int32_t L = 1 << 30;
-    std::uint8_t all = 1;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      small_[i] = pts[i].x > -L && pts[i].x < L && pts[i].y > -L && pts[i].y < L;
-      all &= small_[i];
-    }
-    all_small_ = all != 0;  // the usual case: no per-vertex flags to load
+    auto small = [](const FixedKernel::Point& p) {
+      return p.x > -L && p.x < L && p.y > -L && p.y < L;
+    };
+    // The usual case: every vertex small, no per-vertex flags (none stored).
+    all_small_ = std::all_of(pts.begin(), pts.end(), small);
+    if (all_small_) return;
+    small_.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) small_[i] = small(pts[i]);
   }
   CLIPKIT_ALWAYS_INLINE int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     const auto &p = pts_[a], &q = pts_[b], &r = pts_[c];
@@ -504,8 +505,6 @@ class Sweep {
     for (std::uint32_t i = 0; i < edges.size(); ++i) out_list_[ws_.fill[edges[i].a]++] = i;
     wind.assign(edges.size(), 0);
     live.assign(edges.size(), 0);
-    helper_.assign(edges.size(), kNone);
-    merge_.assign(edges.size(), 0);
   }
   Sweep(const Sweep&) = delete;
   Sweep& operator=(const Sweep&) = delete;
@@ -537,6 +536,10 @@ class Sweep {
   // usable then). True: `edges` (split and merged where they touched),
   // `wind`, `live` and `diagonals` describe a planar subdivision.
   bool run() {
+    if (decompose_) {  // (set up here: skip_diagonals() may come after the constructor)
+      helper_.assign(edges.size(), kNone);
+      merge_.assign(edges.size(), 0);
+    }
     const std::uint32_t n = static_cast<std::uint32_t>(pts_.size());
     for (std::uint32_t v = 0; v < n; ++v) {
       if (!event(v)) return false;
@@ -612,12 +615,13 @@ class Sweep {
     edges.push_back({a, b, w});
     wind.push_back(0);
     live.push_back(0);
-    helper_.push_back(kNone);
-    merge_.push_back(0);
+    if (decompose_) {
+      helper_.push_back(kNone);
+      merge_.push_back(0);
+    }
     return static_cast<std::uint32_t>(edges.size() - 1);
   }
   void add_diagonal(std::uint32_t u, std::uint32_t v) {
-    if (!decompose_) return;
     diagonals.push_back({std::min(u, v), std::max(u, v)});
   }
 
@@ -721,30 +725,39 @@ class Sweep {
     if (k == 0 && m == 0) return true;  // a point without edges
     if (hook_) hook_(hook_ctx_, v, B, ins_, outs_);
     const std::int64_t wb = B == kNone ? 0 : wind[B];
-    const bool filled_b = filled_(wb);
-
-    // Monotone decomposition. The face above edge e has helper_[e], the last
-    // vertex swept on its boundary; merge_[e] marks a helper where two filled
-    // faces joined (it needs a diagonal to the next vertex of the face).
-    if (k == 0) {
-      if (filled_b) add_diagonal(helper_[B], v);  // split: v inside a filled face
-    } else {
-      if (B != kNone && merge_[B] && filled_b) add_diagonal(helper_[B], v);
-      for (std::uint32_t e : ins_)
-        if (merge_[e] && filled_(wind[e])) add_diagonal(helper_[e], v);
+    if (decompose_) {
+      // Monotone decomposition. The face above edge e has helper_[e], the
+      // last vertex swept on its boundary; merge_[e] marks a helper where two
+      // filled faces joined (it needs a diagonal to the next vertex of the
+      // face).
+      const bool filled_b = filled_(wb);
+      if (k == 0) {
+        if (filled_b) add_diagonal(helper_[B], v);  // split: v inside a filled face
+      } else {
+        if (B != kNone && merge_[B] && filled_b) add_diagonal(helper_[B], v);
+        for (std::uint32_t e : ins_)
+          if (merge_[e] && filled_(wind[e])) add_diagonal(helper_[e], v);
+      }
+      if (B != kNone) {
+        helper_[B] = v;
+        merge_[B] = static_cast<std::uint8_t>(m == 0 && filled_b);
+      }
     }
-    if (B != kNone) {
-      helper_[B] = v;
-      merge_[B] = static_cast<std::uint8_t>(m == 0 && filled_b);
-    }
-
     std::int64_t w = wb;
-    for (std::uint32_t e : outs_) {
-      w += edges[e].w;
-      wind[e] = w;
-      helper_[e] = v;
-      merge_[e] = 0;
-      live[e] = 1;
+    if (decompose_) {
+      for (std::uint32_t e : outs_) {
+        w += edges[e].w;
+        wind[e] = w;
+        helper_[e] = v;
+        merge_[e] = 0;
+        live[e] = 1;
+      }
+    } else {
+      for (std::uint32_t e : outs_) {
+        w += edges[e].w;
+        wind[e] = w;
+        live[e] = 1;
+      }
     }
     if (!status_) [[likely]] {  // flat_[flo, fhi) becomes outs_
       if (m > k)
@@ -921,6 +934,17 @@ struct Grid {
   int exp = 0;  // float: grid unit 2^(exp - 52)
   // A value v lies at v * 2^shift() grid units.
   int shift() const { return std::is_same_v<K, FixedKernel> ? 0 : 52 - exp; }
+  // Float: the factors 2^(52 - exp) and 2^(exp - 52) as doubles when both
+  // exponents lie in [-1000, 1000]. A product with an exact power of two is
+  // rounded once, correctly, so it equals std::ldexp's result (exact for
+  // every value of the kernel's range), without a libm call. Otherwise
+  // ldexp.
+  void set_exp(int e) {
+    exp = e;
+    by_factor_ = 52 - e >= -1000 && 52 - e <= 1000;
+    up_ = by_factor_ ? std::ldexp(1.0, 52 - e) : 0;
+    down_ = by_factor_ ? std::ldexp(1.0, e - 52) : 0;
+  }
   GridPoint to_grid(const typename K::Point& p) const {
     if constexpr (std::is_same_v<K, FixedKernel>) {
       return {p.x, p.y};
@@ -932,14 +956,16 @@ struct Grid {
     if constexpr (std::is_same_v<K, FixedKernel>) {
       return {static_cast<std::int32_t>(g[0]), static_cast<std::int32_t>(g[1])};
     } else {
-      return {std::ldexp(static_cast<double>(g[0]), exp - 52),
-              std::ldexp(static_cast<double>(g[1]), exp - 52)};
+      return {scale_down(static_cast<double>(g[0])), scale_down(static_cast<double>(g[1]))};
     }
   }
 
  private:
+  bool by_factor_ = true;
+  double up_ = 0x1p52, down_ = 0x1p-52;  // exp = 0
+  double scale_down(double v) const { return by_factor_ ? v * down_ : std::ldexp(v, exp - 52); }
   std::int64_t round(double v) const {  // floor(v / unit + 1/2), exactly
-    const double s = std::ldexp(v, 52 - exp);
+    const double s = by_factor_ ? v * up_ : std::ldexp(v, 52 - exp);
     const double f = std::floor(s);
     return static_cast<std::int64_t>(s - f >= 0.5 ? f + 1 : f);
   }
@@ -954,7 +980,9 @@ Grid<K> grid_for(const std::vector<typename K::Point>& pts) {
   if constexpr (std::is_same_v<K, FloatKernel>) {
     double mag = 0;
     for (const auto& p : pts) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
-    if (mag > 0) std::frexp(mag, &grid.exp);
+    int e = 0;
+    if (mag > 0) std::frexp(mag, &e);
+    grid.set_exp(e);
   }
   return grid;
 }
@@ -1035,10 +1063,10 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
   // (0, 9)). In order (the usual case) equal neighbours merge; otherwise the
   // rounded points are sorted first.
   remap.resize(g.pts.size());
-  if (std::is_sorted(in.pts.begin(), in.pts.end())) {
+  if (std::is_sorted(in.pts.begin(), in.pts.end(), grid_less)) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < in.pts.size(); ++i) {
-      if (n == 0 || in.pts[n - 1] != in.pts[i]) in.pts[n++] = in.pts[i];
+      if (n == 0 || !same_point(in.pts[n - 1], in.pts[i])) in.pts[n++] = in.pts[i];
       remap[i] = static_cast<std::uint32_t>(n - 1);
     }
     in.pts.resize(n);

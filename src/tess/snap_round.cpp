@@ -17,6 +17,7 @@
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
@@ -47,10 +48,6 @@ CLIPKIT_ALWAYS_INLINE int orient(const GridPoint& a, const GridPoint& b, const G
   if (-det > bound) return -1;
   const int128 v = int128(d1) * d2 - int128(d3) * d4;
   return (v > 0) - (v < 0);
-}
-
-bool lex_less(const GridPoint& a, const GridPoint& b) {
-  return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
 }
 
 using OrigPoint = std::array<double, 2>;  // an original point off the grid, value units
@@ -182,12 +179,54 @@ GridPoint crossing_pixel(const GridPoint& p, const GridPoint& q, const GridPoint
     const i64 Y0 = static_cast<i64>(std::floor(double(p[1]) + t * double(dy) + 0.5));
     return {fix_quotient_128(p[0], d, n, dx, X0), fix_quotient_128(p[1], d, n, dy, Y0)};
   }
-  // Up to 2^53: a long double estimate (64-bit significand: off by about
-  // 2^-8 units), then the exact comparison in 256 bits.
+  // Up to 2^53: a long double estimate v = p + t dx + 1/2 (64-bit
+  // significand, u = 2^-64): n and d convert with relative error u each and
+  // the quotient adds u, so |t~ - t| <= 3u (t in [0, 1]); |dx| <= 2^54 makes
+  // the product off by at most 2^54 4u = 2^-8; the two sums (|v| < 2^55)
+  // round by at most 2^-10 each. So |v~ - v| < 2^-7: farther than 2^-6 from
+  // an integer, floor(v~) is the coordinate; otherwise the exact comparison
+  // in 256 bits decides.
   const long double t = static_cast<long double>(n) / static_cast<long double>(d);
-  const i64 X0 = static_cast<i64>(std::floor(p[0] + t * dx + 0.5L));
-  const i64 Y0 = static_cast<i64>(std::floor(p[1] + t * dy + 0.5L));
-  return {fix_quotient_256(p[0], d, n, dx, X0), fix_quotient_256(p[1], d, n, dy, Y0)};
+  auto coordinate = [&](i64 p0, i64 e) {
+    const long double v = p0 + t * e + 0.5L;
+    const long double f = std::floor(v);
+    const i64 X = static_cast<i64>(f);
+    if (v - f > 0x1p-6L && v - f < 1 - 0x1p-6L) return X;
+    return fix_quotient_256(p0, d, n, e, X);
+  };
+  return {coordinate(p[0], dx), coordinate(p[1], dy)};
+}
+
+// crossing_pixel for grid points below 2^30: D = cross(q - p, b - a) and
+// N = cross(a - p, b - a) are exact in int64 (|.| < 2^63). The estimate
+// v = p + (N / D) dx + 1/2 in doubles: N and D convert with relative error
+// 2^-53 each, the quotient adds 2^-53, the product another (|t dx| < 2^31:
+// under 2^-19 absolute), and the two sums (|v| < 2^32) 2^-21 each, so
+// |v - exact| < 2^-18. Farther than 2^-12 from an integer, floor(v) is the
+// coordinate; otherwise it is settled exactly, r = num - 2D X in int128 with
+// 0 <= r < 2D.
+GridPoint crossing_pixel_tiny(const GridPoint& p, const GridPoint& q, const GridPoint& a,
+                              const GridPoint& b) {
+  const i64 dx = q[0] - p[0], dy = q[1] - p[1];
+  const i64 ex = b[0] - a[0], ey = b[1] - a[1];
+  i64 d = dx * ey - dy * ex;
+  i64 n = (a[0] - p[0]) * ey - (a[1] - p[1]) * ex;
+  if (d < 0) d = -d, n = -n;
+  const double t = double(n) / double(d);
+  auto coordinate = [&](i64 p0, i64 e) {
+    const double v = double(p0) + t * double(e) + 0.5;
+    const double f = std::floor(v);
+    const i64 X = static_cast<i64>(f);
+    if (v - f > 0x1p-12 && v - f < 1 - 0x1p-12) return X;
+    // floor((2 p0 d + 2 n e + d) / 2d): move X until 0 <= num - 2d X < 2d.
+    const int128 num = 2 * int128(p0) * d + 2 * int128(n) * e + d, d2 = 2 * int128(d);
+    i64 Y = X;
+    int128 r = num - d2 * Y;
+    while (r < 0) r += d2, --Y;
+    while (r >= d2) r -= d2, ++Y;
+    return Y;
+  };
+  return {coordinate(p[0], dx), coordinate(p[1], dy)};
 }
 
 // A bound on the segment parameter s: num / den (den > 0), closed or open.
@@ -419,11 +458,93 @@ struct SnapRoundSpace {
   std::vector<ActiveEdge> active_edges;
   std::vector<Fragment> frags, sorted;
   std::vector<std::pair<int128, std::uint32_t>> hits;
+  std::vector<std::pair<i64, std::uint32_t>> hits64;  // grid points below 2^30
+  std::vector<u64> keys64, tmp64;
+  std::vector<uint128> keys128, tmp128;
 };
 
 SnapRoundSpace& snap_round_space() {
   thread_local SnapRoundSpace space;
   return space;
+}
+
+// Sorts `keys` (values below 2^bits) by an LSD radix sort of 11-bit digits,
+// skipping the digits on which every key agrees; `tmp` is scratch.
+template <class Key>
+void radix_sort(std::vector<Key>& keys, std::vector<Key>& tmp, int bits) {
+  constexpr int kDigit = 11;
+  constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
+  const int passes = (bits + kDigit - 1) / kDigit;
+  const std::size_t n = keys.size();
+  std::vector<std::uint32_t> count(kBuckets * static_cast<std::size_t>(passes), 0);
+  for (const Key k : keys)
+    for (int d = 0; d < passes; ++d)
+      ++count[d * kBuckets + static_cast<std::size_t>((k >> (d * kDigit)) & (kBuckets - 1))];
+  tmp.resize(n);
+  for (int d = 0; d < passes; ++d) {
+    std::uint32_t* c = count.data() + d * kBuckets;
+    if (c[static_cast<std::size_t>((keys[0] >> (d * kDigit)) & (kBuckets - 1))] == n) continue;
+    std::uint32_t sum = 0;
+    for (std::size_t b = 0; b < kBuckets; ++b) {
+      const std::uint32_t t = c[b];
+      c[b] = sum;
+      sum += t;
+    }
+    for (const Key k : keys)
+      tmp[c[static_cast<std::size_t>((k >> (d * kDigit)) & (kBuckets - 1))]++] = k;
+    keys.swap(tmp);
+  }
+}
+
+// Below this many crossing pixels a comparison sort is cheaper.
+constexpr std::size_t kRadixMinPixels = 512;
+
+// hot[0, first) is sorted and free of repeats (the graph's points); the
+// crossing pixels hot[first, end) are sorted (as one integer key per pixel,
+// (x - min x) * 2^by + (y - min y), by a radix sort when there are many),
+// and made unique in place.
+template <class Key>
+void sort_crossing_pixels(std::vector<GridPoint>& hot, std::size_t first, std::vector<Key>& keys,
+                          std::vector<Key>& tmp, i64 minx, i64 miny, int by, int bits) {
+  const auto tail = hot.begin() + static_cast<std::ptrdiff_t>(first);
+  keys.clear();
+  for (auto it = tail; it != hot.end(); ++it)
+    keys.push_back((Key(u64((*it)[0] - minx)) << by) | Key(u64((*it)[1] - miny)));
+  if (keys.size() >= kRadixMinPixels)
+    radix_sort(keys, tmp, bits);
+  else
+    std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  const Key ymask = (Key(1) << by) - 1;
+  auto out = tail;
+  for (const Key k : keys) *out++ = {minx + i64(u64(k >> by)), miny + i64(u64(k & ymask))};
+  hot.erase(out, hot.end());
+}
+
+// Then merged with the graph's points (a crossing pixel may be a vertex's):
+// the hot pixels in lexicographic order, each once. ws.cell_pts is the
+// merge's target (swapped in: its contents are rebuilt later).
+void sort_hot(std::vector<GridPoint>& hot, std::size_t first, SnapRoundSpace& ws) {
+  if (hot.size() == first) return;
+  const auto tail = hot.begin() + static_cast<std::ptrdiff_t>(first);
+  i64 minx = (*tail)[0], maxx = minx, miny = (*tail)[1], maxy = miny;
+  for (auto it = tail; it != hot.end(); ++it) {
+    minx = std::min(minx, (*it)[0]), maxx = std::max(maxx, (*it)[0]);
+    miny = std::min(miny, (*it)[1]), maxy = std::max(maxy, (*it)[1]);
+  }
+  // |v| <= 2^53 + 1: each range is below 2^55.
+  const int bx = std::bit_width(u64(maxx - minx)), by = std::bit_width(u64(maxy - miny));
+  if (bx + by <= 64)
+    sort_crossing_pixels(hot, first, ws.keys64, ws.tmp64, minx, miny, by, bx + by);
+  else
+    sort_crossing_pixels(hot, first, ws.keys128, ws.tmp128, minx, miny, by, bx + by);
+  std::vector<GridPoint>& merged = ws.cell_pts;
+  merged.resize(hot.size());
+  const auto end = std::merge(hot.begin(), hot.begin() + static_cast<std::ptrdiff_t>(first),
+                              hot.begin() + static_cast<std::ptrdiff_t>(first), hot.end(),
+                              merged.begin(), grid_less);
+  merged.erase(std::unique(merged.begin(), end, same_point), merged.end());
+  hot.swap(merged);
 }
 
 }  // namespace
@@ -435,7 +556,8 @@ void set_snap_round_reference_arithmetic(bool on) {
 void trim_snap_round_space(std::size_t& budget) {
   SnapRoundSpace& ws = snap_round_space();
   keep_within_all(budget, ws.hot, ws.cell_pts, ws.order, ws.cell_start, ws.cell_items, ws.fill,
-                  ws.frag_start, ws.active_edges, ws.frags, ws.sorted, ws.hits);
+                  ws.frag_start, ws.active_edges, ws.frags, ws.sorted, ws.hits, ws.hits64,
+                  ws.keys64, ws.tmp64, ws.keys128, ws.tmp128);
 }
 
 void snap_round(const GridGraph& in, GridGraph& out) {
@@ -488,9 +610,10 @@ void snap_round(const GridGraph& in, GridGraph& out) {
       const i64 ylo = std::min(p[1], q[1]) - w, yhi = std::max(p[1], q[1]) + w;
       std::size_t keep = 0;
       for (std::size_t k = 0; k < active.size(); ++k) {
-        const ActiveEdge ae = active[k];
+        const ActiveEdge& ae = active[k];
         if (ae.xmax < p[0] - reach) continue;  // ended left of every later edge: drop
-        active[keep++] = ae;
+        if (keep != k) active[keep] = ae;      // (ae stays valid: keep < k)
+        ++keep;
         if (ae.ymax < ylo || ae.ymin > yhi) continue;
         const std::uint32_t j = ae.edge;
         if (off(i) || off(j)) {
@@ -502,15 +625,13 @@ void snap_round(const GridGraph& in, GridGraph& out) {
         const GridPoint& a = P[E[j].a];
         const GridPoint& b = P[E[j].b];
         if (tiny ? properly_cross(p, q, a, b, SmallOrient{}) : properly_cross(p, q, a, b))
-          hot.push_back(crossing_pixel(p, q, a, b, small));
+          hot.push_back(tiny ? crossing_pixel_tiny(p, q, a, b) : crossing_pixel(p, q, a, b, small));
       }
       active.resize(keep);
       active.push_back({q[0] + w, ylo, yhi, i});
     }
   }
-  std::sort(hot.begin(), hot.end(),
-            [](const GridPoint& a, const GridPoint& b) { return lex_less(a, b); });
-  hot.erase(std::unique(hot.begin(), hot.end()), hot.end());
+  sort_hot(hot, P.size(), ws);
 
   // 2. Buckets: one to four cells per hot pixel on average, square cells
   //    whose side is a power of two (cell indices by shifts).
@@ -551,6 +672,7 @@ void snap_round(const GridGraph& in, GridGraph& out) {
   frags.clear();
   frags.reserve(E.size() + 2 * (hot.size() - P.size()) + E.size() / 8);  // a crossing: two
   std::vector<std::pair<int128, std::uint32_t>>& hits = ws.hits;
+  std::vector<std::pair<i64, std::uint32_t>>& hits64 = ws.hits64;  // tiny: keys < 2^63
   const int shift = in.shift;
   for (std::uint32_t ei = 0; ei < E.size(); ++ei) {
     const GraphEdge& e = E[ei];
@@ -565,6 +687,7 @@ void snap_round(const GridGraph& in, GridGraph& out) {
     const double ddx = double(dx), ddy = double(dy);
     const double half_l1 = (std::fabs(ddx) + std::fabs(ddy)) * (0.5 + 0x1p-50);
     hits.clear();
+    hits64.clear();
     const double margin =
         2.0 + double(w) +
         1e-12 * (std::fabs(double(p[1])) + std::fabs(double(q[1])) + std::fabs(double(dy)));
@@ -610,27 +733,41 @@ void snap_round(const GridGraph& in, GridGraph& out) {
         // in each axis) and the line passes through the pixel's interior,
         // 2 |cross| < |dx| + |dy|, exactly; then the segment meets the open
         // pixel. Otherwise the exact test decides.
-        bool met = h == p || h == q;
+        bool met = same_point(h, p) || same_point(h, q);
+        // (Below 2^30 the products are under 2^62: int64.)
         if (!met && !is_off && h[0] > p[0] && h[0] < q[0] && h[1] > ylo && h[1] < yhi) {
-          const int128 cr = int128(dx) * (h[1] - p[1]) - int128(dy) * (h[0] - p[0]);
-          met = 2 * (cr < 0 ? -cr : cr) < int128(l1);
+          if (tiny) {
+            const i64 cr = dx * (h[1] - p[1]) - dy * (h[0] - p[0]);
+            met = 2 * (cr < 0 ? -cr : cr) < l1;
+          } else {
+            const int128 cr = int128(dx) * (h[1] - p[1]) - int128(dy) * (h[0] - p[0]);
+            met = 2 * (cr < 0 ? -cr : cr) < int128(l1);
+          }
         }
         if (!met && (is_off ? !meets_pixel_off(opd, oqd, h) : !meets_pixel<int128>(p, q, h)))
           continue;
-        const int128 key = int128(h[0] - p[0]) * dx + int128(h[1] - p[1]) * dy;
-        hits.emplace_back(key, cell_items[k]);
+        if (tiny)
+          hits64.emplace_back((h[0] - p[0]) * dx + (h[1] - p[1]) * dy, cell_items[k]);
+        else
+          hits.emplace_back(int128(h[0] - p[0]) * dx + int128(h[1] - p[1]) * dy, cell_items[k]);
       }
     }
-    std::sort(hits.begin(), hits.end());
     // p's and q's own pixels are hot and met, with the smallest and largest keys.
-    for (std::size_t i = 0; i + 1 < hits.size(); ++i) {
-      const std::uint32_t u = hits[i].second, v = hits[i + 1].second;
-      if (u == v) continue;
-      if (u < v)
-        frags.push_back({u, v, e.w, ei});
-      else
-        frags.push_back({v, u, -e.w, ei});
-    }
+    auto emit = [&](auto& hv) {
+      std::sort(hv.begin(), hv.end());
+      for (std::size_t i = 0; i + 1 < hv.size(); ++i) {
+        const std::uint32_t u = hv[i].second, v = hv[i + 1].second;
+        if (u == v) continue;
+        if (u < v)
+          frags.push_back({u, v, e.w, ei});
+        else
+          frags.push_back({v, u, -e.w, ei});
+      }
+    };
+    if (tiny)
+      emit(hits64);
+    else
+      emit(hits);
   }
 
   // 4. Merge coincident fragments: counting sort by a, then by b within

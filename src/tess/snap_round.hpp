@@ -11,6 +11,15 @@ namespace clipkit::tess::detail {
 
 using GridPoint = std::array<std::int64_t, 2>;
 
+// Equality and lexicographic order of grid points, inline (std::array's
+// operator== is an out-of-line memcmp call).
+inline bool same_point(const GridPoint& a, const GridPoint& b) {
+  return a[0] == b[0] && a[1] == b[1];
+}
+inline bool grid_less(const GridPoint& a, const GridPoint& b) {
+  return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
+}
+
 // An undirected edge between vertices a < b (indices into a lexicographically
 // sorted, duplicate-free point array) with net multiplicity w: the number of
 // ring edges running a -> b minus those running b -> a.
