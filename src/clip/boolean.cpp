@@ -208,18 +208,27 @@ void trace_cycles(const std::vector<typename K::Point>& pts, const S& s, const O
   out.via.clear();
   out.cycle_of.assign(s.edges.size(), kNone);
   out.forward.assign(s.edges.size(), 0);
-  std::vector<Dir>& bd = ws.bd;
-  bd.clear();
-  bd.reserve(s.edges.size());
+  // Boundary edges: first marked (forward 1 or 2: the result above or below)
+  // and counted, so that bd is sized to the boundary, not to every edge.
+  std::size_t boundary = 0;
   for (std::uint32_t e = 0; e < s.edges.size(); ++e) {
     if (!s.live[e] || s.edges[e].w == 0) continue;
     const bool above = keep(s.wind[e]), below = keep(s.wind[e] - s.edges[e].w);
     if (above == below) continue;
-    out.forward[e] = above ? 1 : 0;
-    if (above)
+    out.forward[e] = above ? 1 : 2;
+    ++boundary;
+  }
+  std::vector<Dir>& bd = ws.bd;
+  bd.clear();
+  bd.reserve(boundary);
+  for (std::uint32_t e = 0; e < s.edges.size(); ++e) {
+    if (out.forward[e] == 0) continue;
+    if (out.forward[e] == 1) {
       bd.push_back({s.edges[e].a, s.edges[e].b, e});
-    else
+    } else {
       bd.push_back({s.edges[e].b, s.edges[e].a, e});
+      out.forward[e] = 0;
+    }
   }
   const std::size_t n = pts.size(), m = bd.size();
   // Rays at each vertex: 2i = edge i leaving its origin, 2i + 1 = edge i
@@ -824,9 +833,10 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
   path = BooleanPath::general;
   tess::detail::node(g);
   log.clear(g.pts.size(), g.edges.size());
-  Sweep<K, OpFill> s(g.pts, g.edges, keep);
+  // g.edges is not read again: the sweep takes it over (no copy at the peak).
+  Sweep<K, OpFill> s(g.pts, g.edges, typename Sweep<K, OpFill>::TakeEdges{}, keep);
   s.skip_diagonals();
-  if (!g.edge_src.empty()) s.track_sources(g.edge_src);
+  if (!g.edge_src.empty()) s.take_sources(g.edge_src);
   s.set_hook(&SweepLog::hook, &log);
   if (!s.run()) throw std::logic_error("boolean: edges still cross after noding");
   return finish(s);

@@ -436,7 +436,6 @@ struct SweepSpace {
   std::vector<std::uint32_t> helper, out_start, out_list, fill, ins, outs, flat, src;
   std::vector<std::array<std::uint32_t, 2>> diagonals;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> extra;  // a min-heap
-  std::vector<std::byte> pool;
   // face tracing
   std::vector<std::array<std::uint32_t, 2>> und;
   std::vector<std::uint8_t> left, seen;
@@ -444,7 +443,7 @@ struct SweepSpace {
   std::vector<std::pair<std::uint32_t, int>> seq, stack;
   void trim(std::size_t& budget) {
     keep_within_all(budget, edges, wind, live, merge, helper, out_start, out_list, fill, ins, outs,
-                    flat, src, diagonals, extra, pool, und, left, seen, start, list, pos, cyc, seq,
+                    flat, src, diagonals, extra, und, left, seen, start, list, pos, cyc, seq,
                     stack);
   }
 };
@@ -474,6 +473,22 @@ class Sweep {
 
   Sweep(const std::vector<P>& pts, const std::vector<GraphEdge>& in, Filled filled,
         SweepSpace& ws = sweep_space())
+      : Sweep(pts, filled, ws) {
+    edges.assign(in.begin(), in.end());
+    setup();
+  }
+  // The same, taking the edges over instead of copying them: `in` is left
+  // holding the sweep's old storage (its contents unspecified).
+  struct TakeEdges {};
+  Sweep(const std::vector<P>& pts, std::vector<GraphEdge>& in, TakeEdges, Filled filled,
+        SweepSpace& ws = sweep_space())
+      : Sweep(pts, filled, ws) {
+    edges.swap(in);
+    setup();
+  }
+
+ private:
+  Sweep(const std::vector<P>& pts, Filled filled, SweepSpace& ws)
       : edges(ws.edges),
         wind(ws.wind),
         live(ws.live),
@@ -490,10 +505,10 @@ class Sweep {
         merge_(ws.merge),
         ins_(ws.ins),
         outs_(ws.outs),
-        flat_(ws.flat) {
+        flat_(ws.flat) {}
+  void setup() {
     flat_.clear();
     src.clear();
-    edges.assign(in.begin(), in.end());
     diagonals.clear();
     extra_.clear();
     const std::size_t n = pts_.size();
@@ -506,6 +521,8 @@ class Sweep {
     wind.assign(edges.size(), 0);
     live.assign(edges.size(), 0);
   }
+
+ public:
   Sweep(const Sweep&) = delete;
   Sweep& operator=(const Sweep&) = delete;
 
@@ -516,6 +533,12 @@ class Sweep {
   // lies on an input edge with that source.
   void track_sources(const std::vector<std::uint32_t>& sources) {
     src.assign(sources.begin(), sources.end());
+    src.resize(edges.size(), kNone);
+    track_ = true;
+  }
+  // The same, taking `sources` over (left holding the old storage).
+  void take_sources(std::vector<std::uint32_t>& sources) {
+    src.swap(sources);
     src.resize(edges.size(), kNone);
     track_ = true;
   }
@@ -676,19 +699,20 @@ class Sweep {
   // memmove per event), a balanced tree once it holds more than
   // kFlatLimit edges (it stays a tree from then on).
   static constexpr std::size_t kFlatLimit = 512;
-  // Once every vertex is swept the status is empty: its tree and arena go,
-  // and the buffers only the sweep used are trimmed to the thread's budget
-  // (which lowers the peak of what follows; KeepWorkspace keeps them).
+  // Once every vertex is swept the status is empty: its tree and node pool
+  // go, and the buffers only the sweep used are trimmed to the thread's
+  // budget (which lowers the peak of what follows; KeepWorkspace keeps them).
   void release_status() {
     status_.reset();
     pool_.reset();
     std::size_t budget = workspace_budget();
-    keep_within_all(budget, ws_.pool, helper_, merge_, out_start_, out_list_, flat_, extra_, ins_,
-                    outs_);
+    keep_within_all(budget, helper_, merge_, out_start_, out_list_, flat_, extra_, ins_, outs_);
   }
   void to_tree() {
-    std::byte* const buffer = reserve_pool(ws_, edges.size());
-    pool_.emplace(buffer, ws_.pool.size(), std::pmr::new_delete_resource());
+    // Tree nodes (one edge id each, 40 bytes with libstdc++) come from a
+    // pool that reuses the nodes of edges that left the status, so it holds
+    // about the largest status, not every edge the sweep ever saw.
+    pool_.emplace(std::pmr::pool_options{0, 64}, std::pmr::new_delete_resource());
     status_.emplace(Cmp{this}, &*pool_);
     for (std::uint32_t e : flat_) status_->emplace_hint(status_->end(), e);
     flat_.clear();
@@ -794,17 +818,8 @@ class Sweep {
   std::vector<std::uint8_t>& merge_;
   std::vector<std::uint32_t>&ins_, &outs_;
   std::vector<std::uint32_t>& flat_;  // the status while it is short
-  // Tree nodes come from a monotonic arena over the workspace's buffer (44
-  // bytes per edge; beyond it, from the heap), set up when the status
-  // outgrows the vector.
-  static std::byte* reserve_pool(SweepSpace& ws, std::size_t edges) {
-    // A status node is a red-black tree node holding one edge id (40 bytes
-    // with libstdc++); every edge enters the status at most once, plus the
-    // pieces of split edges, which take the heap once the buffer is used up.
-    ws.pool.resize(std::max<std::size_t>({4096, ws.pool.size(), edges * 44}));
-    return ws.pool.data();
-  }
-  std::optional<std::pmr::monotonic_buffer_resource> pool_;
+  // The tree's node pool, set up when the status outgrows the vector.
+  std::optional<std::pmr::unsynchronized_pool_resource> pool_;
   std::optional<std::pmr::set<std::uint32_t, Cmp>> status_;
   bool repaired_ = false;
 };
@@ -1096,13 +1111,15 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
   }
   detail::snap_round(in, sn);
   out.pts.clear();
+  out.pts.reserve(sn.pts.size());
   for (const auto& q : sn.pts) out.pts.push_back(grid.from_grid(q));
-  out.edges.assign(sn.edges.begin(), sn.edges.end());
   out.src.assign(sn.pts.size(), kNone);
   std::swap(g.pts, out.pts);
-  std::swap(g.edges, out.edges);
   std::swap(g.src, out.src);
-  g.edge_src.assign(sn.src.begin(), sn.src.end());
+  // The snapped edges and their sources move into g (g's old arrays become
+  // the next call's scratch): no copy.
+  std::swap(g.edges, sn.edges);
+  std::swap(g.edge_src, sn.src);
   // Snap rounding's storage is not needed by the sweep that follows: large
   // buffers go back now, which lowers the call's peak.
   std::size_t budget = workspace_budget();

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 #include "clipkit/core/expansion.hpp"
@@ -438,11 +439,13 @@ GridPoint crossing_pixel_off(const OrigPoint& p0, const OrigPoint& q0, const Ori
   return crossing_pixel(p0, q0, a0, b0, shift);
 }
 
-// A piece of edge `src`'s snapped path.
+// A piece of input edge src's snapped path from a to b (a < b), with the
+// edge's multiplicity, negated when the edge runs b -> a there: 12 bytes,
+// the multiplicity read from the edge.
 struct Fragment {
   std::uint32_t a, b;
-  std::int64_t w;
-  std::uint32_t src;
+  std::uint32_t src_neg;  // src * 2 + (1 if negated)
+  std::uint32_t src() const { return src_neg >> 1; }
 };
 
 struct ActiveEdge {
@@ -563,6 +566,9 @@ void trim_snap_round_space(std::size_t& budget) {
 void snap_round(const GridGraph& in, GridGraph& out) {
   const auto& P = in.pts;
   const auto& E = in.edges;
+  // Fragments carry an edge index and a sign bit in 32 bits.
+  if (E.size() >= (std::size_t(1) << 31))
+    throw std::length_error("snap rounding: more than 2^31 - 1 edges");
   const std::size_t first_off = E.size() - in.orig.size();  // edges off the grid from here
   const bool any_off = !in.orig.empty();
   auto off = [&](std::uint32_t e) { return e >= first_off; };
@@ -632,6 +638,10 @@ void snap_round(const GridGraph& in, GridGraph& out) {
     }
   }
   sort_hot(hot, P.size(), ws);
+  {
+    std::size_t budget = workspace_budget();
+    keep_within_all(budget, ws.keys64, ws.tmp64, ws.keys128, ws.tmp128);
+  }
 
   // 2. Buckets: one to four cells per hot pixel on average, square cells
   //    whose side is a power of two (cell indices by shifts).
@@ -759,9 +769,9 @@ void snap_round(const GridGraph& in, GridGraph& out) {
         const std::uint32_t u = hv[i].second, v = hv[i + 1].second;
         if (u == v) continue;
         if (u < v)
-          frags.push_back({u, v, e.w, ei});
+          frags.push_back({u, v, ei << 1});
         else
-          frags.push_back({v, u, -e.w, ei});
+          frags.push_back({v, u, (ei << 1) | 1});
       }
     };
     if (tiny)
@@ -770,10 +780,19 @@ void snap_round(const GridGraph& in, GridGraph& out) {
       emit(hits);
   }
 
+  // The search structures are not needed from here: large ones go back now,
+  // which lowers the call's peak (KeepWorkspace keeps them).
+  {
+    std::size_t budget = workspace_budget();
+    keep_within_all(budget, ws.cell_pts, ws.cell_items, ws.cell_start, ws.hits, ws.hits64,
+                    ws.active_edges, ws.order);
+  }
+
   // 4. Merge coincident fragments: counting sort by a, then by b within
   //    each a (short runs), summing multiplicities, dropping zeros.
+  const std::size_t H = hot.size();
   std::vector<std::uint32_t>& fs = ws.frag_start;
-  fs.assign(hot.size() + 1, 0);
+  fs.assign(H + 1, 0);
   for (const Fragment& f : frags) ++fs[f.a + 1];
   std::partial_sum(fs.begin(), fs.end(), fs.begin());
   std::vector<Fragment>& sorted = ws.sorted;
@@ -783,22 +802,29 @@ void snap_round(const GridGraph& in, GridGraph& out) {
     fill.assign(fs.begin(), fs.end() - 1);
     for (const Fragment& f : frags) sorted[fill[f.a]++] = f;
   }
-  out.pts = hot;
+  {
+    std::size_t budget = workspace_budget();
+    keep_within_all(budget, frags);
+  }
+  out.pts.swap(hot);  // hot keeps out.pts's old storage as scratch
   out.edges.clear();
   out.orig.clear();
   out.src.clear();
   out.shift = 0;
-  for (std::size_t v = 0; v < hot.size(); ++v) {
+  out.edges.reserve(sorted.size());
+  out.src.reserve(sorted.size());
+  auto weight = [&](const Fragment& f) { return f.src_neg & 1 ? -E[f.src()].w : E[f.src()].w; };
+  for (std::size_t v = 0; v < H; ++v) {
     const auto b = sorted.begin() + fs[v], e = sorted.begin() + fs[v + 1];
     if (e - b > 1) std::sort(b, e, [](const Fragment& x, const Fragment& y) { return x.b < y.b; });
     const std::size_t first = out.edges.size();
     for (auto it = b; it != e; ++it) {
       if (out.edges.size() > first && out.edges.back().b == it->b) {
-        out.edges.back().w += it->w;
-        out.src.back() = std::min(out.src.back(), it->src);
+        out.edges.back().w += weight(*it);
+        out.src.back() = std::min(out.src.back(), it->src());
       } else {
-        out.edges.push_back({it->a, it->b, it->w});
-        out.src.push_back(it->src);
+        out.edges.push_back({it->a, it->b, weight(*it)});
+        out.src.push_back(it->src());
       }
     }
   }

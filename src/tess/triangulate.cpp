@@ -385,7 +385,8 @@ Swept<K> tessellate(std::span<const Ring<typename K::FT>> rings, const TessOptio
       s = std::min(s, static_cast<std::uint32_t>(i));
     }
   }
-  Sweep<K> s(g.pts, g.edges, RuleFill{opts.fill});
+  // g.edges is not read again: the sweep takes it over (no copy at the peak).
+  Sweep<K> s(g.pts, g.edges, typename Sweep<K>::TakeEdges{}, RuleFill{opts.fill});
   if (!s.run()) throw std::logic_error("tessellation: edges still cross after noding");
   finish(s);
   return res;
