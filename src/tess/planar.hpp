@@ -10,6 +10,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory_resource>
@@ -462,6 +463,63 @@ struct RuleFill {
   bool operator()(std::int64_t w) const { return fills(rule, static_cast<int>(w)); }
 };
 
+// Fixed-size blocks for the sweep status's tree nodes: carved from chunks
+// (256 blocks, doubling to 65,536), a freed block is reused before a new one
+// (a free list through the blocks), so the pool holds about the largest
+// number of live nodes; everything goes back when the pool is destroyed.
+// Requests larger than a block, or more aligned, go to the heap.
+class NodePool final : public std::pmr::memory_resource {
+ public:
+  NodePool() = default;
+  NodePool(const NodePool&) = delete;
+  NodePool& operator=(const NodePool&) = delete;
+  ~NodePool() override {
+    for (void* c : chunks_) ::operator delete(c);
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 64, kAlign = alignof(std::max_align_t);
+  struct Free {
+    Free* next;
+  };
+  static bool pooled(std::size_t bytes, std::size_t align) {
+    return bytes <= kBlock && align <= kAlign;
+  }
+  void* do_allocate(std::size_t bytes, std::size_t align) override {
+    if (!pooled(bytes, align)) return std::pmr::new_delete_resource()->allocate(bytes, align);
+    if (free_) {
+      Free* f = free_;
+      free_ = f->next;
+      return f;
+    }
+    if (left_ == 0) {
+      const std::size_t n = chunks_.empty() ? 256 : std::min<std::size_t>(next_ * 2, 65536);
+      chunks_.reserve(chunks_.size() + 1);
+      next_ = n;
+      bump_ = static_cast<std::byte*>(::operator new(n* kBlock));
+      chunks_.push_back(bump_);
+      left_ = n;
+    }
+    void* p = bump_;
+    bump_ += kBlock;
+    --left_;
+    return p;
+  }
+  void do_deallocate(void* p, std::size_t bytes, std::size_t align) override {
+    if (!pooled(bytes, align)) return std::pmr::new_delete_resource()->deallocate(p, bytes, align);
+    Free* f = static_cast<Free*>(p);
+    f->next = free_;
+    free_ = f;
+  }
+  bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override {
+    return this == &o;
+  }
+  std::vector<void*> chunks_;
+  Free* free_ = nullptr;
+  std::byte* bump_ = nullptr;
+  std::size_t left_ = 0, next_ = 0;
+};
+
 // `Filled` decides whether a face with a given winding value is filled (it
 // steers only the monotone-decomposition diagonals; `decompose` false skips
 // them). Winding values are sums of edge multiplicities, so any additive
@@ -710,9 +768,9 @@ class Sweep {
   }
   void to_tree() {
     // Tree nodes (one edge id each, 40 bytes with libstdc++) come from a
-    // pool that reuses the nodes of edges that left the status, so it holds
-    // about the largest status, not every edge the sweep ever saw.
-    pool_.emplace(std::pmr::pool_options{0, 64}, std::pmr::new_delete_resource());
+    // pool that reuses the nodes of edges that left the status (NodePool),
+    // so it holds about the largest status, not every edge the sweep saw.
+    pool_.emplace();
     status_.emplace(Cmp{this}, &*pool_);
     for (std::uint32_t e : flat_) status_->emplace_hint(status_->end(), e);
     flat_.clear();
@@ -819,7 +877,7 @@ class Sweep {
   std::vector<std::uint32_t>&ins_, &outs_;
   std::vector<std::uint32_t>& flat_;  // the status while it is short
   // The tree's node pool, set up when the status outgrows the vector.
-  std::optional<std::pmr::unsynchronized_pool_resource> pool_;
+  std::optional<NodePool> pool_;
   std::optional<std::pmr::set<std::uint32_t, Cmp>> status_;
   bool repaired_ = false;
 };
