@@ -429,7 +429,7 @@ void check_case(const testing::RasterCase& c, int F, RefCache& cache, KernelRows
   const auto t = tess::triangulate<K>(rings, {.fill = rule});
   Judge j;
   j.ref = &reference(cache, in.exact, rule);
-  j.snapped = !std::is_same_v<K, ExactKernel> && t.path == tess::TessPath::general;
+  j.snapped = !K::kExactConstructions && t.path == tess::TessPath::general;
   if (j.snapped) j.bound = snap_area_bound(in.exact, grid_unit<K>(in.exact, F));
   const std::vector<RP> v = exact_points<K>(t.vertices, F);
   record(j.snapped ? rows.snapped : rows.tri, judge(j, v, t.triangles), repro);
@@ -746,7 +746,7 @@ std::vector<AgreementRow> kernel_table(Report& r, const DemoOptions& opt, const 
         const auto c = tess::convex_partition<K>(t);
         const Rational a = triangles_area(exact_points<K>(t.vertices, F), t.triangles);
         const Rational want = *region_area(exact_in, s.rule);
-        const bool snapped = !std::is_same_v<K, ExactKernel> && t.path == tess::TessPath::general;
+        const bool snapped = !K::kExactConstructions && t.path == tess::TessPath::general;
         std::string verdict;
         bool ok = true;
         if (a == want) {

@@ -764,7 +764,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
   // of the clipped rings. The regularized region is the same, and so is its
   // canonical form. The rounded kernels would round the pipeline's
   // crossings, so they take the general path.
-  if constexpr (std::is_same_v<K, ExactKernel>) {
+  if constexpr (K::kExactConstructions) {
     if (opts.convex_fast_path && op == BooleanOp::intersection && clip.size() == 1) {
       const int sign = convex_sign<K>(clip[0]);
       if (sign != 0) {
@@ -813,7 +813,7 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op,
       return s.orient3(a, b, c);
     };
     const Nesting nest = nest_cycles(cy, log, s.edges.size(), orient3, ws);
-    if constexpr (!std::is_same_v<K, ExactKernel>)
+    if constexpr (!K::kExactConstructions)
       if (s.tracks_sources() && opts.simplify_snapped)
         simplify_cycles<K>(g.pts, s.src, cy, orient3, ws);
     BooleanResult<typename K::FT> res = assemble<K>(g.pts, cy, nest, orient3, ws);

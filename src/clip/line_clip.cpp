@@ -58,8 +58,8 @@ bool all_in_domain(std::span<const Segment2<double>> in) {
 bool all_in_domain(std::span<const Segment2<std::int32_t>> in) {
   bool ok = true;
   for (const auto& s : in)
-    ok &= (int(s.a.x >= -FixedKernel::kMaxUnits) & int(s.a.y >= -FixedKernel::kMaxUnits) &
-           int(s.b.x >= -FixedKernel::kMaxUnits) & int(s.b.y >= -FixedKernel::kMaxUnits)) != 0;
+    ok &= (int(FixedKernel::valid(s.a.x)) & int(FixedKernel::valid(s.a.y)) &
+           int(FixedKernel::valid(s.b.x)) & int(FixedKernel::valid(s.b.y))) != 0;
   return ok;
 }
 std::size_t clip_all(std::span<const Segment2<double>> in, const Box2<double>& w,

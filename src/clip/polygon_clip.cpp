@@ -64,71 +64,6 @@ Rational to_exact(double v) {
 Rational to_exact(std::int32_t v) {
   return Rational(v);
 }
-const Rational& to_exact(const Rational& v) {
-  return v;
-}
-
-mpz_class mpz_of(int128 v) {
-  return mpz_from_int128(v);
-}
-
-// ---------------------------------------------------------------------------
-// Degree-4 predicate: sign(o(A) o(B) - o(C) o(D)), o(.) = orient of 3 points.
-// ---------------------------------------------------------------------------
-
-template <Kernel K>
-struct Tri {
-  const typename K::Point *a, *b, *c;
-};
-
-template <Kernel K>
-Rational orient_exact(const Tri<K>& t) {
-  const Rational ax = to_exact(t.a->x), ay = to_exact(t.a->y);
-  return (to_exact(t.b->x) - ax) * (to_exact(t.c->y) - ay) -
-         (to_exact(t.b->y) - ay) * (to_exact(t.c->x) - ax);
-}
-
-template <Kernel K>
-int orient_product_diff_sign(const Tri<K>& A, const Tri<K>& B, const Tri<K>& C, const Tri<K>& D) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    // Filter. Each orient o = t1 - t2 is off by at most e = (3u + 16u^2)(|t1| + |t2|)
-    // (Shewchuk's orient2d bound); the products and difference add
-    // 2.01u(|o_A o_B| + |o_C o_D|). An absolute 2^-1000 covers the subnormal range.
-    auto approx = [](const Tri<K>& t, double& e) {
-      const double t1 = (t.b->x - t.a->x) * (t.c->y - t.a->y);
-      const double t2 = (t.b->y - t.a->y) * (t.c->x - t.a->x);
-      e = (3.0 + 16.0 * fp::kEps) * fp::kEps * (std::fabs(t1) + std::fabs(t2));
-      return t1 - t2;
-    };
-    double ea, eb, ec, ed;
-    const double oa = approx(A, ea), ob = approx(B, eb), oc = approx(C, ec), od = approx(D, ed);
-    const double l = oa * ob, r = oc * od;
-    const double v = l - r;
-    const double err =
-        (std::fabs(oa) * eb + std::fabs(ob) * ea + ea * eb + std::fabs(oc) * ed +
-         std::fabs(od) * ec + ec * ed + 2.01 * fp::kEps * (std::fabs(l) + std::fabs(r))) *
-            (1.0 + 1e-6) +
-        0x1p-1000;
-    if (v > err) return 1;
-    if (-v > err) return -1;
-    return sgn(orient_exact(A) * orient_exact(B) - orient_exact(C) * orient_exact(D));
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    auto o = [](const Tri<K>& t) {
-      using i64 = std::int64_t;
-      return int128(i64(t.b->x) - t.a->x) * (i64(t.c->y) - t.a->y) -
-             int128(i64(t.b->y) - t.a->y) * (i64(t.c->x) - t.a->x);
-    };
-    const int128 oa = o(A), ob = o(B), oc = o(C), od = o(D);  // exact, |.| < 2^66
-    const double da = double(oa), db = double(ob), dc = double(oc), dd = double(od);
-    const double l = da * db, r = dc * dd, v = l - r;
-    const double err = 5.0 * fp::kEps * (std::fabs(l) + std::fabs(r));
-    if (v > err) return 1;
-    if (-v > err) return -1;
-    return sgn(mpz_class(mpz_of(oa) * mpz_of(ob) - mpz_of(oc) * mpz_of(od)));
-  } else {
-    return sgn(orient_exact(A) * orient_exact(B) - orient_exact(C) * orient_exact(D));
-  }
-}
 
 // ---------------------------------------------------------------------------
 // The clipping context: input vertices, window, line table, predicates.
@@ -304,7 +239,7 @@ class Clipper {
 
   // Exact point of a vertex (for fallbacks).
   Point2<Rational> exact(const Vx& v) const {
-    if constexpr (std::is_same_v<K, ExactKernel>) {
+    if constexpr (K::kExactConstructions) {
       return v.p;
     } else {
       if (v.b == kNoLine) return {to_exact(v.p.x), to_exact(v.p.y)};
@@ -348,9 +283,9 @@ class Clipper {
       const FT& coord = vertical ? v.p.x : v.p.y;
       // The coordinate across a vertical clip line is exact for every vertex
       // (x stages come first, and their cuts have x = the clip line's x).
-      if (vertical || v.b == kNoLine || v.b == ~0 || v.b == ~2 || std::is_same_v<K, ExactKernel>)
+      if (vertical || v.b == kNoLine || v.b == ~0 || v.b == ~2 || K::kExactConstructions)
         return sense * K::compare(coord, c);
-      if constexpr (std::is_same_v<K, FixedKernel>) {
+      if constexpr (K::kMonotoneRounding) {
         // Rounding to the grid is monotone and c is on the grid: a rounded
         // value off c is on the same side as the exact one.
         const int r = K::compare(coord, c);
@@ -368,20 +303,10 @@ class Clipper {
     return side_of_cross(v.a, v.b, w0, w1);
   }
 
-  // Side of the intersection of lines a and b relative to line (c0, c1):
-  // with o_k = orient(b0, b1, a_k), r_k = orient(c0, c1, a_k), the point is
-  // a0 + t (a1 - a0) with t = o0 / (o0 - o1), and
-  // orient(c0, c1, X) = (o0 r1 - o1 r0) / (o0 - o1).
+  // Side of the intersection of lines a and b relative to line (c0, c1)
+  // (the kernel's degree-4 predicate).
   int side_of_cross(std::int32_t a, std::int32_t b, const Point& c0, const Point& c1) const {
-    const Point& a0 = la(a);
-    const Point& a1 = lb(a);
-    const Point& b0 = la(b);
-    const Point& b1 = lb(b);
-    const int num = orient_product_diff_sign<K>({&b0, &b1, &a0}, {&c0, &c1, &a1}, {&b0, &b1, &a1},
-                                                {&c0, &c1, &a0});
-    // sign(o0 - o1) = sign(cross(a1 - a0, b1 - b0)).
-    const int den = K::diff_det_sign(a1.x, a0.x, b1.y, b0.y, a1.y, a0.y, b1.x, b0.x);
-    return num * den;
+    return K::orient_crossing(la(a), lb(a), la(b), lb(b), c0, c1);
   }
 
   // Where the edge leaving S crosses window line `line` (S and the edge's far
@@ -434,11 +359,11 @@ class Clipper {
   int compare_coord_filtered(const Vx& u, const Vx& v, int axis) const {
     const FT& cu = axis == 0 ? u.p.x : u.p.y;
     const FT& cv = axis == 0 ? v.p.x : v.p.y;
-    if constexpr (std::is_same_v<K, ExactKernel>) {
+    if constexpr (K::kExactConstructions) {
       return K::compare(cu, cv);
     } else {
       if (u.b == kNoLine && v.b == kNoLine) return K::compare(cu, cv);
-      if constexpr (std::is_same_v<K, FixedKernel>) {
+      if constexpr (K::kMonotoneRounding) {
         // Rounding to the nearest grid unit is monotone: different rounded
         // values come from exact values in the same order.
         const int c = K::compare(cu, cv);
@@ -465,7 +390,7 @@ class Clipper {
   }
 
   bool equal(const Vx& u, const Vx& v) const {
-    if constexpr (std::is_same_v<K, ExactKernel>) {
+    if constexpr (K::kExactConstructions) {
       return u.p == v.p;
     } else {
       if (u.b == kNoLine && v.b == kNoLine) return u.p == v.p;
@@ -526,7 +451,7 @@ class Clipper {
   // bound of vertex i, twice-area units) plus the evaluation error; else exact.
   int area_sign(const VRing& r) const {
     const std::size_t n = r.size();
-    if constexpr (!std::is_same_v<K, ExactKernel>) {
+    if constexpr (!K::kExactConstructions) {
       double perturb = 0, twice = 0, eval = 0;
       auto err = [&](const Vx& v) {
         if constexpr (std::is_same_v<K, FixedKernel>) {
@@ -870,9 +795,9 @@ int Clipper<K>::ref_cmp(std::size_t a, std::size_t b) const {
   if (x.edge != y.edge) return x.edge < y.edge ? -1 : 1;
   if (x.corner != y.corner) return x.corner > y.corner ? -1 : 1;
   if (x.corner) return 0;
-  if constexpr (!std::is_same_v<K, ExactKernel>) {
+  if constexpr (!K::kExactConstructions) {
     const double d = keys_[a].pos - keys_[b].pos;
-    if constexpr (std::is_same_v<K, FixedKernel>) {
+    if constexpr (K::kMonotoneRounding) {
       if (d != 0) return d > 0 ? 1 : -1;  // rounding to the grid is monotone
     } else {
       const double bound = 2.0 * (keys_[a].err + keys_[b].err);
@@ -897,13 +822,13 @@ std::int32_t Clipper<K>::order_junctions() {
   keys_.resize(refs_.size());
   for (std::size_t i = 0; i < refs_.size(); ++i) {
     const JRef& x = refs_[i];
-    if (x.corner || std::is_same_v<K, ExactKernel>) {
+    if (x.corner || K::kExactConstructions) {
       keys_[i] = {0, 0};
       continue;
     }
     const auto [axis, sense] = along_axis(x.edge);
     const FT& c = axis == 0 ? x.v.p.x : x.v.p.y;
-    if constexpr (!std::is_same_v<K, ExactKernel>) {
+    if constexpr (!K::kExactConstructions) {
       keys_[i].pos = sense * double(c);  // exact: |int32| < 2^53, or a double
       if constexpr (std::is_same_v<K, FloatKernel>) {
         keys_[i].err = float_err(x.v);
@@ -1280,27 +1205,16 @@ MultiPolygon<typename K::FT> clip_impl(const Polygon<typename K::FT>& p, const W
 
 template <Kernel K>
 void validate_polygon(const Polygon<typename K::FT>& p, std::string_view where) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    (void)p;
-    (void)where;
-  } else {
-    for (std::size_t r = 0; r < p.num_rings(); ++r) {
-      const auto& ring = p.ring(r);
-      bool ok = true;
-      for (const auto& v : ring) {
-        if constexpr (std::is_same_v<K, FloatKernel>) {
-          ok &= (int(FloatKernel::in_domain(v.x)) & int(FloatKernel::in_domain(v.y))) != 0;
-        } else {
-          ok &= (int(v.x >= -FixedKernel::kMaxUnits) & int(v.y >= -FixedKernel::kMaxUnits)) != 0;
-        }
-      }
-      if (ok) continue;
-      for (std::size_t i = 0; i < ring.size(); ++i) {  // name the first bad one
-        const std::string at = std::string(where) + " ring " + std::to_string(r + 1) + " vertex " +
-                               std::to_string(i + 1);
-        validate_coordinate<K>(ring[i].x, at);
-        validate_coordinate<K>(ring[i].y, at);
-      }
+  for (std::size_t r = 0; r < p.num_rings(); ++r) {
+    const auto& ring = p.ring(r);
+    bool ok = true;
+    for (const auto& v : ring) ok &= (int(K::valid(v.x)) & int(K::valid(v.y))) != 0;
+    if (ok) continue;
+    for (std::size_t i = 0; i < ring.size(); ++i) {  // name the first bad one
+      const std::string at = std::string(where) + " ring " + std::to_string(r + 1) + " vertex " +
+                             std::to_string(i + 1);
+      K::validate(ring[i].x, at);
+      K::validate(ring[i].y, at);
     }
   }
 }

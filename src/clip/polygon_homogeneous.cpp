@@ -37,7 +37,7 @@ struct AttrType<ExactKernel> {
 };
 
 template <Kernel K>
-constexpr bool kRounded = !std::is_same_v<K, ExactKernel>;
+constexpr bool kRounded = !K::kExactConstructions;
 
 CLIPKIT_ALWAYS_INLINE double lerp_attr(double a, double b, double t) {
   const double v = a + t * (b - a);

@@ -6,6 +6,19 @@
 #include "clipkit/core/gmp_memory.hpp"
 
 namespace clipkit {
+
+int detail::incircle_exact(const Rational& ax, const Rational& ay, const Rational& bx,
+                           const Rational& by, const Rational& cx, const Rational& cy,
+                           const Rational& px, const Rational& py) {
+  const Rational adx = ax - px, ady = ay - py;
+  const Rational bdx = bx - px, bdy = by - py;
+  const Rational cdx = cx - px, cdy = cy - py;
+  const Rational det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                       (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                       (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+  return sgn(det);
+}
+
 namespace {
 
 using fp::Expansion;

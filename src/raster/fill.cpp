@@ -213,16 +213,10 @@ void check_size(int width, int height) {
 
 template <Kernel K>
 void check_vertex(const typename K::Point& p, std::size_t ring, std::size_t vertex) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    if (FloatKernel::in_domain(p.x) && FloatKernel::in_domain(p.y)) return;  // no message built
-    const std::string where = "ring " + std::to_string(ring) + " vertex " + std::to_string(vertex);
-    FloatKernel::check(p.x, where + " x");
-    FloatKernel::check(p.y, where + " y");
-  } else {
-    (void)p;
-    (void)ring;
-    (void)vertex;
-  }
+  if ((int(K::valid(p.x)) & int(K::valid(p.y))) != 0) return;  // no message built
+  const std::string where = "ring " + std::to_string(ring) + " vertex " + std::to_string(vertex);
+  K::validate(p.x, where + " x");
+  K::validate(p.y, where + " y");
 }
 
 template <Kernel K>

@@ -47,9 +47,8 @@ void check_size(int width, int height) {
 }
 
 void check_fixed_coordinate(std::int32_t v, std::size_t vertex, const char* axis) {
-  if (v == std::numeric_limits<std::int32_t>::min())
-    throw InvalidInput("triangle vertex " + std::to_string(vertex) + " " + axis + " = " +
-                       std::to_string(v) + " is outside the fixed kernel range |v| <= 2^31 - 1");
+  if (!FixedKernel::valid(v))
+    FixedKernel::validate(v, "triangle vertex " + std::to_string(vertex) + " " + axis);
 }
 
 // ---- fixed path: traversal --------------------------------------------------
@@ -575,9 +574,9 @@ std::vector<Span> triangle_spans(const Point2<typename K::FT>& a, const Point2<t
     check_size(width, height);
     const Point2<double> p[3] = {a, b, c};
     for (std::size_t k = 0; k < 3; ++k) {
-      if (FloatKernel::in_domain(p[k].x) && FloatKernel::in_domain(p[k].y)) continue;
-      FloatKernel::check(p[k].x, "triangle vertex " + std::to_string(k) + " x");
-      FloatKernel::check(p[k].y, "triangle vertex " + std::to_string(k) + " y");
+      if ((int(FloatKernel::valid(p[k].x)) & int(FloatKernel::valid(p[k].y))) != 0) continue;
+      FloatKernel::validate(p[k].x, "triangle vertex " + std::to_string(k) + " x");
+      FloatKernel::validate(p[k].y, "triangle vertex " + std::to_string(k) + " y");
     }
     return float_spans(a, b, c, width, height, options.tie);
   } else {

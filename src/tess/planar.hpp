@@ -88,33 +88,24 @@ Graph<K>& graph_space() {
   return g;
 }
 
-// Validates ring coordinates for kernel K: float NaN / infinite / outside the
-// domain, fixed -2^31 (InvalidInput naming `where` + "r vertex j"); more than
-// 2^32 - 2 vertices in all (counting `already` vertices checked before).
-// Returns the vertex count.
+// Validates ring coordinates for kernel K (K::valid / K::validate: float NaN,
+// infinite or outside the domain, fixed -2^31; InvalidInput naming `where` +
+// "r vertex j"); more than 2^32 - 2 vertices in all (counting `already`
+// vertices checked before). Returns the vertex count.
 template <Kernel K>
 std::size_t check_rings(std::span<const std::vector<typename K::Point>> rings,
                         std::string_view where, std::size_t already = 0) {
   std::size_t total = already;
   for (std::size_t r = 0; r < rings.size(); ++r) {
     total += rings[r].size();
-    if constexpr (std::is_same_v<K, FloatKernel>) {
-      for (std::size_t j = 0; j < rings[r].size(); ++j) {
-        const auto& p = rings[r][j];
-        if (FloatKernel::in_domain(p.x) && FloatKernel::in_domain(p.y)) [[likely]]
-          continue;
-        const std::string at =
-            std::string(where) + std::to_string(r) + " vertex " + std::to_string(j);
-        FloatKernel::check(p.x, at);
-        FloatKernel::check(p.y, at);
-      }
-    } else if constexpr (std::is_same_v<K, FixedKernel>) {
-      for (std::size_t j = 0; j < rings[r].size(); ++j)
-        if (rings[r][j].x == INT32_MIN || rings[r][j].y == INT32_MIN)
-          throw InvalidInput(std::string(where) + std::to_string(r) + " vertex " +
-                             std::to_string(j) +
-                             ": coordinate -2147483648 is outside the fixed kernel range |v| <= "
-                             "2^31 - 1");
+    for (std::size_t j = 0; j < rings[r].size(); ++j) {
+      const auto& p = rings[r][j];
+      if ((int(K::valid(p.x)) & int(K::valid(p.y))) != 0) [[likely]]
+        continue;
+      const std::string at =
+          std::string(where) + std::to_string(r) + " vertex " + std::to_string(j);
+      K::validate(p.x, at);
+      K::validate(p.y, at);
     }
   }
   if (total >= kNone)
@@ -1063,7 +1054,7 @@ Grid<K> grid_for(const std::vector<typename K::Point>& pts) {
 // Exact kernel: exact noding; rounded kernels: snap rounding on grid_for(pts).
 template <Kernel K>
 void node(Graph<K>& g) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
+  if constexpr (K::kExactConstructions) {
     g = node_exact(g);
   } else {
     snap(g, grid_for<K>(g.pts));

@@ -227,42 +227,8 @@ std::vector<Triangle> triangulate_faces(const std::vector<typename K::Point>& pt
 }
 
 // ---------------------------------------------------------------------------
-// In-circle (constrained Delaunay flips).
+// Constrained Delaunay flips (the in-circle sign is the kernel's: K::incircle).
 // ---------------------------------------------------------------------------
-
-// > 0 iff d lies strictly inside the circle through the counter-clockwise a, b, c.
-template <Kernel K>
-int incircle(const typename K::Point& a, const typename K::Point& b, const typename K::Point& c,
-             const typename K::Point& d) {
-  if constexpr (!std::is_same_v<K, ExactKernel>) {
-    // Shewchuk's filter: |error| <= (10 + 96 u) u * permanent for doubles
-    // (the fixed kernel's int32 values and their differences are exact
-    // doubles). Skipped when the permanent is tiny (underflow) .
-    const double adx = double(a.x) - double(d.x), ady = double(a.y) - double(d.y);
-    const double bdx = double(b.x) - double(d.x), bdy = double(b.y) - double(d.y);
-    const double cdx = double(c.x) - double(d.x), cdy = double(c.y) - double(d.y);
-    const double bc = bdx * cdy - cdx * bdy, ca = cdx * ady - adx * cdy, ab = adx * bdy - bdx * ady;
-    const double al = adx * adx + ady * ady, bl = bdx * bdx + bdy * bdy, cl = cdx * cdx + cdy * cdy;
-    const double det = al * bc + bl * ca + cl * ab;
-    const double perm = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * al +
-                        (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * bl +
-                        (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * cl;
-    constexpr double u = 0x1p-53;
-    const double bound = (10.0 + 96.0 * u) * u * perm;
-    if (perm > 0x1p-800 && std::isfinite(perm)) {
-      if (det > bound) return 1;
-      if (-det > bound) return -1;
-    }
-  }
-  const Rational dx = K::to_rational(d.x, 0), dy = K::to_rational(d.y, 0);
-  const Rational adx = K::to_rational(a.x, 0) - dx, ady = K::to_rational(a.y, 0) - dy;
-  const Rational bdx = K::to_rational(b.x, 0) - dx, bdy = K::to_rational(b.y, 0) - dy;
-  const Rational cdx = K::to_rational(c.x, 0) - dx, cdy = K::to_rational(c.y, 0) - dy;
-  const Rational det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
-                       (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
-                       (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
-  return sgn(det);
-}
 
 std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
   if (a > b) std::swap(a, b);
@@ -313,7 +279,7 @@ void delaunay_flips(const std::vector<typename K::Point>& pts, std::vector<Trian
       if (!ab) std::swap(a, b);
     }
     const std::uint32_t c = third(t1, a, b), d = third(t2, a, b);
-    if (incircle<K>(pts[a], pts[b], pts[c], pts[d]) <= 0) continue;
+    if (K::incircle(pts[a], pts[b], pts[c], pts[d]) <= 0) continue;
     if (orient<K>(pts[a], pts[d], pts[c]) <= 0 || orient<K>(pts[d], pts[b], pts[c]) <= 0) continue;
     tris[t1] = {a, d, c};
     tris[t2] = {d, b, c};
@@ -373,7 +339,7 @@ Swept<K> tessellate(std::span<const Ring<typename K::FT>> rings, const TessOptio
   }
   res.path = TessPath::general;
   if (no_general) return res;
-  if constexpr (std::is_same_v<K, ExactKernel>) {
+  if constexpr (K::kExactConstructions) {
     g = node_exact(g);
   } else {
     const Grid<K> grid = grid_for<K>(g.pts);

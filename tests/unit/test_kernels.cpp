@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
+#include <string>
+#include <type_traits>
 
 #include "clipkit/core/kernel.hpp"
 
@@ -149,4 +153,148 @@ TEST(Homogeneous, PlaneParameterOrderingIsExact) {
   EXPECT_EQ(ck::plane_param_det<K>(a, b, 0, 2), 0);
   const K::HP c{-3, -3 + std::ldexp(1.0, -50), 0, 1};
   EXPECT_NE(ck::plane_param_det<K>(c, b, 0, 2), 0);
+}
+
+// The kernel members added for issue 16: the in-circle sign, the side of a
+// line crossing (degree 4), and input validation. Each kernel against a
+// direct rational evaluation, on configurations where the filters cannot
+// decide (co-circular points, a crossing exactly on the third line, points
+// 2^-52 apart) as well as random ones.
+namespace {
+template <class P>
+Rational rq(const P& v) {
+  if constexpr (std::is_same_v<P, double>)
+    return ck::rational_from_double(v);
+  else
+    return Rational(v);
+}
+template <class Pt>
+int incircle_reference(const Pt& a, const Pt& b, const Pt& c, const Pt& d) {
+  const Rational adx = rq(a.x) - rq(d.x), ady = rq(a.y) - rq(d.y);
+  const Rational bdx = rq(b.x) - rq(d.x), bdy = rq(b.y) - rq(d.y);
+  const Rational cdx = rq(c.x) - rq(d.x), cdy = rq(c.y) - rq(d.y);
+  const Rational det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                       (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                       (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+  return sgn(det);
+}
+// orient(c0, c1, X) for X = the crossing of the lines (a0, a1), (b0, b1),
+// with X constructed in rationals; 0 for parallel lines.
+template <class Pt>
+int orient_crossing_reference(const Pt& a0, const Pt& a1, const Pt& b0, const Pt& b1, const Pt& c0,
+                              const Pt& c1) {
+  const ck::Point2<Rational> A0{rq(a0.x), rq(a0.y)}, A1{rq(a1.x), rq(a1.y)}, B0{rq(b0.x), rq(b0.y)},
+      B1{rq(b1.x), rq(b1.y)}, C0{rq(c0.x), rq(c0.y)}, C1{rq(c1.x), rq(c1.y)};
+  const Rational den = (A1.x - A0.x) * (B1.y - B0.y) - (A1.y - A0.y) * (B1.x - B0.x);
+  if (den == 0) return 0;
+  const Rational t = ((B0.x - A0.x) * (B1.y - B0.y) - (B0.y - A0.y) * (B1.x - B0.x)) / den;
+  const Rational x = A0.x + t * (A1.x - A0.x), y = A0.y + t * (A1.y - A0.y);
+  return sgn(Rational((C1.x - C0.x) * (y - C0.y) - (C1.y - C0.y) * (x - C0.x)));
+}
+}  // namespace
+
+// Random coordinates: in -r..r on odd rounds (many degenerate
+// configurations), any int32 but -2^31 on even ones.
+class Draw {
+ public:
+  Draw(std::uint64_t seed, int r) : rng_(seed), small_(-r, r), big_(-2147483647, 2147483647) {}
+  std::int32_t operator()(int round) { return round % 2 ? small_(rng_) : big_(rng_); }
+
+ private:
+  std::mt19937_64 rng_;
+  std::uniform_int_distribution<int> small_;
+  std::uniform_int_distribution<std::int32_t> big_;
+};
+
+TEST(KernelPredicates, IncircleOfEveryKernelIsExact) {
+  Draw draw(16, 20);
+  int zeros = 0;
+  for (int i = 0; i < 4000; ++i) {
+    auto pick = [&](int k) { return i % 2 ? draw(i) * (k + 1) : draw(i); };
+    const ck::Point2<std::int32_t> a{pick(0), pick(1)}, b{pick(2), pick(3)}, c{pick(4), pick(5)},
+        d{pick(6), pick(7)};
+    const int want = incircle_reference(a, b, c, d);
+    zeros += want == 0;
+    EXPECT_EQ(ck::FixedKernel::incircle(a, b, c, d), want);
+    const auto fd = [](const ck::Point2<std::int32_t>& p) {
+      return ck::Point2<double>{double(p.x), double(p.y)};
+    };
+    EXPECT_EQ(ck::FloatKernel::incircle(fd(a), fd(b), fd(c), fd(d)), want);
+    const auto er = [](const ck::Point2<std::int32_t>& p) {
+      return ck::Point2<Rational>{Rational(p.x), Rational(p.y)};
+    };
+    EXPECT_EQ(ck::ExactKernel::incircle(er(a), er(b), er(c), er(d)), want);
+  }
+  EXPECT_GT(zeros, 0);  // the small grid has co-circular and collinear quadruples
+  // Co-circular up to 2^-52: the point on the unit circle and its neighbours.
+  using P = ck::Point2<double>;
+  const P a{1, 0}, b{0, 1}, c{-1, 0};
+  for (const P d : {P{0, -1}, P{0, std::nextafter(-1.0, 0.0)}, P{0, std::nextafter(-1.0, -2.0)},
+                    P{std::ldexp(1.0, -60), -1}}) {
+    EXPECT_EQ(ck::FloatKernel::incircle(a, b, c, d), incircle_reference(a, b, c, d))
+        << d.x << " " << d.y;
+  }
+  EXPECT_EQ(ck::FloatKernel::incircle(a, b, c, P{0, -1}), 0);
+  EXPECT_EQ(ck::FloatKernel::incircle(a, b, c, P{0, std::nextafter(-1.0, 0.0)}), 1);
+  EXPECT_EQ(ck::FloatKernel::incircle(a, b, c, P{0, std::nextafter(-1.0, -2.0)}), -1);
+}
+
+TEST(KernelPredicates, OrientCrossingOfEveryKernelIsExact) {
+  Draw draw(17, 6);
+  int zeros = 0;
+  for (int i = 0; i < 4000; ++i) {
+    ck::Point2<std::int32_t> p[6];
+    for (auto& v : p) v = {draw(i), draw(i)};
+    const int want = orient_crossing_reference(p[0], p[1], p[2], p[3], p[4], p[5]);
+    zeros += want == 0;
+    EXPECT_EQ(ck::FixedKernel::orient_crossing(p[0], p[1], p[2], p[3], p[4], p[5]), want);
+    ck::Point2<double> d[6];
+    ck::Point2<Rational> r[6];
+    for (int k = 0; k < 6; ++k) {
+      d[k] = {double(p[k].x), double(p[k].y)};
+      r[k] = {Rational(p[k].x), Rational(p[k].y)};
+    }
+    EXPECT_EQ(ck::FloatKernel::orient_crossing(d[0], d[1], d[2], d[3], d[4], d[5]), want);
+    EXPECT_EQ(ck::ExactKernel::orient_crossing(r[0], r[1], r[2], r[3], r[4], r[5]), want);
+  }
+  EXPECT_GT(zeros, 0);  // crossings on the third line, and parallel pairs
+  // The crossing of x = y and x = -y + 2^-50 tested against lines through
+  // it and 2^-100 beside it: only the exact fallback can tell.
+  using P = ck::Point2<double>;
+  const double e = std::ldexp(1.0, -50);
+  const P a0{0, 0}, a1{1, 1}, b0{0, e}, b1{e, 0};
+  for (const double off : {0.0, std::ldexp(1.0, -100), -std::ldexp(1.0, -100)}) {
+    const P c0{e / 2 + off, -1}, c1{e / 2 + off, 1};  // the vertical line x = e/2 + off
+    EXPECT_EQ(ck::FloatKernel::orient_crossing(a0, a1, b0, b1, c0, c1),
+              orient_crossing_reference(a0, a1, b0, b1, c0, c1))
+        << off;
+  }
+  EXPECT_EQ(ck::FloatKernel::orient_crossing(a0, a1, b0, b1, P{e / 2, -1}, P{e / 2, 1}), 0);
+}
+
+TEST(KernelValidation, EachKernelNamesTheValueAndTheLimit) {
+  EXPECT_TRUE(ck::FloatKernel::valid(1.5));
+  EXPECT_TRUE(ck::FloatKernel::valid(0.0));
+  EXPECT_FALSE(ck::FloatKernel::valid(std::nan("")));
+  EXPECT_FALSE(ck::FloatKernel::valid(std::ldexp(1.0, 201)));
+  EXPECT_FALSE(ck::FloatKernel::valid(std::ldexp(1.0, -201)));
+  EXPECT_TRUE(ck::FixedKernel::valid(-2147483647));
+  EXPECT_FALSE(ck::FixedKernel::valid(std::numeric_limits<std::int32_t>::min()));
+  EXPECT_TRUE(ck::ExactKernel::valid(Rational(1, 3)));
+  auto message = [](auto f) {
+    try {
+      f();
+    } catch (const ck::InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(
+      message([] { ck::FixedKernel::validate(std::numeric_limits<std::int32_t>::min(), "p"); }),
+      "p: coordinate -2147483648 is outside the fixed kernel range |v| <= 2^31 - 1");
+  const std::string big = message([] { ck::FloatKernel::validate(std::ldexp(1.0, 201), "q"); });
+  EXPECT_EQ(big.rfind("q: coordinate ", 0), 0u) << big;
+  EXPECT_NE(big.find("exceeds the float kernel limit 2^200"), std::string::npos) << big;
+  EXPECT_EQ(message([] { ck::FixedKernel::validate(7, "r"); }), "no error");
+  EXPECT_EQ(message([] { ck::ExactKernel::validate(Rational(7), "r"); }), "no error");
 }

@@ -264,9 +264,9 @@ TYPED_TEST(PolygonHomogeneousTest, ValidationNamesWhatWhereWhy) {
               "polygon vertex 1: coordinate nan is not a number");
   }
   if constexpr (std::is_same_v<K, FixedKernel>) {
-    EXPECT_EQ(
-        message(poly<K>({{std::numeric_limits<std::int32_t>::min(), 0, 0, 1}})),
-        "polygon vertex 1: coordinate -2147483648 is below the fixed kernel limit -(2^31 - 1)");
+    EXPECT_EQ(message(poly<K>({{std::numeric_limits<std::int32_t>::min(), 0, 0, 1}})),
+              "polygon vertex 1: coordinate -2147483648 is outside the fixed kernel range |v| <= "
+              "2^31 - 1");
   }
   // The unchecked entry point is the same pipeline.
   const auto in = poly<K>({hp<K>(0, 0, 0, 2), hp<K>(4, 0, 0, 2), hp<K>(0, 2, 0, 2)});

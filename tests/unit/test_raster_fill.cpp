@@ -227,10 +227,9 @@ TEST(RasterFill, FixedSubpixelBits) {
       {{3 * s, 3 * s}, {7 * s, 3 * s}, {7 * s, 7 * s}, {3 * s, 7 * s}}};
   EXPECT_EQ(picture(ck::raster::coverage<ck::FixedKernel>(sq24, 4, 4, o), 4, 4),
             (std::vector<std::string>{"....", ".##.", ".##.", "...."}));
-  // Extreme int32 coordinates with 0 bits.
+  // Extreme coordinates of the fixed kernel's range |v| <= 2^31 - 1, 0 bits.
   o.subpixel_bits = 0;
-  const std::int32_t m = std::numeric_limits<std::int32_t>::max(),
-                     n = std::numeric_limits<std::int32_t>::min();
+  const std::int32_t m = std::numeric_limits<std::int32_t>::max(), n = -m;
   const std::vector<Ring<std::int32_t>> huge = {{{n, n}, {m, n}, {m, m}, {n, m}}};
   EXPECT_EQ(picture(ck::raster::coverage<ck::FixedKernel>(huge, 3, 2, o), 3, 2),
             (std::vector<std::string>{"###", "###"}));
@@ -251,6 +250,19 @@ TEST(RasterFill, BadInputIsRejected) {
   o.subpixel_bits = 25;
   EXPECT_THROW(ck::raster::coverage<ck::FixedKernel>(std::vector<Ring<std::int32_t>>{}, 4, 4, o),
                ck::InvalidInput);
+  // -2^31 is outside the fixed kernel's range |v| <= 2^31 - 1, as everywhere
+  // else in the library (the fill used to accept it).
+  o.subpixel_bits = 0;
+  const std::int32_t lo = std::numeric_limits<std::int32_t>::min();
+  const std::vector<Ring<std::int32_t>> bad = {{{0, 0}, {4, 0}, {4, lo}}};
+  try {
+    ck::raster::coverage<ck::FixedKernel>(bad, 4, 4, o);
+    FAIL() << "-2^31 accepted";
+  } catch (const ck::InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "ring 0 vertex 2 y: coordinate -2147483648 is outside the fixed kernel range |v| "
+              "<= 2^31 - 1");
+  }
 }
 
 TEST(RasterFill, FramebufferFillThroughLogicOp) {

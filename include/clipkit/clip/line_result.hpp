@@ -38,16 +38,7 @@ struct HClipResult {
 // Coordinate validation of one value for kernel K (the API boundary check).
 template <Kernel K>
 void validate_coordinate(const typename K::FT& v, std::string_view where) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    FloatKernel::check(v, where);
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    if (v < -FixedKernel::kMaxUnits)
-      detail::out_of_domain(where, std::to_string(v),
-                            "is below the fixed kernel limit -(2^31 - 1)");
-  } else {
-    (void)v;
-    (void)where;
-  }
+  K::validate(v, where);
 }
 
 template <Kernel K>

@@ -53,6 +53,37 @@ bool hlex_less(const H& a, const H& b) {
   }
   return false;
 }
+// In-circle determinant sign (> 0: d strictly inside the circle through the
+// counter-clockwise a, b, c) of doubles by Shewchuk's static filter,
+// |error| <= (10 + 96u) u * permanent with u = 2^-53; 0 when the filter
+// cannot decide (also when the permanent is below 2^-800, where underflow
+// could spoil the bound, or not finite). incircle_exact decides in rationals.
+inline int incircle_filter(double ax, double ay, double bx, double by, double cx, double cy,
+                           double px, double py) {
+  const double adx = ax - px, ady = ay - py;
+  const double bdx = bx - px, bdy = by - py;
+  const double cdx = cx - px, cdy = cy - py;
+  const double bc = bdx * cdy - cdx * bdy, ca = cdx * ady - adx * cdy, ab = adx * bdy - bdx * ady;
+  const double al = adx * adx + ady * ady, bl = bdx * bdx + bdy * bdy, cl = cdx * cdx + cdy * cdy;
+  const double det = al * bc + bl * ca + cl * ab;
+  const double perm = (std::fabs(bdx * cdy) + std::fabs(cdx * bdy)) * al +
+                      (std::fabs(cdx * ady) + std::fabs(adx * cdy)) * bl +
+                      (std::fabs(adx * bdy) + std::fabs(bdx * ady)) * cl;
+  constexpr double u = 0x1p-53;
+  const double bound = (10.0 + 96.0 * u) * u * perm;
+  if (perm > 0x1p-800 && std::isfinite(perm)) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  return 0;
+}
+int incircle_exact(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by,
+                   const Rational& cx, const Rational& cy, const Rational& px, const Rational& py);
+// 1 or -1 when |v| > err certifies the sign of v (err bounds the error of
+// v), else 0: undecided, the caller evaluates exactly.
+inline int certified_sign(double v, double err) {
+  return v > err ? 1 : (-v > err ? -1 : 0);
+}
 [[noreturn]] inline void out_of_domain(std::string_view where, const std::string& value,
                                        const char* limit) {
   std::string msg;
@@ -114,6 +145,11 @@ struct FloatKernel {
     const double a = std::fabs(v);  // NaN fails both comparisons below
     return (int(a <= kMaxMagnitude) & (int(a >= kMinMagnitude) | int(a == 0))) != 0;
   }
+  // Validation of an input value, the API boundary check of every kernel:
+  // valid() is the branch-free test, validate() throws InvalidInput naming
+  // `where`, the value and the limit when it fails.
+  static bool valid(double v) { return in_domain(v); }
+  static void validate(double v, std::string_view where) { check(v, where); }
   static double check(double v, std::string_view where = {}) {
     if (std::isnan(v)) detail::out_of_domain(where, "nan", "is not a number");
     if (std::isinf(v)) detail::out_of_domain(where, format_double(v), "is not finite");
@@ -203,6 +239,29 @@ struct FloatKernel {
   // an algorithm may evaluate one it might not need rather than branch on
   // data to skip it.
   static constexpr bool kCheapPredicates = true;
+  // Constructions (crossings, clipped points) are rounded to the kernel's
+  // grid, so the algorithms' rounded paths (snap rounding) apply.
+  // Side of the crossing X of the lines (a0, a1) and (b0, b1) relative to
+  // the line (c0, c1): sign(orient(c0, c1, X)), X never constructed (0 when
+  // the lines are parallel). Degree 4: with o_k = orient(b0, b1, a_k) and
+  // r_k = orient(c0, c1, a_k), X = a0 + t (a1 - a0), t = o0 / (o0 - o1), so
+  // orient(c0, c1, X) = (o0 r1 - o1 r0) / (o0 - o1). Filtered, exact.
+  static int orient_crossing(const Point& a0, const Point& a1, const Point& b0, const Point& b1,
+                             const Point& c0, const Point& c1);
+  static constexpr bool kExactConstructions = false;
+  // A constructed coordinate is the exact value rounded to the nearest grid
+  // value (monotone: distinct rounded values order as the exact ones, and a
+  // rounded value off a grid value c is on the exact one's side of c). Not
+  // here: float constructions carry a bounded error instead.
+  static constexpr bool kMonotoneRounding = false;
+  // In-circle sign: > 0 iff d lies strictly inside the circle through the
+  // counter-clockwise a, b, c (filtered, exact; docs/ALGORITHMS.md "Delaunay").
+  static int incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
+    if (const int s = detail::incircle_filter(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)) return s;
+    return detail::incircle_exact(to_rational(a.x, 0), to_rational(a.y, 0), to_rational(b.x, 0),
+                                  to_rational(b.y, 0), to_rational(c.x, 0), to_rational(c.y, 0),
+                                  to_rational(d.x, 0), to_rational(d.y, 0));
+  }
 
  private:
   static double clamp_between(double v, double a, double b) {
@@ -230,6 +289,13 @@ struct FixedKernel {
   static constexpr int kDefaultFracBits = 8;
   static constexpr std::int64_t kMaxUnits = 2147483647;  // 2^31 - 1
 
+  // Input validation (see FloatKernel::valid): every int32 but -2^31.
+  static constexpr bool valid(std::int32_t v) { return v >= -kMaxUnits; }
+  static void validate(std::int32_t v, std::string_view where) {
+    if (!valid(v))
+      detail::out_of_domain(where, std::to_string(v),
+                            "is outside the fixed kernel range |v| <= 2^31 - 1");
+  }
   static void check_frac_bits(int f) {
     if (f < 0 || f > kMaxFracBits)
       throw InvalidInput("frac-bits " + std::to_string(f) + " outside [0, 24]");
@@ -307,7 +373,17 @@ struct FixedKernel {
     const i128 num = i128(av) * den + i128(du) * dv;
     return static_cast<std::int32_t>(round_div_nearest_even(num, den));
   }
-  static constexpr bool kCheapPredicates = true;  // see FloatKernel
+  static constexpr bool kCheapPredicates = true;      // see FloatKernel
+  static constexpr bool kExactConstructions = false;  // see FloatKernel
+  static constexpr bool kMonotoneRounding = true;     // see FloatKernel
+  static int orient_crossing(const Point& a0, const Point& a1, const Point& b0, const Point& b1,
+                             const Point& c0, const Point& c1);  // see FloatKernel
+  // In-circle sign (see FloatKernel): int32 values and their differences are
+  // exact doubles, so the same filter holds.
+  static int incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
+    if (const int s = detail::incircle_filter(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)) return s;
+    return detail::incircle_exact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y);
+  }
 };
 
 // ---------------------------------------------------------------------------
@@ -320,6 +396,9 @@ struct ExactKernel {
   using HP = HPoint<Rational>;
   static constexpr std::string_view name = "exact";
 
+  // Input validation (see FloatKernel::valid): every rational is valid.
+  static bool valid(const Rational& /*v*/) { return true; }
+  static void validate(const Rational& /*v*/, std::string_view /*where*/) {}
   static Rational from_rational(const Rational& v, int /*frac_bits*/, std::string_view = {},
                                 bool = false) {
     return v;
@@ -384,6 +463,15 @@ struct ExactKernel {
   static Rational param_at(const Rational& a, const Rational& b, const Rational& x);
   // Every predicate may allocate: algorithms evaluate only those they need.
   static constexpr bool kCheapPredicates = false;
+  // Constructions are exact (the algorithms' exact paths: exact noding).
+  static constexpr bool kExactConstructions = true;
+  static constexpr bool kMonotoneRounding = true;  // (nothing is rounded)
+  static int orient_crossing(const Point& a0, const Point& a1, const Point& b0, const Point& b1,
+                             const Point& c0, const Point& c1);  // see FloatKernel
+  // In-circle sign (see FloatKernel), in rationals.
+  static int incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
+    return detail::incircle_exact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y);
+  }
   static Point intersect_lines(const Point& p, const Point& q, const Point& a, const Point& b);
   static Point crossing_point(const Point& p, const Point& q, const Point& a, const Point& b) {
     return intersect_lines(p, q, a, b);
@@ -392,6 +480,71 @@ struct ExactKernel {
   static HP hpoint(const HP& p, const HP& q, int plane);
   static Rational hparam(const HP& p, const HP& q, int plane);
 };
+
+// ---------------------------------------------------------------------------
+// orient_crossing (declared in each kernel): sign(o0 r1 - o1 r0) times
+// sign(o0 - o1) = sign(cross(a1 - a0, b1 - b0)).
+// ---------------------------------------------------------------------------
+
+inline int FloatKernel::orient_crossing(const Point& a0, const Point& a1, const Point& b0,
+                                        const Point& b1, const Point& c0, const Point& c1) {
+  // Filter. Each orient o = t1 - t2 is off by at most e = (3u + 16u^2)(|t1| +
+  // |t2|) (Shewchuk's orient2d bound); the products and difference add
+  // 2.01u(|o0 r1| + |o1 r0|). An absolute 2^-1000 covers the subnormal range.
+  auto approx = [](const Point& a, const Point& b, const Point& c, double& e) {
+    const double t1 = (b.x - a.x) * (c.y - a.y);
+    const double t2 = (b.y - a.y) * (c.x - a.x);
+    e = (3.0 + 16.0 * fp::kEps) * fp::kEps * (std::fabs(t1) + std::fabs(t2));
+    return t1 - t2;
+  };
+  double ea, eb, ec, ed;
+  const double oa = approx(b0, b1, a0, ea), ob = approx(c0, c1, a1, eb),
+               oc = approx(b0, b1, a1, ec), od = approx(c0, c1, a0, ed);
+  const double l = oa * ob, r = oc * od;
+  const double v = l - r;
+  const double err =
+      (std::fabs(oa) * eb + std::fabs(ob) * ea + ea * eb + std::fabs(oc) * ed + std::fabs(od) * ec +
+       ec * ed + 2.01 * fp::kEps * (std::fabs(l) + std::fabs(r))) *
+          (1.0 + 1e-6) +
+      0x1p-1000;
+  int num = detail::certified_sign(v, err);
+  if (num == 0) {
+    auto o = [](const Point& a, const Point& b, const Point& c) {
+      const Rational ax = to_rational(a.x, 0), ay = to_rational(a.y, 0);
+      return Rational((to_rational(b.x, 0) - ax) * (to_rational(c.y, 0) - ay) -
+                      (to_rational(b.y, 0) - ay) * (to_rational(c.x, 0) - ax));
+    };
+    num = sgn(Rational(o(b0, b1, a0) * o(c0, c1, a1) - o(b0, b1, a1) * o(c0, c1, a0)));
+  }
+  return num * diff_det_sign(a1.x, a0.x, b1.y, b0.y, a1.y, a0.y, b1.x, b0.x);
+}
+
+inline int FixedKernel::orient_crossing(const Point& a0, const Point& a1, const Point& b0,
+                                        const Point& b1, const Point& c0, const Point& c1) {
+  auto o = [](const Point& a, const Point& b, const Point& c) {
+    return int128(i64(b.x) - a.x) * (i64(c.y) - a.y) - int128(i64(b.y) - a.y) * (i64(c.x) - a.x);
+  };
+  const int128 oa = o(b0, b1, a0), ob = o(c0, c1, a1), oc = o(b0, b1, a1),
+               od = o(c0, c1, a0);  // exact, |.| < 2^66
+  const double da = double(oa), db = double(ob), dc = double(oc), dd = double(od);
+  const double l = da * db, r = dc * dd, v = l - r;
+  const double err = 5.0 * fp::kEps * (std::fabs(l) + std::fabs(r));
+  int num = detail::certified_sign(v, err);
+  if (num == 0) {
+    num = sgn(mpz_class(mpz_from_int128(oa) * mpz_from_int128(ob) -
+                        mpz_from_int128(oc) * mpz_from_int128(od)));
+  }
+  return num * diff_det_sign(a1.x, a0.x, b1.y, b0.y, a1.y, a0.y, b1.x, b0.x);
+}
+
+inline int ExactKernel::orient_crossing(const Point& a0, const Point& a1, const Point& b0,
+                                        const Point& b1, const Point& c0, const Point& c1) {
+  auto o = [](const Point& a, const Point& b, const Point& c) {
+    return Rational((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  };
+  const int num = sgn(Rational(o(b0, b1, a0) * o(c0, c1, a1) - o(b0, b1, a1) * o(c0, c1, a0)));
+  return num * diff_det_sign(a1.x, a0.x, b1.y, b0.y, a1.y, a0.y, b1.x, b0.x);
+}
 
 // What an algorithm may rely on.
 template <class K>
@@ -404,6 +557,12 @@ concept Kernel = requires(typename K::FT a, typename K::Point p, typename K::HP 
   { K::x_at_y(p, p, a) } -> std::convertible_to<typename K::FT>;
   { K::param_x(p, p, a) } -> std::convertible_to<typename K::Param>;
   { K::kCheapPredicates } -> std::convertible_to<bool>;
+  { K::kExactConstructions } -> std::convertible_to<bool>;
+  { K::kMonotoneRounding } -> std::convertible_to<bool>;
+  { K::incircle(p, p, p, p) } -> std::same_as<int>;
+  { K::orient_crossing(p, p, p, p, p, p) } -> std::same_as<int>;
+  { K::valid(a) } -> std::same_as<bool>;
+  K::validate(a, std::string_view{});
   { K::intersect_lines(p, p, p, p) } -> std::convertible_to<typename K::Point>;
   { K::param_line(p, p, p, p) } -> std::convertible_to<typename K::Param>;
   { K::hpoint(h, h, 0) } -> std::convertible_to<typename K::HP>;

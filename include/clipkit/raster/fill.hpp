@@ -36,7 +36,8 @@
 //          pixel boundary it decides confirmed by the exact orientation
 //          predicate (binary search when the estimate is off), so the
 //          coverage is exactly that of the double input;
-//   fixed  int32 on the subpixel grid, v / 2^subpixel_bits pixels; the
+//   fixed  int32 on the subpixel grid, v / 2^subpixel_bits pixels, |v| <=
+//          2^31 - 1 (the fixed kernel's range: -2^31 is InvalidInput); the
 //          crossing is stepped as an integer quotient and remainder (no
 //          division per row), exact. Input snapped to that grid is the
 //          fixed kernel's contract, so on grid input all three kernels agree

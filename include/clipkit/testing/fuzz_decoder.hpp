@@ -116,14 +116,7 @@ class ByteReader {
 
 template <Kernel K>
 bool decoded_in_domain(const typename K::FT& v) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    return FloatKernel::in_domain(v);
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    return v >= -FixedKernel::kMaxUnits;
-  } else {
-    (void)v;
-    return true;
-  }
+  return K::valid(v);
 }
 
 // Maps any double into the float kernel's domain (0 or 2^-200..2^200):
