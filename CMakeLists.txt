@@ -48,6 +48,7 @@ add_library(clipkit
   src/core/gmp_memory.cpp
   src/core/expansion.cpp
   src/core/kernel.cpp
+  src/core/lazy.cpp
   src/core/parallel.cpp
   ${CLIPKIT_CLIP_SOURCES}
   ${CLIPKIT_RASTER_SOURCES}

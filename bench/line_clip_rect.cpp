@@ -102,6 +102,24 @@ const Box2<Rational>& exact_window() {
   return w;
 }
 
+// The same prefix for the lazy exact kernel: doubles, no node.
+const std::vector<Segment2<clipkit::Lazy>>& lazy_segments() {
+  static const std::vector<Segment2<clipkit::Lazy>> v = [] {
+    auto lz = [](double d) { return clipkit::LazyKernel::from_double(d, 0); };
+    std::vector<Segment2<clipkit::Lazy>> s;
+    s.reserve(kSlowSegments);
+    for (const auto& g : float_prefix())
+      s.push_back({{lz(g.a.x), lz(g.a.y)}, {lz(g.b.x), lz(g.b.y)}});
+    return s;
+  }();
+  return v;
+}
+const Box2<clipkit::Lazy>& lazy_window() {
+  static const Box2<clipkit::Lazy> w{clipkit::Lazy(-1), clipkit::Lazy(-1), clipkit::Lazy(1),
+                                     clipkit::Lazy(1)};
+  return w;
+}
+
 // Output buffers for the batch calls and memcpy (allocated and touched once).
 std::span<Segment2<double>> float_out() {
   static std::vector<Segment2<double>> v(kSegments);
@@ -132,6 +150,11 @@ double checksum(const Segment2<std::int32_t>& s) {
 // Reads every coordinate without converting it (a conversion would cost more than the clip).
 double checksum(const Segment2<Rational>& s) {
   return sgn(s.a.x) + sgn(s.a.y) + sgn(s.b.x) + sgn(s.b.y);
+}
+// The lazy kernel's approximations (what CGAL's to_double of a lazy number
+// reads): no exact value is computed.
+double checksum(const Segment2<clipkit::Lazy>& s) {
+  return s.a.x.approx() + s.a.y.approx() + s.b.x.approx() + s.b.y.approx();
 }
 
 // One clipkit call per segment.
@@ -214,6 +237,7 @@ const std::vector<Impl>& impls() {
   using F = FloatKernel;
   using X = FixedKernel;
   using E = ExactKernel;
+  using L = clipkit::LazyKernel;
   static const std::vector<Impl> v = {
       {"clipkit_float_liang_barsky", Group::float_input, kSegments,
        [] {
@@ -263,6 +287,21 @@ const std::vector<Impl>& impls() {
        }},
       {"clipkit_exact_cyrus_beck", Group::prefix_input, kSlowSegments,
        [] { return cyrus_beck<E>(exact_segments(), exact_window()); }},
+
+      {"clipkit_lazy_liang_barsky", Group::prefix_input, kSlowSegments,
+       [] {
+         return per_segment<L>(lazy_segments(), lazy_window(), [](const auto& s, const auto& w) {
+           return clipkit::liang_barsky<L>(s, w);
+         });
+       }},
+      {"clipkit_lazy_cohen_sutherland", Group::prefix_input, kSlowSegments,
+       [] {
+         return per_segment<L>(lazy_segments(), lazy_window(), [](const auto& s, const auto& w) {
+           return clipkit::cohen_sutherland<L>(s, w);
+         });
+       }},
+      {"clipkit_lazy_cyrus_beck", Group::prefix_input, kSlowSegments,
+       [] { return cyrus_beck<L>(lazy_segments(), lazy_window()); }},
 
       {"naive_liang_barsky", Group::float_input, kSegments,
        [] {

@@ -9,7 +9,10 @@
 //   mode % 3 == 2  homogeneous:       clip_homogeneous against the oracle.
 //
 // The remaining bytes are decoded once per kernel (float, fixed, exact), each
-// kernel reading the same bytes, so every input exercises all three.
+// kernel reading the same bytes, so every input exercises all three. The
+// float and exact decodings are then run again in the lazy exact kernel
+// (core/lazy.hpp), whose status, parameters and endpoints must equal the
+// eager exact kernel's on the same numbers, exactly.
 //
 // Idempotence is a contract wherever the clipped endpoints are exactly on the
 // window: rectangles in every kernel (endpoints are clamped onto the axis-
@@ -204,6 +207,97 @@ void fuzz_homogeneous(ckt::ByteReader& bytes) {
   }
 }
 
+// ---- the lazy exact kernel against eager rationals ----
+
+template <ck::Kernel S>
+ck::Lazy lazy_of(const typename S::FT& v) {
+  return ck::Lazy(S::exact_value(v));
+}
+template <ck::Kernel S>
+ck::Point2<ck::Lazy> lazy_of(const ck::Point2<typename S::FT>& p) {
+  return {lazy_of<S>(p.x), lazy_of<S>(p.y)};
+}
+
+bool operator==(const ck::Point2<ck::Lazy>& a, const ck::Point2<ck::Rational>& b) {
+  return a.x == b.x && a.y == b.y;
+}
+bool operator==(const ck::HPoint<ck::Lazy>& a, const ck::HPoint<ck::Rational>& b) {
+  for (int i = 0; i < 4; ++i)
+    if (!(a[i] == b[i])) return false;
+  return true;
+}
+
+// Lazy (l) and eager (e) results equal exactly.
+template <class LR, class ER>
+bool same_exact(const LR& l, const ER& e) {
+  if (l.status != e.status || !(l.t0 == e.t0) || !(l.t1 == e.t1)) return false;
+  return l.segment.a == e.segment.a && l.segment.b == e.segment.b;
+}
+template <ck::Kernel S>
+ck::Point2<ck::Rational> exact_point(const ck::Point2<typename S::FT>& p) {
+  return {S::exact_value(p.x), S::exact_value(p.y)};
+}
+
+// The numbers kernel S decoded, clipped by the lazy and the eager exact kernel.
+template <ck::Kernel S>
+void fuzz_lazy(ckt::ByteReader& bytes, int mode) {
+  using L = ck::LazyKernel;
+  using E = ck::ExactKernel;
+  if (mode == 0) {
+    const auto d = ckt::decode_rect_case<S>(bytes);
+    if (!d) return;
+    const auto& w = d->first;
+    const auto& s = d->second;
+    const CaseChecker check(
+        kHarness, "lazy", [&] { return "rect: " + ck::fuzz::text(w) + "; " + ck::fuzz::text(s); });
+    const ck::Box2<ck::Lazy> lw{lazy_of<S>(w.xmin), lazy_of<S>(w.ymin), lazy_of<S>(w.xmax),
+                                lazy_of<S>(w.ymax)};
+    const ck::Box2<ck::Rational> ew{S::exact_value(w.xmin), S::exact_value(w.ymin),
+                                    S::exact_value(w.xmax), S::exact_value(w.ymax)};
+    const ck::Segment2<ck::Lazy> ls{lazy_of<S>(s.a), lazy_of<S>(s.b)};
+    const ck::Segment2<ck::Rational> es{exact_point<S>(s.a), exact_point<S>(s.b)};
+    for (const auto a : kRectAlgorithms)
+      check.expect_true(
+          same_exact(ck::clip_unchecked<L>(ls, lw, a), ck::clip_unchecked<E>(es, ew, a)),
+          "lazy == exact, " + algorithm_name(a), [] { return std::string(); });
+  } else if (mode == 1) {
+    const auto d = ckt::decode_convex_case<S>(bytes);
+    if (!d) return;
+    const auto& w = d->first;
+    const auto& s = d->second;
+    const CaseChecker check(kHarness, "lazy", [&] {
+      return "convex: " + ck::fuzz::text(w) + "; " + ck::fuzz::text(s);
+    });
+    std::vector<L::Point> lr;
+    std::vector<E::Point> er;
+    for (const auto& p : w.vertices()) {
+      lr.push_back(lazy_of<S>(p));
+      er.push_back(exact_point<S>(p));
+    }
+    const auto lw = ck::ConvexWindow<L>::make(lr);
+    const auto ew = ck::ConvexWindow<E>::make(er);
+    const ck::Segment2<ck::Lazy> ls{lazy_of<S>(s.a), lazy_of<S>(s.b)};
+    const ck::Segment2<ck::Rational> es{exact_point<S>(s.a), exact_point<S>(s.b)};
+    check.expect_true(same_exact(ck::cyrus_beck<L>(ls, lw), ck::cyrus_beck<E>(es, ew)),
+                      "lazy == exact, cyrus-beck (convex)", [] { return std::string(); });
+  } else {
+    const auto hs = ckt::decode_hsegment<S>(bytes);
+    if (!hs) return;
+    const CaseChecker check(kHarness, "lazy",
+                            [&] { return "homogeneous: " + ck::fuzz::text(*hs); });
+    ck::HSegment<ck::Lazy> ls;
+    ck::HSegment<ck::Rational> es;
+    for (int i = 0; i < 4; ++i) {
+      ls.a[i] = lazy_of<S>(hs->a[i]);
+      ls.b[i] = lazy_of<S>(hs->b[i]);
+      es.a[i] = S::exact_value(hs->a[i]);
+      es.b[i] = S::exact_value(hs->b[i]);
+    }
+    check.expect_true(same_exact(ck::clip_homogeneous<L>(ls), ck::clip_homogeneous<E>(es)),
+                      "lazy == exact, clip_homogeneous", [] { return std::string(); });
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -223,5 +317,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
     }
   });
+  for (int k = 0; k < 2; ++k) {
+    ckt::ByteReader bytes(data + 1, size - 1);
+    k == 0 ? fuzz_lazy<ck::FloatKernel>(bytes, mode) : fuzz_lazy<ck::ExactKernel>(bytes, mode);
+  }
   return 0;
 }

@@ -6,10 +6,11 @@
 #include <map>
 #include <string>
 #include <string_view>
-#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "clipkit/core/kernel.hpp"
+#include "clipkit/io/convert.hpp"
 #include "clipkit/io/wkt.hpp"
 
 namespace clipkit::cli {
@@ -94,46 +95,28 @@ decltype(auto) with_kernel(KernelId k, F&& f) {
   }
   return f.template operator()<FloatKernel>();
 }
+// The same with the kernel value (the fixed kernel on the grid of
+// `frac_bits`): f(const K& k) for the kernel `id` names.
+template <class F>
+decltype(auto) with_kernel(KernelId id, int frac_bits, F&& f) {
+  return with_kernel(id, [&]<Kernel K>() { return f(K::with_grid(frac_bits)); });
+}
+// The kernel value of a verb's settings.
+template <class F>
+decltype(auto) with_kernel(const Settings& s, F&& f) {
+  return with_kernel(s.kernel, s.frac_bits, std::forward<F>(f));
+}
 
-// A parsed point as a kernel point: exact readings by K::from_rational, the
-// float kernel's fast reading (io::parse_wkt_float: doubles already in its
-// domain) by K::from_double. `where()` names the point in a conversion error
-// ("<where()>: coordinate ... exceeds ..."); it is called only on error.
+// A parsed point as a kernel point (io::to_kernel: exact readings rounded to
+// k's grid; the float kernel's fast reading, doubles already in its domain,
+// checked). `where()` names the point in a conversion error ("<where()>:
+// coordinate ... exceeds ..."); it is called only on error.
 template <Kernel K, class T, class Where>
-Point2<typename K::FT> kernel_point(const Point2<T>& p, int frac_bits, Where&& where) {
+Point2<typename K::FT> kernel_point(const K& k, const Point2<T>& p, Where&& where) {
   try {
-    if constexpr (std::is_same_v<T, double>)
-      return {K::from_double(p.x, frac_bits), K::from_double(p.y, frac_bits)};
-    else
-      return {K::from_rational(p.x, frac_bits), K::from_rational(p.y, frac_bits)};
+    return io::to_kernel(k, p);
   } catch (const InvalidInput& e) {
     throw InvalidInput(std::string(where()) + ": " + e.what());
-  }
-}
-
-// A kernel coordinate written for output: float by format_double, fixed as the
-// exact dyadic value of its grid units, exact as is.
-template <Kernel K>
-std::string format_coord(const typename K::FT& v, int frac_bits, io::NumberStyle style) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    (void)frac_bits;
-    (void)style;
-    return io::format_number(v);
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    return io::format_number(FixedKernel::to_rational(v, frac_bits), style);
-  } else {
-    (void)frac_bits;
-    return io::format_number(v, style);
-  }
-}
-
-template <Kernel K>
-std::string format_param(const typename K::Param& t, io::NumberStyle style) {
-  if constexpr (std::is_same_v<typename K::Param, double>) {
-    (void)style;
-    return io::format_number(t);
-  } else {
-    return io::format_number(t, style);
   }
 }
 

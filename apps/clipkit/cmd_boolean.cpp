@@ -201,7 +201,7 @@ std::vector<Part> read_operand(const std::string& arg, const std::string& name,
 
 // All rings of the parts, as written (closing points dropped).
 template <Kernel K>
-std::vector<Ring<typename K::FT>> kernel_rings(const std::vector<Part>& parts, const Settings& st) {
+std::vector<Ring<typename K::FT>> kernel_rings(const K& k, const std::vector<Part>& parts) {
   std::vector<Ring<typename K::FT>> rings;
   auto add = [&](const auto& polys) {
     for (std::size_t m = 0; m < polys.size(); ++m)
@@ -210,7 +210,7 @@ std::vector<Ring<typename K::FT>> kernel_rings(const std::vector<Part>& parts, c
         Ring<typename K::FT> ring;
         ring.reserve(in.size() - 1);
         for (std::size_t i = 0; i + 1 < in.size(); ++i)
-          ring.push_back(kernel_point<K>(in[i], st.frac_bits, [&] {
+          ring.push_back(kernel_point(k, in[i], [&] {
             return (polys.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
                    std::to_string(r + 1) + " point " + std::to_string(i + 1);
           }));
@@ -228,14 +228,12 @@ std::vector<Ring<typename K::FT>> kernel_rings(const std::vector<Part>& parts, c
 }
 
 template <Kernel K>
-std::vector<Polyline<typename K::FT>> kernel_lines(const std::vector<Part>& parts,
-                                                   const Settings& st) {
+std::vector<Polyline<typename K::FT>> kernel_lines(const K& k, const std::vector<Part>& parts) {
   std::vector<Polyline<typename K::FT>> lines;
   auto add = [&](const auto& points) {
     Polyline<typename K::FT> line;
     for (std::size_t i = 0; i < points.size(); ++i)
-      line.push_back(kernel_point<K>(points[i], st.frac_bits,
-                                     [&] { return "point " + std::to_string(i + 1); }));
+      line.push_back(kernel_point(k, points[i], [&] { return "point " + std::to_string(i + 1); }));
     lines.push_back(std::move(line));
   };
   for (const Part& part : parts) {
@@ -249,32 +247,33 @@ std::vector<Polyline<typename K::FT>> kernel_lines(const std::vector<Part>& part
 }
 
 template <Kernel K>
-void append_point(std::string& s, const Point2<typename K::FT>& p, const Settings& st) {
-  s += format_coord<K>(p.x, st.frac_bits, st.style);
+void append_point(const K& k, std::string& s, const Point2<typename K::FT>& p, const Settings& st) {
+  s += io::format(k, p.x, st.style);
   s += ' ';
-  s += format_coord<K>(p.y, st.frac_bits, st.style);
+  s += io::format(k, p.y, st.style);
 }
 
 template <Kernel K>
-void append_ring(std::string& s, const Ring<typename K::FT>& r, const Settings& st) {
+void append_ring(const K& k, std::string& s, const Ring<typename K::FT>& r, const Settings& st) {
   s += '(';
   for (std::size_t i = 0; i <= r.size(); ++i) {
     if (i) s += ", ";
-    append_point<K>(s, r[i % r.size()], st);
+    append_point(k, s, r[i % r.size()], st);
   }
   s += ')';
 }
 
 template <Kernel K>
-std::string multipolygon_wkt(const MultiPolygon<typename K::FT>& mp, const Settings& st) {
+std::string multipolygon_wkt(const K& k, const MultiPolygon<typename K::FT>& mp,
+                             const Settings& st) {
   if (mp.empty()) return "MULTIPOLYGON EMPTY\n";
   std::string s = "MULTIPOLYGON(";
   for (std::size_t p = 0; p < mp.size(); ++p) {
     s += p ? ", (" : "(";
-    append_ring<K>(s, mp[p].outer(), st);
+    append_ring(k, s, mp[p].outer(), st);
     for (const auto& h : mp[p].holes()) {
       s += ", ";
-      append_ring<K>(s, h, st);
+      append_ring(k, s, h, st);
     }
     s += ')';
   }
@@ -282,7 +281,7 @@ std::string multipolygon_wkt(const MultiPolygon<typename K::FT>& mp, const Setti
 }
 
 template <Kernel K>
-std::string multilinestring_wkt(const std::vector<Polyline<typename K::FT>>& lines,
+std::string multilinestring_wkt(const K& k, const std::vector<Polyline<typename K::FT>>& lines,
                                 const Settings& st) {
   if (lines.empty()) return "MULTILINESTRING EMPTY\n";
   std::string s = "MULTILINESTRING(";
@@ -290,7 +289,7 @@ std::string multilinestring_wkt(const std::vector<Polyline<typename K::FT>>& lin
     s += l ? ", (" : "(";
     for (std::size_t i = 0; i < lines[l].size(); ++i) {
       if (i) s += ", ";
-      append_point<K>(s, lines[l][i], st);
+      append_point(k, s, lines[l][i], st);
     }
     s += ')';
   }
@@ -299,17 +298,12 @@ std::string multilinestring_wkt(const std::vector<Polyline<typename K::FT>>& lin
 
 // The exact area of a result, in input units.
 template <Kernel K>
-Rational result_area(const MultiPolygon<typename K::FT>& mp, int F) {
+Rational result_area(const K& k, const MultiPolygon<typename K::FT>& mp) {
   Rational twice(0);
   for (const auto& p : mp)
     for (std::size_t r = 0; r < p.num_rings(); ++r) twice += twice_signed_area<K>(p.ring(r));
-  if constexpr (std::is_same_v<K, FixedKernel>) {
-    const Rational unit = FixedKernel::to_rational(1, F);
-    return twice * unit * unit / 2;
-  } else {
-    (void)F;
-    return twice / 2;
-  }
+  const Rational unit = io::grid_unit(k);
+  return twice * unit * unit / 2;
 }
 
 struct BooleanSettings {
@@ -323,37 +317,36 @@ struct BooleanSettings {
 
 // One case: the output line; `stats` gets its --stats fields (with --stats).
 template <Kernel K>
-std::string run_case(const std::vector<Part>& a, const std::vector<Part>& b,
+std::string run_case(const K& k, const std::vector<Part>& a, const std::vector<Part>& b,
                      const BooleanSettings& s, const std::string& where, std::string& stats) {
   using FT = typename K::FT;
-  const auto clip = kernel_rings<K>(b, s.common);
+  const auto clip = kernel_rings(k, b);
   try {
     if (s.lines) {
-      const auto lines = kernel_lines<K>(a, s.common);
+      const auto lines = kernel_lines(k, a);
       const auto r = clip_polylines<K>(std::span<const Polyline<FT>>(lines),
                                        std::span<const Ring<FT>>(clip), s.opts.clip_rule());
       const auto& parts = s.outside ? r.outside : r.inside;
       std::size_t v = 0;
       for (const auto& l : parts) v += l.size();
       stats = "parts=" + std::to_string(parts.size()) + " vertices=" + std::to_string(v);
-      return multilinestring_wkt<K>(parts, s.common);
+      return multilinestring_wkt(k, parts, s.common);
     }
-    const auto subject = kernel_rings<K>(a, s.common);
+    const auto subject = kernel_rings(k, a);
     const auto r = boolean_op<K>(s.op, std::span<const Ring<FT>>(subject),
                                  std::span<const Ring<FT>>(clip), s.opts);
-    if (!s.stats) return multipolygon_wkt<K>(r.polygons, s.common);
+    if (!s.stats) return multipolygon_wkt(k, r.polygons, s.common);
     std::size_t holes = 0, v = 0;
     for (const auto& p : r.polygons) {
       holes += p.holes().size();
       v += p.num_vertices();
     }
-    const Rational area = result_area<K>(r.polygons, s.common.frac_bits);
+    const Rational area = result_area(k, r.polygons);
     stats = "path=" + std::string(to_string(r.path)) +
             " polygons=" + std::to_string(r.polygons.size()) + " holes=" + std::to_string(holes) +
-            " vertices=" + std::to_string(v) + " area=" +
-            (std::is_same_v<K, FloatKernel> ? io::format_number(round_to_double(area))
-                                            : io::format_number(area, s.common.style));
-    return multipolygon_wkt<K>(r.polygons, s.common);
+            " vertices=" + std::to_string(v) +
+            " area=" + io::format_derived(k, area, s.common.style);
+    return multipolygon_wkt(k, r.polygons, s.common);
   } catch (const InvalidInput& ex) {
     throw CliError{where, ex.what()};
   }
@@ -423,8 +416,8 @@ int run_boolean(const std::vector<std::string>& args, std::string& out) {
   auto run = [&](const std::vector<Part>& pa, const std::vector<Part>& pb, const std::string& where,
                  const std::string& stats_prefix, std::string& res, std::string& st) {
     std::string line_stats;
-    res = with_kernel(s.common.kernel,
-                      [&]<Kernel K>() { return run_case<K>(pa, pb, s, where, line_stats); });
+    res = with_kernel(
+        s.common, [&]<Kernel K>(const K& k) { return run_case(k, pa, pb, s, where, line_stats); });
     if (stats) st = "boolean: " + stats_prefix + line_stats + peak_memory_field() + "\n";
   };
 

@@ -119,7 +119,8 @@ WindowSpec parse_window(const std::string& text) {
 }
 
 template <Kernel K>
-std::string format_multipolygon(const MultiPolygon<typename K::FT>& mp, const Settings& st) {
+std::string format_multipolygon(const K& k, const MultiPolygon<typename K::FT>& mp,
+                                const Settings& st) {
   std::string out;
   for (const auto& p : mp) {
     std::string poly;
@@ -133,8 +134,7 @@ std::string format_multipolygon(const MultiPolygon<typename K::FT>& mp, const Se
       for (std::size_t i = 0; i <= ring.size(); ++i) {
         const auto& q = ring[i % ring.size()];
         if (i > 0) poly += ", ";
-        poly += format_coord<K>(q.x, st.frac_bits, st.style) + " " +
-                format_coord<K>(q.y, st.frac_bits, st.style);
+        poly += io::format(k, q.x, st.style) + " " + io::format(k, q.y, st.style);
       }
       poly += ")";
     }
@@ -148,7 +148,7 @@ std::string format_multipolygon(const MultiPolygon<typename K::FT>& mp, const Se
 // One POLYGON or MULTIPOLYGON input line (exact or the float kernel's fast
 // reading), clipped: the output line.
 template <Kernel K, class T>
-std::string clip_polygon_line(const io::BasicGeometry<T>& g,
+std::string clip_polygon_line(const K& k, const io::BasicGeometry<T>& g,
                               const std::optional<Box2<typename K::FT>>& box,
                               const std::optional<ConvexWindow<K>>& convex, bool raw,
                               const Settings& st) {
@@ -162,7 +162,7 @@ std::string clip_polygon_line(const io::BasicGeometry<T>& g,
       Ring<FT> ring;
       ring.reserve(rings[r].size() - 1);
       for (std::size_t i = 0; i + 1 < rings[r].size(); ++i)  // drop the closing point
-        ring.push_back(kernel_point<K>(rings[r][i], st.frac_bits, [&] {
+        ring.push_back(kernel_point(k, rings[r][i], [&] {
           return (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
                  std::to_string(r + 1) + " point " + std::to_string(i + 1);
         }));
@@ -177,27 +177,25 @@ std::string clip_polygon_line(const io::BasicGeometry<T>& g,
   PolygonClipOptions opt;
   opt.mode = raw ? PolygonClipMode::raw : PolygonClipMode::split;
   const MultiPolygon<FT> r = box ? clip<FT, K>(in, *box, opt) : clip<FT, K>(in, *convex, opt);
-  return format_multipolygon<K>(r, st);
+  return format_multipolygon(k, r, st);
 }
 
 template <Kernel K>
-void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& spec,
+void clip_lines(const K& k, const std::vector<std::string_view>& lines, const WindowSpec& spec,
                 LineAlgorithm alg, bool raw, const Settings& st, unsigned jobs, std::string& out) {
   using FT = typename K::FT;
-  const int F = st.frac_bits;
   std::optional<Box2<FT>> box;
   std::optional<ConvexWindow<K>> convex;
   if (spec.box) {
     const Box2<Rational>& b = *spec.box;
-    box = Box2<FT>{K::from_rational(b.xmin, F, "--window: xmin"),
-                   K::from_rational(b.ymin, F, "--window: ymin"),
-                   K::from_rational(b.xmax, F, "--window: xmax"),
-                   K::from_rational(b.ymax, F, "--window: ymax")};
-    if constexpr (std::is_same_v<K, FixedKernel>) {
+    box = Box2<FT>{k.read(b.xmin, "--window: xmin"), k.read(b.ymin, "--window: ymin"),
+                   k.read(b.xmax, "--window: xmax"), k.read(b.ymax, "--window: ymax")};
+    if constexpr (K::kGridded) {
       const bool valid = b.xmin < b.xmax && b.ymin < b.ymax;
       if (valid && (box->xmin >= box->xmax || box->ymin >= box->ymax))
         throw InvalidInput("--window: the window collapses on the fixed grid of 2^-" +
-                           std::to_string(F) + " (min and max round to the same grid value " +
+                           std::to_string(k.grid_bits()) +
+                           " (min and max round to the same grid value " +
                            "or cross); use a larger --frac-bits");
     }
     validate_window<K>(*box, "--window");
@@ -205,8 +203,7 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
     std::vector<typename K::Point> ring;
     for (std::size_t i = 0; i < spec.ring.size(); ++i) {
       const std::string at = "--window: vertex " + std::to_string(i + 1);
-      ring.push_back(
-          {K::from_rational(spec.ring[i].x, F, at), K::from_rational(spec.ring[i].y, F, at)});
+      ring.push_back(io::to_kernel(k, spec.ring[i], at));
     }
     convex = ConvexWindow<K>::make(std::move(ring), "--window");
   }
@@ -219,7 +216,7 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
     std::string& line_out = res[i];
     auto clip_line = [&](const auto& g) {
       if (g.type == io::GeometryType::polygon || g.type == io::GeometryType::multipolygon) {
-        line_out = clip_polygon_line<K>(g, box, convex, raw, st);
+        line_out = clip_polygon_line(k, g, box, convex, raw, st);
         return;
       }
       if (g.type != io::GeometryType::linestring || g.points.size() != 2)
@@ -230,18 +227,18 @@ void clip_lines(const std::vector<std::string_view>& lines, const WindowSpec& sp
                               ? "a LINESTRING with " + std::to_string(g.points.size()) + " points"
                               : "a " + std::string(io::to_string(g.type)))));
       Segment2<FT> s;
-      s.a = kernel_point<K>(g.points[0], F, [] { return "point 1"; });
-      s.b = kernel_point<K>(g.points[1], F, [] { return "point 2"; });
+      s.a = kernel_point(k, g.points[0], [] { return "point 1"; });
+      s.b = kernel_point(k, g.points[1], [] { return "point 2"; });
       const LineClipResult<K> r = box ? clip<FT, K>(s, *box, alg) : clip<FT, K>(s, *convex);
       if (r.status == ClipStatus::rejected) {
         line_out = "LINESTRING EMPTY\n";
         return;
       }
       line_out = "LINESTRING(";
-      line_out += format_coord<K>(r.segment.a.x, F, st.style) + " " +
-                  format_coord<K>(r.segment.a.y, F, st.style) + ", ";
-      line_out += format_coord<K>(r.segment.b.x, F, st.style) + " " +
-                  format_coord<K>(r.segment.b.y, F, st.style) + ")\n";
+      line_out += io::format(k, r.segment.a.x, st.style) + " " +
+                  io::format(k, r.segment.a.y, st.style) + ", ";
+      line_out += io::format(k, r.segment.b.x, st.style) + " " +
+                  io::format(k, r.segment.b.y, st.style) + ")\n";
     };
     try {
       // The float kernel reads doubles directly where that is exact
@@ -296,9 +293,9 @@ int run_clip(const std::vector<std::string>& args, std::string& out) {
   const unsigned jobs = parse_jobs(a);
   const std::string text = read_input(input_path("clip", a));
   const auto lines = split_lines(text);
-  with_kernel(st.kernel, [&]<Kernel K>() {
+  with_kernel(st, [&]<Kernel K>(const K& k) {
     try {
-      clip_lines<K>(lines, window, alg, a.flag("raw"), st, jobs, out);
+      clip_lines(k, lines, window, alg, a.flag("raw"), st, jobs, out);
     } catch (const InvalidInput& e) {
       throw error_at("--window", e);  // window conversion and validation
     }

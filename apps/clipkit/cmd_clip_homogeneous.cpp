@@ -102,15 +102,14 @@ std::size_t polygon_keyword_end(std::string_view line) {
 }
 
 template <Kernel K>
-void clip_segment_line(std::string_view line, const Settings& st, std::string& out) {
+void clip_segment_line(const K& k, std::string_view line, const Settings& st, std::string& out) {
   using FT = typename K::FT;
-  const int F = st.frac_bits;
   FT v[8];
   const int count =
       for_each_token(line, 0, line.size(), [&](std::string_view tok, std::size_t col, int i) {
         const std::string at = "column " + std::to_string(col);
         const Rational q = parse_rational(tok, at);
-        if (i < 8) v[i] = K::from_rational(q, F, at);
+        if (i < 8) v[i] = k.read(q, at);
       });
   if (count != 8)
     throw InvalidInput("expected 8 numbers (x0 y0 z0 w0 x1 y1 z1 w1), found " +
@@ -128,8 +127,8 @@ void clip_segment_line(std::string_view line, const Settings& st, std::string& o
   // is written as the degenerate segment a a with a's parameter twice, so
   // that the output is always valid input (docs/CLI.md).
   auto origin = [](const HPoint<FT>& p) {
-    for (int k = 0; k < 4; ++k)
-      if (K::sign(p[k]) != 0) return false;
+    for (int c = 0; c < 4; ++c)
+      if (K::sign(p[c]) != 0) return false;
     return true;
   };
   HPoint<FT> a = r.segment.a, b = r.segment.b;
@@ -142,15 +141,14 @@ void clip_segment_line(std::string_view line, const Settings& st, std::string& o
     t0 = t1;
   }
   for (const auto* p : {&a, &b})
-    for (int k = 0; k < 4; ++k) out += format_coord<K>((*p)[k], F, st.style) + " ";
-  out += format_param<K>(t0, st.style) + " " + format_param<K>(t1, st.style) + "\n";
+    for (int c = 0; c < 4; ++c) out += io::format(k, (*p)[c], st.style) + " ";
+  out += io::format_param(k, t0, st.style) + " " + io::format_param(k, t1, st.style) + "\n";
 }
 
 template <Kernel K>
-void clip_polygon_line(std::string_view line, std::size_t start, const Settings& st, std::size_t na,
-                       std::string& out) {
+void clip_polygon_line(const K& k, std::string_view line, std::size_t start, const Settings& st,
+                       std::size_t na, std::string& out) {
   using FT = typename K::FT;
-  const int F = st.frac_bits;
   HPolygon<FT> poly;
   poly.attribute_count = na;
   const std::size_t per_vertex = 4 + na;
@@ -164,7 +162,7 @@ void clip_polygon_line(std::string_view line, std::size_t start, const Settings&
           const std::string at = vertex + ": column " + std::to_string(col);
           const Rational q = parse_rational(tok, at);
           if (std::size_t(i) < 4)
-            p[i] = K::from_rational(q, F, at);
+            p[i] = k.read(q, at);
           else if (std::size_t(i) < per_vertex)
             poly.attributes.push_back(round_to_double(q));
         });
@@ -185,9 +183,9 @@ void clip_polygon_line(std::string_view line, std::size_t start, const Settings&
   for (std::size_t i = 0; i < r.polygon.vertices.size(); ++i) {
     out += i == 0 ? " " : ", ";
     const auto& v = r.polygon.vertices[i];
-    for (int k = 0; k < 4; ++k) {
-      if (k > 0) out += ' ';
-      out += format_coord<K>(v[k], F, st.style);
+    for (int c = 0; c < 4; ++c) {
+      if (c > 0) out += ' ';
+      out += io::format(k, v[c], st.style);
     }
     const double* a = r.polygon.attributes_of(i);
     for (std::size_t c = 0; c < na; ++c) out += " " + io::format_number(a[c]);
@@ -196,17 +194,17 @@ void clip_polygon_line(std::string_view line, std::size_t start, const Settings&
 }
 
 template <Kernel K>
-void clip_homogeneous_lines(const std::vector<std::string_view>& lines, const Settings& st,
-                            std::size_t na, std::string& out) {
+void clip_homogeneous_lines(const K& k, const std::vector<std::string_view>& lines,
+                            const Settings& st, std::size_t na, std::string& out) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (skip_line(lines[i])) continue;
     const std::string where = input_line_where(i + 1);
     try {
       const std::size_t kw = polygon_keyword_end(lines[i]);
       if (kw == std::string_view::npos)
-        clip_segment_line<K>(lines[i], st, out);
+        clip_segment_line(k, lines[i], st, out);
       else
-        clip_polygon_line<K>(lines[i], kw, st, na, out);
+        clip_polygon_line(k, lines[i], kw, st, na, out);
     } catch (const InvalidInput& e) {
       throw CliError{where, e.what()};
     }
@@ -230,7 +228,7 @@ int run_clip_homogeneous(const std::vector<std::string>& args, std::string& out)
           : 0;
   const std::string text = read_input(input_path("clip-homogeneous", a));
   const auto lines = split_lines(text);
-  with_kernel(st.kernel, [&]<Kernel K>() { clip_homogeneous_lines<K>(lines, st, na, out); });
+  with_kernel(st, [&]<Kernel K>(const K& k) { clip_homogeneous_lines(k, lines, st, na, out); });
   return 0;
 }
 

@@ -184,8 +184,8 @@ std::size_t draw_linestring(raster::Framebuffer& fb, const std::vector<Point2<Ra
 }
 
 template <Kernel K>
-std::size_t fill_geometry(raster::Framebuffer& fb, const io::Geometry& g, const RasterSettings& s) {
-  const int b = s.fill.subpixel_bits;
+std::size_t fill_geometry(const K& k, raster::Framebuffer& fb, const io::Geometry& g,
+                          const RasterSettings& s) {
   std::vector<Ring<typename K::FT>> rings;
   for (std::size_t m = 0; m < g.polygons.size(); ++m) {
     const auto& in = g.polygons[m].rings;
@@ -195,7 +195,7 @@ std::size_t fill_geometry(raster::Framebuffer& fb, const io::Geometry& g, const 
         const std::string at =
             (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
             std::to_string(r + 1) + " point " + std::to_string(i + 1);
-        ring.push_back({K::from_rational(in[r][i].x, b, at), K::from_rational(in[r][i].y, b, at)});
+        ring.push_back(io::to_kernel(k, in[r][i], at));
       }
       rings.push_back(std::move(ring));
     }
@@ -333,8 +333,9 @@ int run_raster(const std::vector<std::string>& raw_args, std::string& out) {
           break;
         case io::GeometryType::polygon:
         case io::GeometryType::multipolygon:
-          fragments +=
-              with_kernel(s.kernel, [&]<Kernel K>() { return fill_geometry<K>(fb, g, s); });
+          fragments += with_kernel(s.kernel, s.fill.subpixel_bits, [&]<Kernel K>(const K& k) {
+            return fill_geometry(k, fb, g, s);
+          });
           break;
       }
     } catch (const InvalidInput& e) {

@@ -88,7 +88,7 @@ struct TessSettings {
 // All rings of a POLYGON or MULTIPOLYGON (exact or the float kernel's fast
 // reading), as written (closing points dropped), converted to the kernel.
 template <Kernel K, class T>
-std::vector<Ring<typename K::FT>> kernel_rings(const io::BasicGeometry<T>& g, int F) {
+std::vector<Ring<typename K::FT>> kernel_rings(const K& k, const io::BasicGeometry<T>& g) {
   std::vector<Ring<typename K::FT>> rings;
   for (std::size_t m = 0; m < g.polygons.size(); ++m) {
     const auto& in = g.polygons[m].rings;
@@ -96,7 +96,7 @@ std::vector<Ring<typename K::FT>> kernel_rings(const io::BasicGeometry<T>& g, in
       Ring<typename K::FT> ring;
       ring.reserve(in[r].size() - 1);
       for (std::size_t i = 0; i + 1 < in[r].size(); ++i)
-        ring.push_back(kernel_point<K>(in[r][i], F, [&] {
+        ring.push_back(kernel_point(k, in[r][i], [&] {
           return (g.polygons.size() > 1 ? "polygon " + std::to_string(m + 1) + " " : "") + "ring " +
                  std::to_string(r + 1) + " point " + std::to_string(i + 1);
         }));
@@ -107,15 +107,14 @@ std::vector<Ring<typename K::FT>> kernel_rings(const io::BasicGeometry<T>& g, in
 }
 
 template <Kernel K>
-std::string point_text(const Point2<typename K::FT>& p, const Settings& st) {
-  return format_coord<K>(p.x, st.frac_bits, st.style) + " " +
-         format_coord<K>(p.y, st.frac_bits, st.style);
+std::string point_text(const K& k, const Point2<typename K::FT>& p, const Settings& st) {
+  return io::format(k, p.x, st.style) + " " + io::format(k, p.y, st.style);
 }
 
 // One MULTIPOLYGON of one-ring polygons (index cycles into `vertices`), each ring closed.
 template <Kernel K, class Cycles>
-std::string wkt_of(const std::vector<Point2<typename K::FT>>& vertices, const Cycles& cycles,
-                   const Settings& st) {
+std::string wkt_of(const K& k, const std::vector<Point2<typename K::FT>>& vertices,
+                   const Cycles& cycles, const Settings& st) {
   if (cycles.empty()) return "MULTIPOLYGON EMPTY\n";
   std::string s = "MULTIPOLYGON(";
   for (std::size_t c = 0; c < cycles.size(); ++c) {
@@ -123,7 +122,7 @@ std::string wkt_of(const std::vector<Point2<typename K::FT>>& vertices, const Cy
     const auto& cyc = cycles[c];
     for (std::size_t i = 0; i <= cyc.size(); ++i) {
       if (i) s += ", ";
-      s += point_text<K>(vertices[cyc[i % cyc.size()]], st);
+      s += point_text(k, vertices[cyc[i % cyc.size()]], st);
     }
     s += "))";
   }
@@ -131,26 +130,26 @@ std::string wkt_of(const std::vector<Point2<typename K::FT>>& vertices, const Cy
 }
 
 template <Kernel K>
-std::string vertices_block(const std::vector<Point2<typename K::FT>>& vertices,
+std::string vertices_block(const K& k, const std::vector<Point2<typename K::FT>>& vertices,
                            const Settings& st) {
   std::string s = "vertices " + std::to_string(vertices.size()) + "\n";
-  for (const auto& p : vertices) s += point_text<K>(p, st) + "\n";
+  for (const auto& p : vertices) s += point_text(k, p, st) + "\n";
   return s;
 }
 
 // The output for one input geometry; `stats` gets its --stats line.
 template <Kernel K, class T>
-std::string tessellate_geometry(const io::BasicGeometry<T>& g, const TessSettings& s,
+std::string tessellate_geometry(const K& k, const io::BasicGeometry<T>& g, const TessSettings& s,
                                 std::string& stats) {
-  const auto rings = kernel_rings<K>(g, s.common.frac_bits);
+  const auto rings = kernel_rings(k, g);
   const auto t = tess::triangulate<K>(std::span<const Ring<typename K::FT>>(rings), s.opts);
   stats = "path=" + std::string(tess::to_string(t.path)) +
           " vertices=" + std::to_string(t.vertices.size()) +
           " steiner=" + std::to_string(t.num_steiner()) +
           " triangles=" + std::to_string(t.triangles.size());
   if (!s.convex) {
-    if (s.format == OutputFormat::wkt) return wkt_of<K>(t.vertices, t.triangles, s.common);
-    std::string out = vertices_block<K>(t.vertices, s.common);
+    if (s.format == OutputFormat::wkt) return wkt_of(k, t.vertices, t.triangles, s.common);
+    std::string out = vertices_block(k, t.vertices, s.common);
     out += "triangles " + std::to_string(t.triangles.size()) + "\n";
     for (const auto& tr : t.triangles)
       out +=
@@ -159,8 +158,8 @@ std::string tessellate_geometry(const io::BasicGeometry<T>& g, const TessSetting
   }
   const auto c = tess::convex_partition<K>(t);
   stats += " pieces=" + std::to_string(c.pieces.size());
-  if (s.format == OutputFormat::wkt) return wkt_of<K>(c.vertices, c.pieces, s.common);
-  std::string out = vertices_block<K>(c.vertices, s.common);
+  if (s.format == OutputFormat::wkt) return wkt_of(k, c.vertices, c.pieces, s.common);
+  std::string out = vertices_block(k, c.vertices, s.common);
   out += "pieces " + std::to_string(c.pieces.size()) + "\n";
   for (const auto& piece : c.pieces) {
     out += std::to_string(piece.size());
@@ -221,8 +220,8 @@ int run_tessellate(const std::vector<std::string>& args, std::string& out) {
                            std::string(g.empty() ? "" : "a ") + std::string(io::to_string(g.type)) +
                            (g.empty() ? " EMPTY" : ""));
       std::string line_stats;
-      result += with_kernel(s.common.kernel,
-                            [&]<Kernel K>() { return tessellate_geometry<K>(g, s, line_stats); });
+      result += with_kernel(
+          s.common, [&]<Kernel K>(const K& k) { return tessellate_geometry(k, g, s, line_stats); });
       return line_stats;
     };
     try {

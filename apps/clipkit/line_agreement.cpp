@@ -15,9 +15,9 @@ namespace {
 constexpr std::size_t kMaxExamples = 3;
 
 template <Kernel K>
-std::optional<typename K::FT> convert(const Rational& v, int F) {
+std::optional<typename K::FT> convert(const K& k, const Rational& v) {
   try {
-    return K::from_rational(v, F);
+    return k.read(v);
   } catch (const InvalidInput&) {
     return std::nullopt;
   }
@@ -44,27 +44,21 @@ void record(AgreementRow& row, const std::optional<std::string>& bad, testing::V
   if (row.examples.size() < kMaxExamples) row.examples.push_back(*bad + ": " + reproducer);
 }
 
-// Where the float kernel's worst error in ulps is accumulated (others: none).
+// Where the worst construction error in ulps is accumulated: a kernel whose
+// constructions carry an error bound (float); none for correctly rounded ones.
 template <Kernel K>
 double* ulps_of(AgreementRow& row) {
-  return std::is_same_v<K, FloatKernel> ? &row.max_ulps : nullptr;
+  return K::kNearestConstructions ? nullptr : &row.max_ulps;
 }
 
 template <Kernel K>
-std::string kernel_flags(int F) {
-  std::string s = "--kernel " + std::string(K::name);
-  if constexpr (std::is_same_v<K, FixedKernel>) s += " --frac-bits " + std::to_string(F);
-  return s;
-}
-
-template <Kernel K>
-void check_rect(const RectCase& c, LineAlgorithm alg, int F, AgreementRow& row) {
+void check_rect(const K& k, const RectCase& c, LineAlgorithm alg, AgreementRow& row) {
   using FT = typename K::FT;
   const Rational* in[8] = {&c.window.xmin, &c.window.ymin, &c.window.xmax, &c.window.ymax,
                            &c.segment.a.x, &c.segment.a.y, &c.segment.b.x, &c.segment.b.y};
   std::vector<FT> v;
   for (const Rational* x : in) {
-    auto o = convert<K>(*x, F);
+    auto o = convert(k, *x);
     if (!o) {
       ++row.skipped;
       return;
@@ -81,22 +75,22 @@ void check_rect(const RectCase& c, LineAlgorithm alg, int F, AgreementRow& row) 
   const auto bad =
       testing::check_rect_clip<K>(s, w, clip<FT, K>(s, w, alg), ulps_of<K>(row), &kind);
   auto f = [&](int i) {
-    return format_coord<K>(v[static_cast<std::size_t>(i)], F, io::NumberStyle::exact);
+    return io::format(k, v[static_cast<std::size_t>(i)], io::NumberStyle::exact);
   };
   const std::string repro = "echo 'LINESTRING(" + f(4) + " " + f(5) + ", " + f(6) + " " + f(7) +
-                            ")' | clipkit clip " + kernel_flags<K>(F) + " --algorithm " +
+                            ")' | clipkit clip " + io::kernel_flags(k) + " --algorithm " +
                             std::string(to_string(alg)) + " --window " + f(0) + "," + f(1) + "," +
                             f(2) + "," + f(3);
   record(row, bad, kind, repro);
 }
 
 template <Kernel K>
-void check_convex(const ConvexCase& c, int F, AgreementRow& row) {
+void check_convex(const K& k, const ConvexCase& c, AgreementRow& row) {
   using FT = typename K::FT;
   std::vector<typename K::Point> ring;
   std::vector<FT> v;  // all coordinates: segment first, then the ring
   for (const Rational* x : {&c.segment.a.x, &c.segment.a.y, &c.segment.b.x, &c.segment.b.y}) {
-    auto o = convert<K>(*x, F);
+    auto o = convert(k, *x);
     if (!o) {
       ++row.skipped;
       return;
@@ -104,7 +98,7 @@ void check_convex(const ConvexCase& c, int F, AgreementRow& row) {
     v.push_back(*o);
   }
   for (const auto& p : c.window) {
-    auto x = convert<K>(p.x, F), y = convert<K>(p.y, F);
+    auto x = convert(k, p.x), y = convert(k, p.y);
     if (!x || !y) {
       ++row.skipped;
       return;
@@ -123,7 +117,7 @@ void check_convex(const ConvexCase& c, int F, AgreementRow& row) {
   const Segment2<FT> s{{v[0], v[1]}, {v[2], v[3]}};
   testing::Violation kind{};
   const auto bad = testing::check_convex_clip<K>(s, *w, clip<FT, K>(s, *w), ulps_of<K>(row), &kind);
-  auto f = [&](const FT& x) { return format_coord<K>(x, F, io::NumberStyle::exact); };
+  auto f = [&](const FT& x) { return io::format(k, x, io::NumberStyle::exact); };
   std::string poly = "POLYGON((";
   std::vector<typename K::Point> closed = ring;
   if (!(closed.front() == closed.back())) closed.push_back(closed.front());
@@ -131,18 +125,18 @@ void check_convex(const ConvexCase& c, int F, AgreementRow& row) {
     poly += (i ? ", " : "") + f(closed[i].x) + " " + f(closed[i].y);
   poly += "))";
   const std::string repro = "echo 'LINESTRING(" + f(v[0]) + " " + f(v[1]) + ", " + f(v[2]) + " " +
-                            f(v[3]) + ")' | clipkit clip " + kernel_flags<K>(F) + " --window '" +
+                            f(v[3]) + ")' | clipkit clip " + io::kernel_flags(k) + " --window '" +
                             poly + "'";
   record(row, bad, kind, repro);
 }
 
 template <Kernel K>
-void check_homogeneous(const HomogeneousCase& c, int F, AgreementRow& row) {
+void check_homogeneous(const K& k, const HomogeneousCase& c, AgreementRow& row) {
   using FT = typename K::FT;
   std::vector<FT> v;
   for (const auto* p : {&c.segment.a, &c.segment.b})
     for (int i = 0; i < 4; ++i) {
-      auto o = convert<K>((*p)[i], F);
+      auto o = convert(k, (*p)[i]);
       if (!o) {
         ++row.skipped;
         return;
@@ -161,8 +155,8 @@ void check_homogeneous(const HomogeneousCase& c, int F, AgreementRow& row) {
   const auto bad = testing::check_hclip<K>(s, *r, ulps_of<K>(row), &kind);
   std::string repro = "echo '";
   for (std::size_t i = 0; i < v.size(); ++i)
-    repro += (i ? " " : "") + format_coord<K>(v[i], F, io::NumberStyle::exact);
-  repro += "' | clipkit clip-homogeneous " + kernel_flags<K>(F);
+    repro += (i ? " " : "") + io::format(k, v[i], io::NumberStyle::exact);
+  repro += "' | clipkit clip-homogeneous " + io::kernel_flags(k);
   record(row, bad, kind, repro);
 }
 
@@ -173,7 +167,7 @@ AgreementRow make_row(std::string check, std::string algorithm) {
   row.kernel = std::string(K::name);
   row.algorithm = std::move(algorithm);
   row.param_mismatches = 0;
-  if constexpr (std::is_same_v<K, FloatKernel>) row.max_ulps = 0;
+  if (ulps_of<K>(row)) row.max_ulps = 0;
   return row;
 }
 
@@ -194,25 +188,25 @@ std::vector<AgreementRow> line_agreement(const DemoOptions& opt) {
   std::vector<AgreementRow> rows;
   for (const LineAlgorithm alg :
        {LineAlgorithm::cohen_sutherland, LineAlgorithm::liang_barsky, LineAlgorithm::cyrus_beck})
-    for (const KernelId k : kKernels)
-      with_kernel(k, [&]<Kernel K>() {
+    for (const KernelId id : kKernels)
+      with_kernel(id, F, [&]<Kernel K>(const K& k) {
         AgreementRow row = make_row<K>("segment / rectangle", std::string(to_string(alg)));
         CaseRng rng(rect_seed);
-        for (long i = 0; i < n; ++i) check_rect<K>(random_rect_case(rng), alg, F, row);
+        for (long i = 0; i < n; ++i) check_rect(k, random_rect_case(rng), alg, row);
         rows.push_back(std::move(row));
       });
-  for (const KernelId k : kKernels)
-    with_kernel(k, [&]<Kernel K>() {
+  for (const KernelId id : kKernels)
+    with_kernel(id, F, [&]<Kernel K>(const K& k) {
       AgreementRow row = make_row<K>("segment / convex polygon", "cyrus-beck");
       CaseRng rng(convex_seed);
-      for (long i = 0; i < n; ++i) check_convex<K>(random_convex_case(rng), F, row);
+      for (long i = 0; i < n; ++i) check_convex(k, random_convex_case(rng), row);
       rows.push_back(std::move(row));
     });
-  for (const KernelId k : kKernels)
-    with_kernel(k, [&]<Kernel K>() {
+  for (const KernelId id : kKernels)
+    with_kernel(id, F, [&]<Kernel K>(const K& k) {
       AgreementRow row = make_row<K>("homogeneous segment / clip volume", "clip_homogeneous");
       CaseRng rng(h_seed);
-      for (long i = 0; i < n; ++i) check_homogeneous<K>(random_homogeneous_case(rng), F, row);
+      for (long i = 0; i < n; ++i) check_homogeneous(k, random_homogeneous_case(rng), row);
       rows.push_back(std::move(row));
     });
   return rows;

@@ -88,22 +88,6 @@ PolygonCase random_polygon_case(CaseRng& rng) {
   return c;
 }
 
-template <Kernel K>
-MultiPolygon<typename K::FT> to_kernel(const MultiPolygon<Rational>& mp, int F) {
-  MultiPolygon<typename K::FT> out;
-  auto conv = [&](const Ring<Rational>& r) {
-    Ring<typename K::FT> o;
-    for (const auto& p : r) o.push_back({K::from_rational(p.x, F), K::from_rational(p.y, F)});
-    return o;
-  };
-  for (const auto& p : mp) {
-    std::vector<Ring<typename K::FT>> holes;
-    for (const auto& h : p.holes()) holes.push_back(conv(h));
-    out.emplace_back(conv(p.outer()), std::move(holes));
-  }
-  return out;
-}
-
 // "(x y, ..., x y)", closed.
 std::string ring_wkt(const Ring<Rational>& ring) {
   std::string s = "(";
@@ -150,23 +134,19 @@ std::vector<AgreementRow> polygon_agreement(const DemoOptions& opt) {
       for (const auto m : modes)
         for (const auto k : kernels) {
           AgreementRow& row = rows[idx++];
-          with_kernel(k, [&]<Kernel K>() {
+          with_kernel(k, F, [&]<Kernel K>(const K& kv) {
             using FT = typename K::FT;
-            const MultiPolygon<FT> in = to_kernel<K>(c.input, F);
+            const MultiPolygon<FT> in = io::to_kernel(kv, c.input);
             const PolygonClipOptions o{.mode = m};
             std::optional<std::string> bad;
             std::string window_arg;
             if (w == 0) {
-              const Box2<FT> b{K::from_rational(c.box.xmin, F), K::from_rational(c.box.ymin, F),
-                               K::from_rational(c.box.xmax, F), K::from_rational(c.box.ymax, F)};
+              const Box2<FT> b = io::to_kernel(kv, c.box);
               bad = testing::check_polygon_clip<K>(in, b, clip<FT, K>(in, b, o), m);
               window_arg = to_string(c.box.xmin) + "," + to_string(c.box.ymin) + "," +
                            to_string(c.box.xmax) + "," + to_string(c.box.ymax);
             } else {
-              std::vector<typename K::Point> ring;
-              for (const auto& p : c.convex)
-                ring.push_back({K::from_rational(p.x, F), K::from_rational(p.y, F)});
-              const ConvexWindow<K> cw = ConvexWindow<K>::make(ring);
+              const ConvexWindow<K> cw = ConvexWindow<K>::make(io::to_kernel(kv, c.convex));
               bad = testing::check_polygon_clip<K>(in, cw, clip<FT, K>(in, cw, o), m);
               window_arg = "'POLYGON(" + ring_wkt(c.convex) + ")'";
             }
@@ -174,9 +154,7 @@ std::vector<AgreementRow> polygon_agreement(const DemoOptions& opt) {
             if (!bad) return;
             ++row.endpoint_mismatches;
             if (row.examples.size() < kMaxExamples) {
-              std::string flags = "--kernel " + std::string(K::name);
-              if constexpr (std::is_same_v<K, FixedKernel>)
-                flags += " --frac-bits " + std::to_string(F);
+              std::string flags = io::kernel_flags(kv);
               if (m == PolygonClipMode::raw) flags += " --raw";
               row.examples.push_back(*bad + ": echo '" + wkt_of(c.input) +
                                      "' | clipkit clip --window " + window_arg + " " + flags);

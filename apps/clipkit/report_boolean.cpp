@@ -77,42 +77,7 @@ RRing reversed(RRing r) {
 
 // ---- conversions and measures ----
 
-template <Kernel K>
-std::vector<Ring<typename K::FT>> to_kernel(const std::vector<RRing>& rings, int F) {
-  std::vector<Ring<typename K::FT>> out;
-  for (const auto& r : rings) {
-    out.emplace_back();
-    for (const auto& p : r)
-      out.back().push_back({K::from_rational(p.x, F), K::from_rational(p.y, F)});
-  }
-  return out;
-}
-
-template <Kernel K>
-RRing exact_ring(const Ring<typename K::FT>& r, int F) {
-  RRing out;
-  out.reserve(r.size());
-  for (const auto& p : r) out.push_back({K::to_rational(p.x, F), K::to_rational(p.y, F)});
-  return out;
-}
-
-template <Kernel K>
-std::vector<RRing> exact_rings(const std::vector<Ring<typename K::FT>>& rings, int F) {
-  std::vector<RRing> out;
-  for (const auto& r : rings) out.push_back(exact_ring<K>(r, F));
-  return out;
-}
-
-template <Kernel K>
-RMP exact_mp(const MultiPolygon<typename K::FT>& mp, int F) {
-  RMP out;
-  for (const auto& p : mp) {
-    std::vector<RRing> holes;
-    for (const auto& h : p.holes()) holes.push_back(exact_ring<K>(h, F));
-    out.emplace_back(exact_ring<K>(p.outer(), F), std::move(holes));
-  }
-  return out;
-}
+// (Conversions: io/convert.hpp.)
 
 // Every ring of a multipolygon, shells then holes, as written.
 std::vector<RRing> rings_of(const RMP& mp) {
@@ -158,20 +123,15 @@ std::string area_text(const Rational& a) {
 // (clip/boolean.hpp): fixed 2^-F; float 2^(E - 52), 2^E the smallest power of
 // two above the largest input magnitude.
 template <Kernel K>
-Rational grid_unit(const std::vector<RRing>& a, const std::vector<RRing>& b, int F) {
-  if constexpr (std::is_same_v<K, FixedKernel>) {
-    return FixedKernel::to_rational(1, F);
-  } else {
-    double m = 0;
-    for (const auto* rs : {&a, &b})
-      for (const auto& r : *rs)
-        for (const auto& p : r)
-          m = std::max({m, std::fabs(round_to_double(p.x)), std::fabs(round_to_double(p.y))});
-    if (m == 0) return Rational(0);
-    int e = 0;  // the engine's grid: m in [2^(e - 1), 2^e)
-    std::frexp(m, &e);
-    return rational_from_double(std::ldexp(1.0, e - 52));
-  }
+Rational grid_unit(const K& k, const std::vector<RRing>& a, const std::vector<RRing>& b) {
+  double m = 0;
+  for (const auto* rs : {&a, &b})
+    for (const auto& r : *rs)
+      for (const auto& p : r)
+        m = std::max({m, std::fabs(round_to_double(p.x)), std::fabs(round_to_double(p.y))});
+  if (m == 0) return Rational(0);
+  // K::snap_unit in the kernel's units (input units times 2^grid_bits).
+  return rational_from_double(K::snap_unit(std::ldexp(m, k.grid_bits()))) * io::grid_unit(k);
 }
 
 // How far snap rounding to a grid of unit u can move the area of op(A, B):
@@ -234,8 +194,7 @@ std::string repro(BooleanOp op, const std::vector<RRing>& a, const std::vector<R
                   FillRule fa, FillRule fb, KernelId k, int F) {
   std::string s = "clipkit boolean --op " + op_name(op) + " --fill " + rule_flag(fa);
   if (fb != fa) s += " --clip-fill " + rule_flag(fb);
-  s += " --kernel " + std::string(kernel_name(k));
-  if (k == KernelId::fixed_kernel) s += " --frac-bits " + std::to_string(F);
+  s += " " + with_kernel(k, F, [](const auto& kv) { return io::kernel_flags(kv); });
   return s + " --stats '" + rings_wkt(a) + "' '" + rings_wkt(b) + "'";
 }
 
@@ -249,22 +208,21 @@ struct Outcome {
 };
 
 template <Kernel K>
-Outcome run_kernel(BooleanOp op, const std::vector<RRing>& a, const std::vector<RRing>& b,
-                   FillRule fa, FillRule fb, int F) {
+Outcome run_kernel(const K& k, BooleanOp op, const std::vector<RRing>& a,
+                   const std::vector<RRing>& b, FillRule fa, FillRule fb) {
   using FT = typename K::FT;
-  const auto ka = to_kernel<K>(a, F);
-  const auto kb = to_kernel<K>(b, F);
+  const auto ka = io::to_kernel(k, a);
+  const auto kb = io::to_kernel(k, b);
   BooleanOptions o;
   o.fill = fa;
   o.clip_fill = fb;
   const auto r = boolean_op<K>(op, std::span<const Ring<FT>>(ka), std::span<const Ring<FT>>(kb), o);
-  return {exact_mp<K>(r.polygons, F), r.path, nesting_defect(r), exact_rings<K>(ka, F),
-          exact_rings<K>(kb, F)};
+  return {io::exact(k, r.polygons), r.path, nesting_defect(r), io::exact(k, ka), io::exact(k, kb)};
 }
 
 Outcome run_exact(BooleanOp op, const std::vector<RRing>& a, const std::vector<RRing>& b,
                   FillRule fa, FillRule fb) {
-  return run_kernel<ExactKernel>(op, a, b, fa, fb, 0);
+  return run_kernel(ExactKernel{}, op, a, b, fa, fb);
 }
 
 // The verdict on one kernel's outcome: empty when it holds. Exact kernel, or
@@ -324,7 +282,7 @@ Verdict judge(const Outcome& out, KernelId k, const Reference& reference, int F)
     v.defect = "invalid: " + bad;
     return v;
   }
-  const Rational u = with_kernel(k, [&]<Kernel K>() { return grid_unit<K>(a, b, F); });
+  const Rational u = with_kernel(k, F, [&](const auto& kv) { return grid_unit(kv, a, b); });
   const Rational bound = snap_area_bound(a, b, u);
   const Rational diff = abs(mp_area(out.result) - ref_area);
   if (diff > bound) {
@@ -602,8 +560,8 @@ std::vector<AgreementRow> kernel_section(Report& r, const DemoOptions& opt,
       Verdict v;
       const Reference* refp = nullptr;
       try {
-        o = with_kernel(k,
-                        [&]<Kernel K>() { return run_kernel<K>(c.op, c.a, c.b, c.fa, c.fb, F); });
+        o = with_kernel(k, F,
+                        [&](const auto& kv) { return run_kernel(kv, c.op, c.a, c.b, c.fa, c.fb); });
         refp = &reference(cache, c.op, o.a_in, o.b_in, c.fa, c.fb);
         v = judge(o, k, *refp, F);
       } catch (const std::exception& e) {
@@ -725,8 +683,8 @@ std::vector<AgreementRow> random_agreement(const DemoOptions& opt, long n) {
       const KernelId kid = kKernels[k];
       Outcome o;
       try {
-        o = with_kernel(kid,
-                        [&]<Kernel K>() { return run_kernel<K>(c.op, c.a, c.b, c.fa, c.fb, F); });
+        o = with_kernel(kid, F,
+                        [&](const auto& kv) { return run_kernel(kv, c.op, c.a, c.b, c.fa, c.fb); });
       } catch (const InvalidInput&) {  // outside the kernel's range at this --frac-bits
         ++rows[k].exact.skipped;
         continue;

@@ -38,24 +38,25 @@ Clipped finish(const LineClipResult<K>& r, int F) {
     return c;
   }
   const auto& s = r.segment;
-  c.a = {K::to_double(s.a.x, F), K::to_double(s.a.y, F)};
-  c.b = {K::to_double(s.b.x, F), K::to_double(s.b.y, F)};
+  c.a = {K::with_grid(F).approx(s.a.x), K::with_grid(F).approx(s.a.y)};
+  c.b = {K::with_grid(F).approx(s.b.x), K::with_grid(F).approx(s.b.y)};
   const auto st = io::NumberStyle::exact;
-  c.wkt = "LINESTRING(" + format_coord<K>(s.a.x, F, st) + " " + format_coord<K>(s.a.y, F, st) +
-          ", " + format_coord<K>(s.b.x, F, st) + " " + format_coord<K>(s.b.y, F, st) + ")";
+  c.wkt = "LINESTRING(" + io::format(K::with_grid(F), s.a.x, st) + " " +
+          io::format(K::with_grid(F), s.a.y, st) + ", " + io::format(K::with_grid(F), s.b.x, st) +
+          " " + io::format(K::with_grid(F), s.b.y, st) + ")";
   return c;
 }
 
 template <Kernel K>
 typename K::Point kpoint(const RP& p, int F) {
-  return {K::from_rational(p.x, F), K::from_rational(p.y, F)};
+  return {K::with_grid(F).read(p.x), K::with_grid(F).read(p.y)};
 }
 
 template <Kernel K>
 Clipped clip_rect(const Segment2<Rational>& s, const Box2<Rational>& w, LineAlgorithm alg, int F) {
   using FT = typename K::FT;
-  const Box2<FT> kw{K::from_rational(w.xmin, F), K::from_rational(w.ymin, F),
-                    K::from_rational(w.xmax, F), K::from_rational(w.ymax, F)};
+  const Box2<FT> kw{K::with_grid(F).read(w.xmin), K::with_grid(F).read(w.ymin),
+                    K::with_grid(F).read(w.xmax), K::with_grid(F).read(w.ymax)};
   const Segment2<FT> ks{kpoint<K>(s.a, F), kpoint<K>(s.b, F)};
   return finish<K>(clip<FT, K>(ks, kw, alg), F);
 }

@@ -24,28 +24,15 @@ RRing rring(std::initializer_list<std::pair<long, long>> pts) {
   return r;
 }
 
-template <Kernel K>
-Polygon<typename K::FT> to_kernel(const Polygon<Rational>& p, int F) {
-  auto conv = [&](const RRing& r) {
-    Ring<typename K::FT> out;
-    for (const auto& v : r) out.push_back({K::from_rational(v.x, F), K::from_rational(v.y, F)});
-    return out;
-  };
-  std::vector<Ring<typename K::FT>> holes;
-  for (const auto& h : p.holes()) holes.push_back(conv(h));
-  return Polygon<typename K::FT>(conv(p.outer()), std::move(holes));
-}
-
-template <Kernel K>
-Box2<typename K::FT> to_kernel(const Box2<Rational>& b, int F) {
-  return {K::from_rational(b.xmin, F), K::from_rational(b.ymin, F), K::from_rational(b.xmax, F),
-          K::from_rational(b.ymax, F)};
+template <Kernel K, class G>
+auto to_kernel(const G& g, int F) {
+  return io::to_kernel(K::with_grid(F), g);  // (io/convert.hpp)
 }
 
 template <Kernel K>
 std::vector<Svg::Pt> pts(const Ring<typename K::FT>& r, int F) {
   std::vector<Svg::Pt> out;
-  for (const auto& p : r) out.push_back({K::to_double(p.x, F), K::to_double(p.y, F)});
+  for (const auto& p : r) out.push_back({K::with_grid(F).approx(p.x), K::with_grid(F).approx(p.y)});
   return out;
 }
 
@@ -59,8 +46,8 @@ std::string wkt(const MultiPolygon<typename K::FT>& mp, int F) {
       s += r ? ", (" : "(";
       for (std::size_t i = 0; i <= ring.size() && !ring.empty(); ++i) {
         const auto& q = ring[i % ring.size()];
-        s += (i ? ", " : "") + format_coord<K>(q.x, F, io::NumberStyle::exact) + " " +
-             format_coord<K>(q.y, F, io::NumberStyle::exact);
+        s += (i ? ", " : "") + io::format(K::with_grid(F), q.x, io::NumberStyle::exact) + " " +
+             io::format(K::with_grid(F), q.y, io::NumberStyle::exact);
       }
       s += ")";
     }

@@ -80,30 +80,18 @@ std::vector<RRing> star_case() {
 
 // ---- conversions and exact measures ----
 
+// (Conversions: io/convert.hpp.)
 template <Kernel K>
 std::vector<Ring<typename K::FT>> to_kernel(const std::vector<RRing>& rings, int F) {
-  std::vector<Ring<typename K::FT>> out;
-  for (const auto& r : rings) {
-    out.emplace_back();
-    for (const auto& p : r)
-      out.back().push_back({K::from_rational(p.x, F), K::from_rational(p.y, F)});
-  }
-  return out;
+  return io::to_kernel(K::with_grid(F), rings);
 }
-
 template <Kernel K>
 std::vector<RP> exact_points(const std::vector<Point2<typename K::FT>>& pts, int F) {
-  std::vector<RP> out;
-  out.reserve(pts.size());
-  for (const auto& p : pts) out.push_back({K::to_rational(p.x, F), K::to_rational(p.y, F)});
-  return out;
+  return io::exact(K::with_grid(F), pts);
 }
-
 template <Kernel K>
 std::vector<RRing> exact_rings(const std::vector<Ring<typename K::FT>>& rings, int F) {
-  std::vector<RRing> out;
-  for (const auto& r : rings) out.push_back(exact_points<K>(r, F));
-  return out;
+  return io::exact(K::with_grid(F), rings);
 }
 
 int orient(const RP& a, const RP& b, const RP& c) {
@@ -141,18 +129,14 @@ std::optional<Rational> region_area(const std::vector<RRing>& rings, FillRule ru
 // of two above the largest input magnitude.
 template <Kernel K>
 Rational grid_unit(const std::vector<RRing>& exact, int F) {
-  if constexpr (std::is_same_v<K, FixedKernel>) {
-    return FixedKernel::to_rational(1, F);
-  } else {
-    double m = 0;
-    for (const auto& r : exact)
-      for (const auto& p : r)
-        m = std::max({m, std::fabs(round_to_double(p.x)), std::fabs(round_to_double(p.y))});
-    if (m == 0) return Rational(0);
-    int e = 0;  // the engine's grid: m in [2^(e - 1), 2^e)
-    std::frexp(m, &e);
-    return rational_from_double(std::ldexp(1.0, e - 52));
-  }
+  const K k = K::with_grid(F);
+  double m = 0;
+  for (const auto& r : exact)
+    for (const auto& p : r)
+      m = std::max({m, std::fabs(round_to_double(p.x)), std::fabs(round_to_double(p.y))});
+  if (m == 0) return Rational(0);
+  // K::snap_unit in the kernel's units (input units times 2^grid_bits).
+  return rational_from_double(K::snap_unit(std::ldexp(m, k.grid_bits()))) * io::grid_unit(k);
 }
 
 // An upper bound on the area a snap rounding to a grid of unit u can move:
@@ -420,9 +404,8 @@ void check_case(const testing::RasterCase& c, int F, RefCache& cache, KernelRows
     return;
   }
   const FillRule rule = c.fill;
-  std::string flags =
-      "--fill " + std::string(to_string(rule)) + " --kernel " + std::string(K::name);
-  if constexpr (std::is_same_v<K, FixedKernel>) flags += " --frac-bits " + std::to_string(F);
+  const std::string flags =
+      "--fill " + std::string(to_string(rule)) + " " + io::kernel_flags(K::with_grid(F));
   const std::string repro = "echo '" + rings_wkt(c.rings) + "' | clipkit tessellate " + flags;
   const std::span<const Ring<FT>> rings(in.rings);
 
@@ -529,7 +512,7 @@ std::vector<int> colours(const Cycles& cycles) {
 template <Kernel K>
 std::vector<Svg::Pt> svg_points(const std::vector<Point2<typename K::FT>>& v, int F) {
   std::vector<Svg::Pt> out;
-  for (const auto& p : v) out.push_back({K::to_double(p.x, F), K::to_double(p.y, F)});
+  for (const auto& p : io::approx(K::with_grid(F), v)) out.push_back({p.x, p.y});
   return out;
 }
 

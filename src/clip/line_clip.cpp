@@ -13,6 +13,7 @@ namespace clipkit {
 CLIPKIT_INSTANTIATE_LINE_CLIP(FloatKernel)
 CLIPKIT_INSTANTIATE_LINE_CLIP(FixedKernel)
 CLIPKIT_INSTANTIATE_LINE_CLIP(ExactKernel)
+CLIPKIT_INSTANTIATE_LINE_CLIP(LazyKernel)
 #undef CLIPKIT_INSTANTIATE_LINE_CLIP
 
 std::string_view to_string(ClipStatus s) {

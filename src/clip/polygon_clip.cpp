@@ -85,8 +85,9 @@ class Clipper {
     win_.assign(window.begin(), window.end());
     rect_ = rect;
     win_mag_ = 0;
-    if constexpr (std::is_same_v<K, FloatKernel>)
-      for (const auto& w : win_) win_mag_ = std::max({win_mag_, std::fabs(w.x), std::fabs(w.y)});
+    if constexpr (!K::kExactConstructions)
+      for (const auto& w : win_)
+        win_mag_ = std::max({win_mag_, std::fabs(double(w.x)), std::fabs(double(w.y))});
   }
 
   // Loads the rings of one polygon. `clean`: drop repeated, collinear and
@@ -342,16 +343,17 @@ class Clipper {
 
   // ----- exact comparisons of vertices -----
 
-  // Bound on |rounded - exact| per coordinate of v (float kernel): 4 ulp(M)
-  // <= 2^-49 M, M the largest magnitude among the two lines' points (the
-  // window's are precomputed).
-  double float_err(const Vx& v) const {
+  // Bound on |rounded - exact| per coordinate of v: 0 for an input vertex,
+  // else K::construction_error(M) (float: 4 ulp(M) <= 2^-49 M; fixed: 1/2),
+  // M the largest magnitude among the two lines' points (the window's are
+  // precomputed).
+  double vertex_err(const Vx& v) const {
     if (v.b == kNoLine) return 0;
     const Point& p = la(v.a);
     const Point& q = lb(v.a);
     const double m = std::max({win_mag_, std::fabs(double(p.x)), std::fabs(double(p.y)),
                                std::fabs(double(q.x)), std::fabs(double(q.y))});
-    return 0x1p-49 * m;
+    return K::construction_error(m);
   }
 
   // Filtered comparison of coordinate `axis` (0 x, 1 y): the exact sign when
@@ -370,7 +372,7 @@ class Clipper {
         return c != 0 ? c : 2;
       } else {
         const double d = double(cu) - double(cv);
-        const double bound = 2.0 * (float_err(u) + float_err(v));
+        const double bound = 2.0 * (vertex_err(u) + vertex_err(v));
         if (d > bound) return 1;
         if (-d > bound) return -1;
         return 2;
@@ -453,13 +455,7 @@ class Clipper {
     const std::size_t n = r.size();
     if constexpr (!K::kExactConstructions) {
       double perturb = 0, twice = 0, eval = 0;
-      auto err = [&](const Vx& v) {
-        if constexpr (std::is_same_v<K, FixedKernel>) {
-          return v.b == kNoLine ? 0.0 : 0.5;
-        } else {
-          return float_err(v);
-        }
-      };
+      auto err = [&](const Vx& v) { return vertex_err(v); };
       int128 exact_twice = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const Vx& a = r[i];
@@ -470,6 +466,8 @@ class Clipper {
           perturb += ea * (std::fabs(double(b.p.x) - double(z.p.x)) +
                            std::fabs(double(b.p.y) - double(z.p.y))) +
                      2 * ea * err(b);
+        // Kernel-type branch (1 of 2 here): int32 grid coordinates make the
+        // twice-area sum exact in int128, cheaper than the float filter.
         if constexpr (std::is_same_v<K, FixedKernel>) {
           exact_twice += int128(a.p.x) * b.p.y - int128(a.p.y) * b.p.x;
         } else {
@@ -479,7 +477,7 @@ class Clipper {
         }
       }
       double bound = perturb * (1 + 1e-9);
-      if constexpr (std::is_same_v<K, FixedKernel>) {
+      if constexpr (std::is_same_v<K, FixedKernel>) {  // (2 of 2: see above)
         twice = double(exact_twice);
         bound += std::fabs(twice) * 0x1p-52;
       } else {
@@ -830,11 +828,9 @@ std::int32_t Clipper<K>::order_junctions() {
     const FT& c = axis == 0 ? x.v.p.x : x.v.p.y;
     if constexpr (!K::kExactConstructions) {
       keys_[i].pos = sense * double(c);  // exact: |int32| < 2^53, or a double
-      if constexpr (std::is_same_v<K, FloatKernel>) {
-        keys_[i].err = float_err(x.v);
-      } else {
-        keys_[i].err = 0;
-      }
+      // (A correctly rounded kernel's order is decided without the error:
+      // its rounding is monotone.)
+      keys_[i].err = K::kMonotoneRounding ? 0 : vertex_err(x.v);
     }
   }
   order_.resize(refs_.size());
@@ -1242,6 +1238,9 @@ void map_coordinates(MultiPolygon<double>& mp, const F& f) {
 
 template <Kernel K>
 int detail::scale_for_union(MultiPolygon<typename K::FT>& pieces) {
+  // Kernel-type branch: float pieces may lie outside the range in which the
+  // Boolean engine's float grid is exact, and only the float kernel can be
+  // scaled by a power of two without rounding (fixed and exact need none).
   if constexpr (std::is_same_v<K, FloatKernel>) {
     double m = 0;
     for (const auto& p : pieces)
@@ -1273,7 +1272,7 @@ MultiPolygon<typename K::FT> union_of_pieces(const MultiPolygon<typename K::FT>&
   auto out = boolean_op<K>(BooleanOp::union_, std::span<const Ring<FT>>(rings),
                            std::span<const Ring<FT>>(), o)
                  .polygons;
-  if constexpr (std::is_same_v<K, FloatKernel>) {
+  if constexpr (std::is_same_v<K, FloatKernel>) {  // (scale_for_union's inverse)
     if (e != 0) map_coordinates(out, [e](double v) { return std::ldexp(v, -e); });
   }
   return out;

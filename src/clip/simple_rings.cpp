@@ -150,6 +150,8 @@ class SimpleTest {
   // orient<K>: in int64 for fixed coordinates below 2^30 (products < 2^62);
   // by the exact float predicate for rationals that are doubles.
   CLIPKIT_ALWAYS_INLINE int orient3(const Ref& a, const Ref& b, const Ref& c) const {
+    // Kernel-type branch: below 2^30 the fixed kernel's orientation fits
+    // int64 (no int128), decided once per ring set (small_, below).
     if constexpr (std::is_same_v<K, FixedKernel>) {
       if (small_) {
         const std::int64_t d =
@@ -281,7 +283,7 @@ class SimpleTest {
         ext_.area += std::fabs((static_cast<double>(u.x) - x) * (static_cast<double>(u.y) - y));
       }
     }
-    if constexpr (std::is_same_v<K, FixedKernel>) {
+    if constexpr (std::is_same_v<K, FixedKernel>) {  // (orient3's int64 range, above)
       constexpr std::int32_t kSmall = std::int32_t(1) << 30;
       small_ = true;
       for (const P& c : refs)

@@ -360,10 +360,10 @@ class Reader {
       return excerpt(clipkit::to_string(p.x)) + " " + excerpt(clipkit::to_string(p.y));
     }
   }
-  Ring<T> ring() {
+  ClosedRing<T> ring() {
     skip_space();
     const std::size_t at = pos_;
-    Ring<T> r = coordinate_list();
+    ClosedRing<T> r = coordinate_list();
     if (r.size() < 2)
       fail(at,
            "a polygon ring needs at least 2 points, the last one repeating the first (1 given)");

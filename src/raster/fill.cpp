@@ -336,7 +336,7 @@ template <Kernel K, class Bands, class Emit>
 void walk(std::span<const Ring<typename K::FT>> rings, int width, int height, const FillOptions& o,
           Bands&& bands, Emit&& emit) {
   check_size(width, height);
-  if constexpr (std::is_same_v<K, FixedKernel>) FixedKernel::check_frac_bits(o.subpixel_bits);
+  if constexpr (K::kGridded) K::check_frac_bits(o.subpixel_bits);  // the grid's subpixel bits
   check_rings<K>(rings);
   const unsigned threads = resolve_jobs(o.threads);
   const int rows = band_rows<K>(rings, height, threads);

@@ -563,27 +563,36 @@ FixedPath fixed_triangle_path(Point2<std::int32_t> a, Point2<std::int32_t> b,
   return s.int32 ? FixedPath::int32 : FixedPath::int64;
 }
 
-template <Kernel K>
-std::vector<Span> triangle_spans(const Point2<typename K::FT>& a, const Point2<typename K::FT>& b,
-                                 const Point2<typename K::FT>& c, int width, int height,
-                                 const TriangleOptions& options) {
-  if constexpr (std::is_same_v<K, FixedKernel>) {
-    check_fixed_args(a, b, c, width, height, options.subpixel_bits);
-    return fixed_spans(a, b, c, width, height, options);
-  } else if constexpr (std::is_same_v<K, FloatKernel>) {
-    check_size(width, height);
-    const Point2<double> p[3] = {a, b, c};
-    for (std::size_t k = 0; k < 3; ++k) {
-      if ((int(FloatKernel::valid(p[k].x)) & int(FloatKernel::valid(p[k].y))) != 0) continue;
-      FloatKernel::validate(p[k].x, "triangle vertex " + std::to_string(k) + " x");
-      FloatKernel::validate(p[k].y, "triangle vertex " + std::to_string(k) + " y");
-    }
-    return float_spans(a, b, c, width, height, options.tie);
-  } else {
-    static_assert(std::is_same_v<K, ExactKernel>, "triangle_spans: fixed, float or exact kernel");
-    check_size(width, height);
-    return exact_spans(a, b, c, width, height, options.tie);
+// One rasterizer per kernel (each its own arithmetic: int32/int64/int128
+// edge functions on the subpixel grid, exact float expansions, rationals):
+// the kernel selects it by specialization.
+template <>
+std::vector<Span> triangle_spans<FixedKernel>(const Point2<std::int32_t>& a,
+                                              const Point2<std::int32_t>& b,
+                                              const Point2<std::int32_t>& c, int width, int height,
+                                              const TriangleOptions& options) {
+  check_fixed_args(a, b, c, width, height, options.subpixel_bits);
+  return fixed_spans(a, b, c, width, height, options);
+}
+template <>
+std::vector<Span> triangle_spans<FloatKernel>(const Point2<double>& a, const Point2<double>& b,
+                                              const Point2<double>& c, int width, int height,
+                                              const TriangleOptions& options) {
+  check_size(width, height);
+  const Point2<double> p[3] = {a, b, c};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if ((int(FloatKernel::valid(p[k].x)) & int(FloatKernel::valid(p[k].y))) != 0) continue;
+    FloatKernel::validate(p[k].x, "triangle vertex " + std::to_string(k) + " x");
+    FloatKernel::validate(p[k].y, "triangle vertex " + std::to_string(k) + " y");
   }
+  return float_spans(a, b, c, width, height, options.tie);
+}
+template <>
+std::vector<Span> triangle_spans<ExactKernel>(const Point2<Rational>& a, const Point2<Rational>& b,
+                                              const Point2<Rational>& c, int width, int height,
+                                              const TriangleOptions& options) {
+  check_size(width, height);
+  return exact_spans(a, b, c, width, height, options.tie);
 }
 
 template <Kernel K>
@@ -600,17 +609,6 @@ CoverageMask triangle_coverage(const Point2<typename K::FT>& a, const Point2<typ
   return mask;
 }
 
-template std::vector<Span> triangle_spans<FloatKernel>(const Point2<double>&, const Point2<double>&,
-                                                       const Point2<double>&, int, int,
-                                                       const TriangleOptions&);
-template std::vector<Span> triangle_spans<FixedKernel>(const Point2<std::int32_t>&,
-                                                       const Point2<std::int32_t>&,
-                                                       const Point2<std::int32_t>&, int, int,
-                                                       const TriangleOptions&);
-template std::vector<Span> triangle_spans<ExactKernel>(const Point2<Rational>&,
-                                                       const Point2<Rational>&,
-                                                       const Point2<Rational>&, int, int,
-                                                       const TriangleOptions&);
 template CoverageMask triangle_coverage<FloatKernel>(const Point2<double>&, const Point2<double>&,
                                                      const Point2<double>&, int, int,
                                                      const TriangleOptions&);

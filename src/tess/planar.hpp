@@ -139,7 +139,7 @@ void radix_order(Graph<K>& g, const std::vector<typename K::Point>& input) {
     return (std::uint64_t(ux) << 32) | uy;
   };
   int words = 1;
-  if constexpr (std::is_same_v<K, FixedKernel>) {
+  if constexpr (std::is_same_v<typename K::FT, std::int32_t>) {  // int32 coordinates: one key
     for (std::uint32_t i = 0; i < N; ++i) items[i] = {{pack(input[i].x, input[i].y), 0}, i};
   } else {
     auto int32 = [](double v) { return v == std::trunc(v) && std::fabs(v) < 0x1p31; };
@@ -191,7 +191,7 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
   std::vector<std::uint32_t>& order = g.order;
   order.resize(N);
   std::iota(order.begin(), order.end(), 0u);
-  if constexpr (std::is_same_v<K, ExactKernel>) {
+  if constexpr (!std::is_arithmetic_v<typename K::FT>) {  // no radix key: compare
     std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
       if (lex_less(input[i], input[j])) return true;
       if (lex_less(input[j], input[i])) return false;
@@ -992,63 +992,13 @@ Graph<K> node_exact(const Graph<K>& g) {
   return out;
 }
 
-// Rounded kernels: the grid of the snap rounding.
+// Rounded kernels: the grid of the snap rounding (the kernel's SnapGrid)
+// for points `pts`.
 template <Kernel K>
-struct Grid {
-  int exp = 0;  // float: grid unit 2^(exp - 52)
-  // A value v lies at v * 2^shift() grid units.
-  int shift() const { return std::is_same_v<K, FixedKernel> ? 0 : 52 - exp; }
-  // Float: the factors 2^(52 - exp) and 2^(exp - 52) as doubles when both
-  // exponents lie in [-1000, 1000]. A product with an exact power of two is
-  // rounded once, correctly, so it equals std::ldexp's result (exact for
-  // every value of the kernel's range), without a libm call. Otherwise
-  // ldexp.
-  void set_exp(int e) {
-    exp = e;
-    by_factor_ = 52 - e >= -1000 && 52 - e <= 1000;
-    up_ = by_factor_ ? std::ldexp(1.0, 52 - e) : 0;
-    down_ = by_factor_ ? std::ldexp(1.0, e - 52) : 0;
-  }
-  GridPoint to_grid(const typename K::Point& p) const {
-    if constexpr (std::is_same_v<K, FixedKernel>) {
-      return {p.x, p.y};
-    } else {
-      return {round(p.x), round(p.y)};
-    }
-  }
-  typename K::Point from_grid(const GridPoint& g) const {
-    if constexpr (std::is_same_v<K, FixedKernel>) {
-      return {static_cast<std::int32_t>(g[0]), static_cast<std::int32_t>(g[1])};
-    } else {
-      return {scale_down(static_cast<double>(g[0])), scale_down(static_cast<double>(g[1]))};
-    }
-  }
-
- private:
-  bool by_factor_ = true;
-  double up_ = 0x1p52, down_ = 0x1p-52;  // exp = 0
-  double scale_down(double v) const { return by_factor_ ? v * down_ : std::ldexp(v, exp - 52); }
-  std::int64_t round(double v) const {  // floor(v / unit + 1/2), exactly
-    const double s = by_factor_ ? v * up_ : std::ldexp(v, 52 - exp);
-    const double f = std::floor(s);
-    return static_cast<std::int64_t>(s - f >= 0.5 ? f + 1 : f);
-  }
-};
-
-// The rounded kernels' grid for points `pts`: fixed, the integer unit; float,
-// 2^(E - 52) with 2^E the smallest power of two > the largest magnitude
-// (frexp: the magnitude lies in [2^(E - 1), 2^E)).
+using Grid = typename K::SnapGrid;
 template <Kernel K>
 Grid<K> grid_for(const std::vector<typename K::Point>& pts) {
-  Grid<K> grid;
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    double mag = 0;
-    for (const auto& p : pts) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
-    int e = 0;
-    if (mag > 0) std::frexp(mag, &e);
-    grid.set_exp(e);
-  }
-  return grid;
+  return Grid<K>::for_points(std::span<const typename K::Point>(pts));
 }
 
 // Exact kernel: exact noding; rounded kernels: snap rounding on grid_for(pts).
@@ -1116,7 +1066,7 @@ void snap(Graph<K>& g, const Grid<K>& grid) {
   std::vector<std::uint8_t>& on_grid = space.on_grid;
   on_grid.assign(g.pts.size(), 1);
   bool all_on_grid = true;
-  if constexpr (!std::is_same_v<K, FixedKernel>) {
+  if constexpr (!Grid<K>::kOnGrid) {
     for (std::size_t i = 0; i < g.pts.size(); ++i)
       if (!(grid.from_grid(in.pts[i]) == g.pts[i])) on_grid[i] = 0, all_on_grid = false;
   }

@@ -446,26 +446,30 @@ std::vector<std::vector<std::uint32_t>> merge_convex(const std::vector<typename 
 
 namespace {
 
-// Exact kernel, every coordinate exactly a double (data that came from
-// doubles or integers): without crossings the float kernel makes the same
-// decisions (its predicates are exact) and constructs nothing, so its
-// triangles are the exact kernel's; only the vertex array is rational.
-// nullopt when a coordinate is not a double or the input needs Steiner points.
-std::optional<Triangulation<Rational>> exact_via_doubles(std::span<const Ring<Rational>> rings,
-                                                         const TessOptions& opts) {
+// A kernel with expensive predicates (the exact kernel), every coordinate
+// exactly a float kernel value (data that came from doubles or integers):
+// without crossings the float kernel makes the same decisions (its
+// predicates are exact) and constructs nothing, so its triangles are K's;
+// the vertex array is K's input. nullopt when a coordinate is not a float
+// kernel value or the input needs Steiner points.
+template <Kernel K>
+std::optional<Triangulation<typename K::FT>> via_doubles(
+    std::span<const Ring<typename K::FT>> rings, const TessOptions& opts) {
   std::vector<Ring<double>> d(rings.size());
   for (std::size_t r = 0; r < rings.size(); ++r) {
     d[r].resize(rings[r].size());
-    for (std::size_t j = 0; j < rings[r].size(); ++j)
-      if (!ExactKernel::as_double(rings[r][j].x, d[r][j].x) ||
-          !ExactKernel::as_double(rings[r][j].y, d[r][j].y))
-        return std::nullopt;
+    for (std::size_t j = 0; j < rings[r].size(); ++j) {
+      const auto x = K::as_float(rings[r][j].x);
+      const auto y = K::as_float(rings[r][j].y);
+      if (!x || !y) return std::nullopt;
+      d[r][j] = {*x, *y};
+    }
   }
   const WorkspaceTrim<FloatKernel> trim_on_exit;
   Swept<FloatKernel> sw = tessellate<FloatKernel>(std::span<const Ring<double>>(d), opts, true);
   if (sw.path == TessPath::general) return std::nullopt;
   if (opts.delaunay) delaunay_flips<FloatKernel>(sw.graph.pts, sw.tris, sw.constrained);
-  Triangulation<Rational> out;
+  Triangulation<typename K::FT> out;
   out.num_input_vertices = sw.input.size();
   out.path = sw.path;
   out.vertices.reserve(sw.input.size());
@@ -481,8 +485,10 @@ std::optional<Triangulation<Rational>> exact_via_doubles(std::span<const Ring<Ra
 template <Kernel K>
 Triangulation<typename K::FT> triangulate(std::span<const Ring<typename K::FT>> rings,
                                           const TessOptions& opts) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    if (auto t = exact_via_doubles(rings, opts)) return std::move(*t);
+  if constexpr (!K::kCheapPredicates) {
+    // Expensive predicates: input that is all doubles is tessellated by the
+    // float kernel's exact predicates (the same decisions) and mapped back.
+    if (auto t = via_doubles<K>(rings, opts)) return std::move(*t);
   }
   const WorkspaceTrim<K> trim_on_exit;  // after the result is built
   Swept<K> sw = tessellate<K>(rings, opts);

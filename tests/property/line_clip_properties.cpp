@@ -72,7 +72,7 @@ void result_lies_in_window_and_on_segment() {
     RC_ASSERT(K::compare(p.x, std::max(s.a.x, s.b.x)) <= 0);
     RC_ASSERT(K::compare(p.y, std::min(s.a.y, s.b.y)) >= 0);
     RC_ASSERT(K::compare(p.y, std::max(s.a.y, s.b.y)) <= 0);
-    if constexpr (std::is_same_v<K, ck::ExactKernel>) RC_ASSERT(ck::orient<K>(s.a, s.b, p) == 0);
+    if constexpr (K::kExactConstructions) RC_ASSERT(ck::orient<K>(s.a, s.b, p) == 0);
   }
   RC_ASSERT(r.t0 <= r.t1);
 }
@@ -142,6 +142,87 @@ void homogeneous_matches_oracle() {
   if (bad) RC_FAIL(*bad);
 }
 
+// The lazy exact kernel decides and constructs exactly as the eager one: the
+// same status, parameters and endpoints (exact values) for every algorithm,
+// on rationals, on doubles, and on windows and segments that mix them; and
+// the clippers force no exact value when the input is doubles and every
+// decision is settled by the filters (checked through exact_known on the
+// results: an accepted or rejected segment is the input itself).
+template <class T>
+ck::Lazy lazy_of(const T& v) {
+  return ck::Lazy(v);
+}
+template <class T>
+ck::Segment2<ck::Lazy> lazy_of(const ck::Segment2<T>& s) {
+  return {{lazy_of(s.a.x), lazy_of(s.a.y)}, {lazy_of(s.b.x), lazy_of(s.b.y)}};
+}
+template <class T>
+ck::Box2<ck::Lazy> lazy_of(const ck::Box2<T>& b) {
+  return {lazy_of(b.xmin), lazy_of(b.ymin), lazy_of(b.xmax), lazy_of(b.ymax)};
+}
+ck::Segment2<ck::Rational> exact_of_lazy(const ck::Segment2<ck::Lazy>& s) {
+  return {{s.a.x.exact(), s.a.y.exact()}, {s.b.x.exact(), s.b.y.exact()}};
+}
+template <class EK>
+void lazy_equals_eager_on(const ck::Segment2<ck::Rational>& s, const ck::Box2<ck::Rational>& w,
+                          const ck::Segment2<ck::Lazy>& ls, const ck::Box2<ck::Lazy>& lw) {
+  for (auto a : kRectAlgorithms) {
+    const auto e = ck::clip_unchecked<EK>(s, w, a);
+    const auto l = ck::clip_unchecked<ck::LazyKernel>(ls, lw, a);
+    RC_ASSERT(e.status == l.status);
+    RC_ASSERT(e.t0 == l.t0.exact());
+    RC_ASSERT(e.t1 == l.t1.exact());
+    RC_ASSERT(e.segment == exact_of_lazy(l.segment));
+  }
+}
+void lazy_equals_eager() {
+  if (*rc::gen::inRange(0, 2) == 0) {
+    const auto [w, s] = *ckt::gen_rect_case<ck::ExactKernel>();
+    lazy_equals_eager_on<ck::ExactKernel>(s, w, lazy_of(s), lazy_of(w));
+  } else {
+    const auto [w, s] = *ckt::gen_rect_case<ck::FloatKernel>();
+    const ck::Segment2<ck::Rational> es = ckt::exact_of<ck::FloatKernel>(s);
+    const ck::Box2<ck::Rational> ew = ckt::exact_of<ck::FloatKernel>(w);
+    const auto ls = lazy_of(s);
+    lazy_equals_eager_on<ck::ExactKernel>(es, ew, ls, lazy_of(w));
+    // Doubles in, accepted or rejected: the result is the input, nothing
+    // was forced (no node was made, so every value is still a double).
+    const auto l = ck::liang_barsky<ck::LazyKernel>(ls, lazy_of(w));
+    if (l.status != ClipStatus::clipped) {
+      RC_ASSERT(l.segment.a.x.is_double() && l.segment.b.y.is_double());
+      RC_ASSERT(l.t0.is_double() && l.t1.is_double());
+    }
+  }
+}
+
+// Cyrus-Beck against a convex window and the homogeneous clipper: the same.
+void lazy_equals_eager_convex_and_homogeneous() {
+  const auto w = *ckt::gen_convex_window<ck::LazyKernel>();
+  const auto s = *ckt::gen_segment_near<ck::LazyKernel>(w);
+  std::vector<ck::Point2<ck::Rational>> ring;
+  for (const auto& v : w.vertices()) ring.push_back({v.x.exact(), v.y.exact()});
+  const auto ew = ck::ConvexWindow<ck::ExactKernel>::make(ring);
+  const auto e = ck::cyrus_beck<ck::ExactKernel>(exact_of_lazy(s), ew);
+  const auto l = ck::cyrus_beck<ck::LazyKernel>(s, w);
+  RC_ASSERT(e.status == l.status);
+  RC_ASSERT(e.t0 == l.t0.exact() && e.t1 == l.t1.exact());
+  RC_ASSERT(e.segment == exact_of_lazy(l.segment));
+  const auto hs = *ckt::gen_hsegment<ck::LazyKernel>();
+  ck::HSegment<ck::Rational> ehs;
+  for (int i = 0; i < 4; ++i) {
+    ehs.a[i] = hs.a[i].exact();
+    ehs.b[i] = hs.b[i].exact();
+  }
+  const auto he = ck::clip_homogeneous<ck::ExactKernel>(ehs);
+  const auto hl = ck::clip_homogeneous<ck::LazyKernel>(hs);
+  RC_ASSERT(he.status == hl.status);
+  RC_ASSERT(he.t0 == hl.t0.exact() && he.t1 == hl.t1.exact());
+  for (int i = 0; i < 4; ++i) {
+    RC_ASSERT(he.segment.a[i] == hl.segment.a[i].exact());
+    RC_ASSERT(he.segment.b[i] == hl.segment.b[i].exact());
+  }
+}
+
 // Grid input that every kernel represents exactly gets the same decisions.
 void kernels_decide_alike() {
   const auto [w, s] = *ckt::gen_rect_case<ck::FixedKernel>();
@@ -193,6 +274,9 @@ void batch_equals_one_by_one() {
   }                                        \
   RC_GTEST_PROP(LineClipExact, NAME, ()) { \
     NAME<ck::ExactKernel>();               \
+  }                                        \
+  RC_GTEST_PROP(LineClipLazy, NAME, ()) {  \
+    NAME<ck::LazyKernel>();                \
   }
 
 CLIPKIT_KERNEL_PROPS(rect_matches_oracle)
@@ -209,6 +293,13 @@ RC_GTEST_PROP(LineClipFloat, batch_equals_one_by_one, ()) {
 }
 RC_GTEST_PROP(LineClipFixed, batch_equals_one_by_one, ()) {
   batch_equals_one_by_one<ck::FixedKernel>();
+}
+
+RC_GTEST_PROP(LineClipLazy, lazy_equals_eager, ()) {
+  lazy_equals_eager();
+}
+RC_GTEST_PROP(LineClipLazy, lazy_equals_eager_convex_and_homogeneous, ()) {
+  lazy_equals_eager_convex_and_homogeneous();
 }
 
 RC_GTEST_PROP(LineClip, kernels_decide_alike, ()) {

@@ -298,3 +298,87 @@ TEST(KernelValidation, EachKernelNamesTheValueAndTheLimit) {
   EXPECT_EQ(message([] { ck::FixedKernel::validate(7, "r"); }), "no error");
   EXPECT_EQ(message([] { ck::ExactKernel::validate(Rational(7), "r"); }), "no error");
 }
+
+// The exact-value members: nearest rounds as the kernel rounds a
+// construction, exactly accepts only valid representable values,
+// nearest_valid stays in the domain, and exact_value inverts them.
+TEST(KernelValues, RoundingMembersAgreeWithTheKernelsRounding) {
+  using FK = ck::FloatKernel;
+  using XK = ck::FixedKernel;
+  using EK = ck::ExactKernel;
+  const Rational third(1, 3), half(5, 2), neg_half(-7, 2);
+  EXPECT_EQ(FK::nearest(third), 1.0 / 3.0);
+  EXPECT_EQ(XK::nearest(half), 2);  // ties to even
+  EXPECT_EQ(XK::nearest(neg_half), -4);
+  EXPECT_EQ(EK::nearest(third), third);
+  EXPECT_FALSE(FK::exactly(third));
+  EXPECT_EQ(FK::exactly(Rational(3, 4)), 0.75);
+  EXPECT_FALSE(FK::exactly(ck::rational_from_double(std::ldexp(1.0, 150)) *
+                           ck::rational_from_double(std::ldexp(1.0, 60))));  // 2^210: out of range
+  EXPECT_FALSE(XK::exactly(half));
+  EXPECT_EQ(XK::exactly(Rational(-2147483647)), -2147483647);
+  EXPECT_FALSE(XK::exactly(Rational(-2147483647) - 1));  // -2^31 is not valid
+  EXPECT_EQ(EK::exactly(third), third);
+  EXPECT_EQ(XK::nearest_valid(Rational(mpz_class(1) << 40)), 2147483647);
+  EXPECT_EQ(XK::nearest_valid(-Rational(mpz_class(1) << 40)), -2147483647);
+  const Rational tiny = ck::rational_from_double(std::ldexp(1.0, -300));
+  EXPECT_EQ(FK::nearest_valid(tiny), 0.0);
+  EXPECT_EQ(FK::nearest_valid(ck::rational_from_double(std::ldexp(0.75, -200))),
+            std::ldexp(1.0, -200));  // nearer 2^-200 than 0
+  EXPECT_EQ(FK::nearest_valid(Rational(mpz_class(1) << 300)), std::ldexp(1.0, 200));
+  for (double v : {0.0, -1.5, std::ldexp(1.0, 199), std::ldexp(3.0, -190)}) {
+    EXPECT_TRUE(FK::valid(FK::nearest_valid(ck::rational_from_double(v))));
+    EXPECT_EQ(FK::exact_value(v), ck::rational_from_double(v));
+    EXPECT_EQ(FK::exactly(FK::exact_value(v)), v);
+    EXPECT_EQ(FK::as_float(v), v);
+  }
+  EXPECT_EQ(XK::exact_value(-5), Rational(-5));
+  EXPECT_EQ(XK::as_float(-5), -5.0);
+  EXPECT_EQ(EK::as_float(Rational(3, 8)), 0.375);
+  EXPECT_FALSE(EK::as_float(third));
+  EXPECT_FALSE(EK::as_float(Rational(mpz_class(1) << 60) + 1));  // 61 significant bits
+  // The construction bounds: float 4 ulp(m) (and its double form, twice
+  // that), fixed half a unit, exact none.
+  EXPECT_EQ(FK::construction_bound(1.5), ck::rational_from_double(std::ldexp(1.0, -50)));
+  EXPECT_GE(FK::construction_error(1.5), std::ldexp(1.0, -50));
+  EXPECT_EQ(XK::construction_bound(1e9), Rational(1, 2));
+  EXPECT_EQ(EK::construction_bound(1e9), Rational(0));
+  EXPECT_EQ(FK::snap_unit(3.0), std::ldexp(1.0, 2 - 52));
+  EXPECT_EQ(XK::snap_unit(3.0), 1.0);
+}
+
+// Twice the signed area and its sign: every kernel against rationals, with
+// collinear rings (sign 0) the float filter cannot decide.
+TEST(KernelPredicates, AreaOfEveryKernelIsExact) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> small(-4, 4);
+  for (int round = 0; round < 3000; ++round) {
+    const int n = 3 + round % 6;
+    std::vector<ck::Point2<std::int32_t>> ri;
+    for (int i = 0; i < n; ++i) {
+      const int k = small(rng);  // often on one line: x = k, y = 2k + 1
+      ri.push_back(round % 3 == 0 ? ck::Point2<std::int32_t>{k, 2 * k + 1}
+                                  : ck::Point2<std::int32_t>{small(rng), small(rng)});
+    }
+    Rational want(0);
+    for (int i = 0; i < n; ++i) {
+      const auto& a = ri[std::size_t(i)];
+      const auto& b = ri[std::size_t((i + 1) % n)];
+      want += Rational(a.x) * b.y - Rational(a.y) * b.x;
+    }
+    std::vector<ck::Point2<double>> rd;
+    std::vector<ck::Point2<Rational>> rq;
+    for (const auto& p : ri) {
+      // Float: scaled by 2^-40 and shifted by 1 so that the fan terms cancel.
+      rd.push_back({1 + std::ldexp(double(p.x), -40), 1 + std::ldexp(double(p.y), -40)});
+      rq.push_back({Rational(p.x), Rational(p.y)});
+    }
+    const Rational scale = Rational(1, mpz_class(1) << 80);
+    EXPECT_EQ(ck::FixedKernel::twice_area(ri), want);
+    EXPECT_EQ(ck::ExactKernel::twice_area(rq), want);
+    EXPECT_EQ(ck::FloatKernel::twice_area(rd), want * scale);
+    EXPECT_EQ(ck::FixedKernel::area_sign(ri), sgn(want));
+    EXPECT_EQ(ck::ExactKernel::area_sign(rq), sgn(want));
+    EXPECT_EQ(ck::FloatKernel::area_sign(rd), sgn(want)) << round;
+  }
+}

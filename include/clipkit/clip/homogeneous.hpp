@@ -16,7 +16,7 @@ namespace clipkit {
 
 template <Kernel K>
 void validate_hpoint(const HPoint<typename K::FT>& h, std::string_view where) {
-  for (int i = 0; i < 4; ++i) validate_coordinate<K>(h[i], where);
+  for (int i = 0; i < 4; ++i) K::validate(h[i], where);
   if (K::sign(h.x) == 0 && K::sign(h.y) == 0 && K::sign(h.z) == 0 && K::sign(h.w) == 0)
     throw InvalidInput(std::string(where) +
                        ": (0, 0, 0, 0) is not a homogeneous point (w = 0 with x = y = z = 0)");

@@ -17,6 +17,7 @@
 #include "clipkit/clip/cyrus_beck.hpp"
 #include "clipkit/clip/homogeneous.hpp"
 #include "clipkit/clip/liang_barsky.hpp"
+#include "clipkit/core/lazy.hpp"
 
 namespace clipkit {
 
@@ -112,7 +113,8 @@ std::size_t clip_float_batch(std::span<const Segment2<double>> in, const Box2<do
 std::size_t clip(std::span<const Segment2<std::int32_t>> in, const Box2<std::int32_t>& w,
                  std::span<Segment2<std::int32_t>> out, std::span<std::uint32_t> kept = {});
 
-// Compiled once in src/clip/line_clip.cpp for the three kernels.
+// Compiled once in src/clip/line_clip.cpp for the three kernels and the lazy
+// exact kernel (core/lazy.hpp).
 #define CLIPKIT_EXTERN_LINE_CLIP(K)                                                                \
   extern template LineClipResult<K> liang_barsky<K>(const Segment2<K::FT>&, const Box2<K::FT>&);   \
   extern template LineClipResult<K> cohen_sutherland<K>(const Segment2<K::FT>&,                    \
@@ -123,6 +125,7 @@ std::size_t clip(std::span<const Segment2<std::int32_t>> in, const Box2<std::int
 CLIPKIT_EXTERN_LINE_CLIP(FloatKernel)
 CLIPKIT_EXTERN_LINE_CLIP(FixedKernel)
 CLIPKIT_EXTERN_LINE_CLIP(ExactKernel)
+CLIPKIT_EXTERN_LINE_CLIP(LazyKernel)
 #undef CLIPKIT_EXTERN_LINE_CLIP
 
 }  // namespace clipkit

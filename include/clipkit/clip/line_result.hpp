@@ -35,28 +35,22 @@ struct HClipResult {
   HSegment<typename K::FT> segment{};
 };
 
-// Coordinate validation of one value for kernel K (the API boundary check).
-template <Kernel K>
-void validate_coordinate(const typename K::FT& v, std::string_view where) {
-  K::validate(v, where);
-}
-
 template <Kernel K>
 void validate_segment(const Segment2<typename K::FT>& s, std::string_view where) {
-  validate_coordinate<K>(s.a.x, where);
-  validate_coordinate<K>(s.a.y, where);
-  validate_coordinate<K>(s.b.x, where);
-  validate_coordinate<K>(s.b.y, where);
+  K::validate(s.a.x, where);
+  K::validate(s.a.y, where);
+  K::validate(s.b.x, where);
+  K::validate(s.b.y, where);
 }
 
 // A validated axis-aligned window: xmin < xmax and ymin < ymax (zero-area and
 // inverted windows are InvalidInput).
 template <Kernel K>
 void validate_window(const Box2<typename K::FT>& w, std::string_view where = "window") {
-  validate_coordinate<K>(w.xmin, where);
-  validate_coordinate<K>(w.ymin, where);
-  validate_coordinate<K>(w.xmax, where);
-  validate_coordinate<K>(w.ymax, where);
+  K::validate(w.xmin, where);
+  K::validate(w.ymin, where);
+  K::validate(w.xmax, where);
+  K::validate(w.ymax, where);
   if (K::compare(w.xmin, w.xmax) >= 0 || K::compare(w.ymin, w.ymax) >= 0)
     throw InvalidInput(std::string(where) +
                        ": window must have xmin < xmax and ymin < ymax (it is empty or inverted)");
@@ -84,8 +78,8 @@ ConvexWindow<K> ConvexWindow<K>::make(std::vector<Point> ring, std::string_view 
   const std::string w(where);
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const std::string at = w + " vertex " + std::to_string(i + 1);
-    validate_coordinate<K>(ring[i].x, at);
-    validate_coordinate<K>(ring[i].y, at);
+    K::validate(ring[i].x, at);
+    K::validate(ring[i].y, at);
   }
   if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();  // closed ring
   // Drop repeated and collinear vertices in one pass (a stack of kept

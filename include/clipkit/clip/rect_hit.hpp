@@ -42,9 +42,10 @@ struct RectHit {
   bool any() const { return (xb != nullptr) | (yb != nullptr); }  // (no short-circuit branch)
 };
 
+// v clamped to [lo, hi] (v by value: a constructed coordinate is moved
+// through, not copied; that matters for the exact and lazy kernels).
 template <Kernel K>
-typename K::FT clamp_kernel(const typename K::FT& v, const typename K::FT& lo,
-                            const typename K::FT& hi) {
+typename K::FT clamp_kernel(typename K::FT v, const typename K::FT& lo, const typename K::FT& hi) {
   if (K::compare(v, lo) < 0) return lo;
   if (K::compare(v, hi) > 0) return hi;
   return v;

@@ -17,9 +17,12 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -125,6 +128,23 @@ inline std::string describe_value(const Rational& v) {
   const long e10 = static_cast<long>(exp) - 1;
   return approx + (e10 < 0 ? "e-" : "e+") + std::to_string(e10 < 0 ? -e10 : e10);
 }
+// Twice the signed area of the ring r (fan from r[0]) in rationals, each
+// coordinate converted by q.
+template <class P, class Q>
+Rational twice_area_rational(std::span<const P> r, Q q) {
+  Rational sum(0);
+  if (r.size() < 3) return sum;
+  const Rational x0 = q(r[0].x), y0 = q(r[0].y);
+  Rational a, b, c, d;
+  for (std::size_t i = 1; i + 1 < r.size(); ++i) {
+    a = q(r[i].x) - x0;
+    b = q(r[i + 1].y) - y0;
+    c = q(r[i].y) - y0;
+    d = q(r[i + 1].x) - x0;
+    sum += a * b - c * d;
+  }
+  return sum;
+}
 }  // namespace detail
 
 // ---------------------------------------------------------------------------
@@ -184,6 +204,127 @@ struct FloatKernel {
   static Rational to_rational(double v, int /*frac_bits*/) { return rational_from_double(v); }
   static double to_double(double v, int /*frac_bits*/) { return v; }
   static double param_to_double(double t) { return t; }
+
+  // Exact values as kernel values, in the kernel's own units (grid units for
+  // the fixed kernel), for decoders, generators and the oracle contracts:
+  //   exact_value(x)    x as a rational;
+  //   nearest(v)        the kernel value nearest v, rounded as the kernel
+  //                     rounds a construction (no domain check);
+  //   exactly(v)        v itself when it is a valid kernel value, else none;
+  //   nearest_valid(v)  the valid kernel value nearest v (saturated at the
+  //                     domain's ends; ties between 0 and the smallest
+  //                     magnitude go to 0).
+  static Rational exact_value(double v) { return rational_from_double(v); }
+
+  // A kernel value carries what its conversions between numbers and kernel
+  // coordinates need: the fixed kernel its grid (FixedKernel{F}, units of
+  // 2^-F); the float and exact kernels nothing. io/convert.hpp builds on
+  // these; the algorithms never need a kernel value.
+  //   read(v, where, exact)  a number as a coordinate (validated; rounded
+  //                          to the grid unless `exact`, which rejects a
+  //                          value the grid cannot hold)
+  //   value(x)               a coordinate as the exact number it stands for
+  //   approx(x)              the same, rounded to the nearest double
+  //   grid_bits()            F for the fixed kernel, 0 otherwise
+  double read(const Rational& v, std::string_view where = {}, bool exact = false) const {
+    return from_rational(v, 0, where, exact);
+  }
+  double read(double v, std::string_view where = {}) const { return check(v, where); }
+  // The kernel value for a grid of `bits` fractional bits (the CLI's
+  // --frac-bits; only a gridded kernel uses it).
+  static FloatKernel with_grid(int /*bits*/) { return {}; }
+  Rational value(double v) const { return rational_from_double(v); }
+  double approx(double v) const { return v; }
+  int grid_bits() const { return 0; }
+  // Coordinates are units of a grid chosen per kernel value (grid_bits()
+  // fractional bits; the CLI's --frac-bits). Not here.
+  static constexpr bool kGridded = false;
+  static double nearest(const Rational& v) { return round_to_double(v); }
+  // x as a float kernel value when it is one exactly (the cheap test an
+  // algorithm uses to hand a kernel's input to the float kernel's exact
+  // predicates), else none.
+  static std::optional<double> as_float(double v) { return v; }
+  static std::optional<double> exactly(const Rational& v) {
+    const double d = round_to_double(v);
+    if (!valid(d) || rational_from_double(d) != v) return std::nullopt;
+    return d;
+  }
+  static double nearest_valid(const Rational& v) {
+    const double d = round_to_double(v);
+    if (valid(d)) return d;
+    if (std::fabs(d) > kMaxMagnitude) return std::copysign(kMaxMagnitude, d);
+    // Below the smallest magnitude: 0 or +-2^-200, whichever is nearer.
+    return abs(v) > Rational(rational_from_double(kMinMagnitude)) / 2
+               ? std::copysign(kMinMagnitude, d)
+               : 0.0;
+  }
+  // The error bound of a constructed coordinate (crossing, clipped point)
+  // whose inputs have largest magnitude m: |x - exact| <= 4 ulp(m)
+  // (docs/ALGORITHMS.md, "Float kernel constructions").
+  // The same bound as a double, with a factor 2 to spare (4 ulp(m) <=
+  // 2^-50 m), for an algorithm's filters.
+  static double construction_error(double m) { return 0x1p-49 * m; }
+  static Rational construction_bound(double m) {
+    return m == 0 ? Rational(0)
+                  : Rational(4) * rational_from_double(std::ldexp(1.0, std::ilogb(m) - 52));
+  }
+  // Constructed coordinates are the exact value correctly rounded (nearest),
+  // and so are constructed parameters. Not here: both carry a bounded error.
+  static constexpr bool kNearestConstructions = false;
+  static constexpr bool kNearestParams = false;
+  // Snap rounding's grid unit for input of largest magnitude mag:
+  // 2^(E - 52), 2^E the smallest power of two above mag (1 for mag = 0).
+  static double snap_unit(double mag) {
+    int e = 0;
+    if (mag > 0) std::frexp(mag, &e);
+    return std::ldexp(1.0, e - 52);
+  }
+  // Snap rounding's grid (tess/planar.hpp, docs/ALGORITHMS.md "Snap
+  // rounding"): the unit snap_unit(mag) for points of largest magnitude mag.
+  // A grid point is a pair of int64 grid units; a value v lies at
+  // v * 2^shift() units. to_grid rounds to the nearest unit (ties up:
+  // floor(v / unit + 1/2), exactly); from_grid is exact.
+  class SnapGrid {
+   public:
+    using GridPoint = std::array<std::int64_t, 2>;
+    static constexpr bool kOnGrid = false;  // every kernel point is a grid point
+    static SnapGrid for_points(std::span<const Point> pts) {
+      double mag = 0;
+      for (const auto& p : pts) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
+      int e = 0;  // mag in [2^(e - 1), 2^e)
+      if (mag > 0) std::frexp(mag, &e);
+      SnapGrid g;
+      g.set_exp(e);
+      return g;
+    }
+    int shift() const { return 52 - exp_; }
+    GridPoint to_grid(const Point& p) const { return {round(p.x), round(p.y)}; }
+    Point from_grid(const GridPoint& g) const {
+      return {scale_down(static_cast<double>(g[0])), scale_down(static_cast<double>(g[1]))};
+    }
+
+   private:
+    // The factors 2^(52 - exp) and 2^(exp - 52) as doubles when both
+    // exponents lie in [-1000, 1000]. A product with an exact power of two is
+    // rounded once, correctly, so it equals std::ldexp's result (exact for
+    // every value of the kernel's range), without a libm call. Otherwise
+    // ldexp.
+    void set_exp(int e) {
+      exp_ = e;
+      by_factor_ = 52 - e >= -1000 && 52 - e <= 1000;
+      up_ = by_factor_ ? std::ldexp(1.0, 52 - e) : 0;
+      down_ = by_factor_ ? std::ldexp(1.0, e - 52) : 0;
+    }
+    double scale_down(double v) const { return by_factor_ ? v * down_ : std::ldexp(v, exp_ - 52); }
+    std::int64_t round(double v) const {  // floor(v / unit + 1/2), exactly
+      const double s = by_factor_ ? v * up_ : std::ldexp(v, 52 - exp_);
+      const double f = std::floor(s);
+      return static_cast<std::int64_t>(s - f >= 0.5 ? f + 1 : f);
+    }
+    int exp_ = 0;
+    bool by_factor_ = true;
+    double up_ = 0x1p52, down_ = 0x1p-52;  // exp = 0
+  };
 
   static int sign(double v) { return (v > 0) - (v < 0); }
   static int compare(double a, double b) { return (a > b) - (a < b); }
@@ -262,6 +403,33 @@ struct FloatKernel {
                                   to_rational(b.y, 0), to_rational(c.x, 0), to_rational(c.y, 0),
                                   to_rational(d.x, 0), to_rational(d.y, 0));
   }
+  // Twice a ring's signed area (counter-clockwise positive), exactly, in the
+  // kernel's units squared; and its sign (0 for fewer than 3 vertices).
+  static Rational twice_area(std::span<const Point> r) {
+    return detail::twice_area_rational(r, [](double v) { return rational_from_double(v); });
+  }
+  static int area_sign(std::span<const Point> r) {
+    if (r.size() < 3) return 0;
+    // Filter: the n - 2 fan terms summed in doubles. Each term (a b - c d) of
+    // rounded differences carries |error| <= 3u(|ab| + |cd|) + O(u^2); the
+    // sum of m terms adds <= (m - 1) u sum|t_i| + O(u^2). The bound covers
+    // both with room to spare for n u << 1; otherwise decide exactly.
+    const double x0 = r[0].x, y0 = r[0].y;
+    double s = 0, mag = 0;
+    for (std::size_t i = 1; i + 1 < r.size(); ++i) {
+      const double l = (r[i].x - x0) * (r[i + 1].y - y0);
+      const double q = (r[i].y - y0) * (r[i + 1].x - x0);
+      s += l - q;
+      mag += std::fabs(l) + std::fabs(q);
+    }
+    const double n = static_cast<double>(r.size());
+    const double bound = (n + 8.0) * 1.01 * fp::kEps * mag;
+    if (n * fp::kEps < 0.01) {
+      if (s > bound) return 1;
+      if (-s > bound) return -1;
+    }
+    return sgn(twice_area(r));
+  }
 
  private:
   static double clamp_between(double v, double a, double b) {
@@ -327,6 +495,59 @@ struct FixedKernel {
   }
   static double param_to_double(double t) { return t; }
 
+  // The kernel value (see FloatKernel::read): a grid of frac_bits
+  // fractional bits, kDefaultFracBits unless given.
+  int frac_bits = kDefaultFracBits;
+  constexpr FixedKernel() = default;
+  explicit FixedKernel(int f) : frac_bits(f) { check_frac_bits(f); }
+  static FixedKernel with_grid(int bits) { return FixedKernel(bits); }
+  std::int32_t read(const Rational& v, std::string_view where = {}, bool exact = false) const {
+    return from_rational(v, frac_bits, where, exact);
+  }
+  std::int32_t read(double v, std::string_view where = {}) const {
+    return from_double(v, frac_bits, where);
+  }
+  Rational value(std::int32_t v) const { return to_rational(v, frac_bits); }
+  double approx(std::int32_t v) const { return to_double(v, frac_bits); }
+  int grid_bits() const { return frac_bits; }
+  static constexpr bool kGridded = true;  // see FloatKernel
+
+  // Exact values as grid units (see FloatKernel::exact_value).
+  static Rational exact_value(std::int32_t v) { return Rational(v); }
+  static std::optional<double> as_float(std::int32_t v) { return double(v); }  // (exact)
+  static std::int32_t nearest(const Rational& v) {  // ties to even; |v| < 2^31 + 1/2
+    return static_cast<std::int32_t>(round_to_grid_mpz(v, 0).get_si());
+  }
+  static std::optional<std::int32_t> exactly(const Rational& v) {
+    if (v.get_den() != 1 || abs(v.get_num()) > kMaxUnits) return std::nullopt;
+    return static_cast<std::int32_t>(v.get_num().get_si());
+  }
+  static std::int32_t nearest_valid(const Rational& v) {
+    mpz_class g = round_to_grid_mpz(v, 0);
+    if (g > kMaxUnits) g = kMaxUnits;
+    if (g < -kMaxUnits) g = -kMaxUnits;
+    return static_cast<std::int32_t>(g.get_si());
+  }
+  // A constructed coordinate is the exact one rounded to the nearest grid
+  // unit: within 1/2, whatever the magnitude.
+  static Rational construction_bound(double /*m*/) { return Rational(1, 2); }
+  static double construction_error(double /*m*/) { return 0.5; }
+  static constexpr bool kNearestConstructions = true;      // see FloatKernel
+  static constexpr bool kNearestParams = true;             // the nearest double
+  static double snap_unit(double /*mag*/) { return 1.0; }  // one grid unit
+  // Snap rounding's grid (see FloatKernel::SnapGrid): the kernel's own grid
+  // units, so every point is already on it.
+  struct SnapGrid {
+    using GridPoint = std::array<std::int64_t, 2>;
+    static constexpr bool kOnGrid = true;
+    static SnapGrid for_points(std::span<const Point>) { return {}; }
+    static int shift() { return 0; }
+    static GridPoint to_grid(const Point& p) { return {p.x, p.y}; }
+    static Point from_grid(const GridPoint& g) {
+      return {static_cast<std::int32_t>(g[0]), static_cast<std::int32_t>(g[1])};
+    }
+  };
+
   static int sign(std::int32_t v) { return (v > 0) - (v < 0); }
   static int compare(std::int32_t a, std::int32_t b) { return (a > b) - (a < b); }
   static std::int32_t neg(std::int32_t v) { return -v; }
@@ -383,6 +604,22 @@ struct FixedKernel {
   static int incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
     if (const int s = detail::incircle_filter(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)) return s;
     return detail::incircle_exact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y);
+  }  // Twice the signed area (see FloatKernel) in int128: each fan term is
+  // below 2^65 in magnitude, so no overflow below 2^62 vertices.
+  static i128 twice_area_units(std::span<const Point> r) {
+    i128 s = 0;
+    if (r.size() < 3) return s;
+    const i64 x0 = r[0].x, y0 = r[0].y;
+    for (std::size_t i = 1; i + 1 < r.size(); ++i)
+      s += i128(r[i].x - x0) * (r[i + 1].y - y0) - i128(r[i].y - y0) * (r[i + 1].x - x0);
+    return s;
+  }
+  static Rational twice_area(std::span<const Point> r) {
+    return Rational(mpz_from_int128(twice_area_units(r)));
+  }
+  static int area_sign(std::span<const Point> r) {
+    const i128 s = twice_area_units(r);
+    return (s > 0) - (s < 0);
   }
 };
 
@@ -410,6 +647,33 @@ struct ExactKernel {
   static Rational to_rational(const Rational& v, int /*frac_bits*/) { return v; }
   static double to_double(const Rational& v, int /*frac_bits*/) { return round_to_double(v); }
   static double param_to_double(const Rational& t) { return round_to_double(t); }
+
+  // The kernel value (see FloatKernel::read): nothing to carry.
+  Rational read(const Rational& v, std::string_view = {}, bool = false) const { return v; }
+  Rational read(double v, std::string_view where = {}) const { return from_double(v, 0, where); }
+  static ExactKernel with_grid(int /*bits*/) { return {}; }
+  Rational value(const Rational& v) const { return v; }
+  double approx(const Rational& v) const { return round_to_double(v); }
+  int grid_bits() const { return 0; }
+  // Coordinates are units of a grid chosen per kernel value (grid_bits()
+  // fractional bits; the CLI's --frac-bits). Not here.
+  static constexpr bool kGridded = false;
+
+  // Exact values (see FloatKernel::exact_value): every rational is one.
+  static Rational exact_value(const Rational& v) { return v; }
+  static Rational nearest(const Rational& v) { return v; }
+  static std::optional<double> as_float(const Rational& v) {
+    double d = 0;
+    if (!as_double(v, d)) return std::nullopt;
+    return d;
+  }
+  static std::optional<Rational> exactly(const Rational& v) { return v; }
+  static Rational nearest_valid(const Rational& v) { return v; }
+  static Rational construction_bound(double /*m*/) { return Rational(0); }
+  static double construction_error(double /*m*/) { return 0; }
+  static constexpr bool kNearestConstructions = true;  // (exact)
+  static constexpr bool kNearestParams = true;
+  static double snap_unit(double /*mag*/) { return 0.0; }  // never snaps
 
   static int sign(const Rational& v) { return sgn(v); }
   static int compare(const Rational& a, const Rational& b) {
@@ -471,7 +735,12 @@ struct ExactKernel {
   // In-circle sign (see FloatKernel), in rationals.
   static int incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
     return detail::incircle_exact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y);
+  }  // Twice the signed area and its sign (see FloatKernel), in rationals.
+  static Rational twice_area(std::span<const Point> r) {
+    return detail::twice_area_rational(r, [](const Rational& v) -> const Rational& { return v; });
   }
+  static int area_sign(std::span<const Point> r) { return sgn(twice_area(r)); }
+
   static Point intersect_lines(const Point& p, const Point& q, const Point& a, const Point& b);
   static Point crossing_point(const Point& p, const Point& q, const Point& a, const Point& b) {
     return intersect_lines(p, q, a, b);
@@ -548,7 +817,7 @@ inline int ExactKernel::orient_crossing(const Point& a0, const Point& a1, const 
 
 // What an algorithm may rely on.
 template <class K>
-concept Kernel = requires(typename K::FT a, typename K::Point p, typename K::HP h) {
+concept Kernel = requires(const K k, typename K::FT a, typename K::Point p, typename K::HP h) {
   typename K::Param;
   { K::compare(a, a) } -> std::same_as<int>;
   { K::sign(a) } -> std::same_as<int>;
@@ -561,8 +830,29 @@ concept Kernel = requires(typename K::FT a, typename K::Point p, typename K::HP 
   { K::kMonotoneRounding } -> std::convertible_to<bool>;
   { K::incircle(p, p, p, p) } -> std::same_as<int>;
   { K::orient_crossing(p, p, p, p, p, p) } -> std::same_as<int>;
+  { K::twice_area(std::span<const typename K::Point>{}) } -> std::same_as<Rational>;
+  { K::area_sign(std::span<const typename K::Point>{}) } -> std::same_as<int>;
   { K::valid(a) } -> std::same_as<bool>;
   K::validate(a, std::string_view{});
+  { K::exact_value(a) } -> std::same_as<Rational>;
+  { K::nearest(Rational{}) } -> std::same_as<typename K::FT>;
+  { K::as_float(a) } -> std::same_as<std::optional<double>>;
+  { K::exactly(Rational{}) } -> std::same_as<std::optional<typename K::FT>>;
+  { K::nearest_valid(Rational{}) } -> std::same_as<typename K::FT>;
+  { K::construction_bound(0.0) } -> std::same_as<Rational>;
+  { K::construction_error(0.0) } -> std::same_as<double>;
+  { K::kNearestConstructions } -> std::convertible_to<bool>;
+  { K::kNearestParams } -> std::convertible_to<bool>;
+  { K::snap_unit(0.0) } -> std::same_as<double>;
+  // The kernel value (conversions; see FloatKernel::read).
+  requires std::default_initializable<K>;
+  { k.read(Rational{}) } -> std::same_as<typename K::FT>;
+  { k.read(0.0) } -> std::same_as<typename K::FT>;
+  { k.value(a) } -> std::same_as<Rational>;
+  { k.approx(a) } -> std::same_as<double>;
+  { k.grid_bits() } -> std::same_as<int>;
+  { K::with_grid(0) } -> std::same_as<K>;
+  { K::kGridded } -> std::convertible_to<bool>;
   { K::intersect_lines(p, p, p, p) } -> std::convertible_to<typename K::Point>;
   { K::param_line(p, p, p, p) } -> std::convertible_to<typename K::Param>;
   { K::hpoint(h, h, 0) } -> std::convertible_to<typename K::HP>;

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "clipkit/core/kernel.hpp"
@@ -105,59 +106,14 @@ using MultiPolygon = std::vector<Polygon<T>>;
 // the kernel's units squared (grid units for the fixed kernel).
 template <Kernel K>
 Rational twice_signed_area(const Ring<typename K::FT>& r) {
-  if (r.size() < 3) return Rational(0);
-  Rational sum(0);
-  if constexpr (std::is_same_v<K, FixedKernel>) {
-    int128 s = 0;  // each term < 2^65 in magnitude: no overflow below 2^62 vertices
-    const std::int64_t x0 = r[0].x, y0 = r[0].y;
-    for (std::size_t i = 1; i + 1 < r.size(); ++i)
-      s += int128(r[i].x - x0) * (r[i + 1].y - y0) - int128(r[i].y - y0) * (r[i + 1].x - x0);
-    const bool neg = s < 0;
-    uint128 m = neg ? -static_cast<uint128>(s) : static_cast<uint128>(s);
-    mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
-    z <<= 64;
-    z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
-    sum = Rational(neg ? mpz_class(-z) : z);
-  } else {
-    const Rational x0 = K::to_rational(r[0].x, 0), y0 = K::to_rational(r[0].y, 0);
-    Rational a, b, c, d;
-    for (std::size_t i = 1; i + 1 < r.size(); ++i) {
-      a = K::to_rational(r[i].x, 0) - x0;
-      b = K::to_rational(r[i + 1].y, 0) - y0;
-      c = K::to_rational(r[i].y, 0) - y0;
-      d = K::to_rational(r[i + 1].x, 0) - x0;
-      sum += a * b - c * d;
-    }
-  }
-  return sum;
+  return K::twice_area(std::span<const typename K::Point>(r));
 }
 
 // Exact sign of a ring's signed area: +1 counter-clockwise, -1 clockwise, 0
 // for zero area (including fewer than 3 vertices).
 template <Kernel K>
 int ring_area_sign(const Ring<typename K::FT>& r) {
-  if (r.size() < 3) return 0;
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    // Filter: sum the n - 2 fan terms in doubles. Each term (a b - c d) of
-    // rounded differences carries |error| <= 3u(|ab| + |cd|) + O(u^2); the sum
-    // of m terms adds <= (m - 1) u sum|t_i| + O(u^2). The bound below covers
-    // both with room to spare for n u << 1; otherwise decide exactly.
-    const double x0 = r[0].x, y0 = r[0].y;
-    double s = 0, mag = 0;
-    for (std::size_t i = 1; i + 1 < r.size(); ++i) {
-      const double l = (r[i].x - x0) * (r[i + 1].y - y0);
-      const double q = (r[i].y - y0) * (r[i + 1].x - x0);
-      s += l - q;
-      mag += std::fabs(l) + std::fabs(q);
-    }
-    const double n = static_cast<double>(r.size());
-    const double bound = (n + 8.0) * 1.01 * fp::kEps * mag;
-    if (n * fp::kEps < 0.01) {
-      if (s > bound) return 1;
-      if (-s > bound) return -1;
-    }
-  }
-  return sgn(twice_signed_area<K>(r));
+  return K::area_sign(std::span<const typename K::Point>(r));
 }
 
 // ---------------------------------------------------------------------------

@@ -40,13 +40,16 @@ enum class GeometryType { point, linestring, polygon, multipolygon };
 
 std::string_view to_string(GeometryType t);  // "POINT", "LINESTRING", ...
 
+// A ring as WKT writes it: closed, its last point repeating the first
+// (clipkit::Ring is open; io/convert.hpp's open_ring and closed_ring
+// convert).
 template <class T>
-using Ring = std::vector<Point2<T>>;
+using ClosedRing = std::vector<Point2<T>>;
 
 // Exterior ring first, then holes. Rings are stored closed, as written.
 template <class T>
 struct BasicPolygon {
-  std::vector<Ring<T>> rings;
+  std::vector<ClosedRing<T>> rings;
   friend bool operator==(const BasicPolygon&, const BasicPolygon&) = default;
 };
 
@@ -75,7 +78,7 @@ BasicGeometry<T> make_linestring(std::vector<Point2<T>> pts) {
   return {GeometryType::linestring, std::move(pts), {}};
 }
 template <class T>
-BasicGeometry<T> make_polygon(std::vector<Ring<T>> rings) {
+BasicGeometry<T> make_polygon(std::vector<ClosedRing<T>> rings) {
   return {GeometryType::polygon, {}, {BasicPolygon<T>{std::move(rings)}}};
 }
 template <class T>

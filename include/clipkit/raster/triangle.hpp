@@ -105,6 +105,20 @@ template <Kernel K>
 std::vector<Span> triangle_spans(const Point2<typename K::FT>& a, const Point2<typename K::FT>& b,
                                  const Point2<typename K::FT>& c, int width, int height,
                                  const TriangleOptions& options = {});
+// One rasterizer per kernel, each in its own arithmetic (triangle.cpp).
+template <>
+std::vector<Span> triangle_spans<FloatKernel>(const Point2<double>&, const Point2<double>&,
+                                              const Point2<double>&, int, int,
+                                              const TriangleOptions&);
+template <>
+std::vector<Span> triangle_spans<FixedKernel>(const Point2<std::int32_t>&,
+                                              const Point2<std::int32_t>&,
+                                              const Point2<std::int32_t>&, int, int,
+                                              const TriangleOptions&);
+template <>
+std::vector<Span> triangle_spans<ExactKernel>(const Point2<Rational>&, const Point2<Rational>&,
+                                              const Point2<Rational>&, int, int,
+                                              const TriangleOptions&);
 
 // The same pixels as a CoverageMask (row-major from the bottom row, 1 = covered).
 template <Kernel K>

@@ -231,7 +231,7 @@ std::optional<std::string> check_boolean_polygons(const BooleanCase& c,
   const MultiPolygon<Rational> got = exact_of<K>(polygons);
   if (std::string why = oracle::ogc_invalidity(got); !why.empty())
     return tag + "invalid result: " + why;
-  if constexpr (std::is_same_v<K, ExactKernel>) {
+  if constexpr (K::kExactConstructions) {
     if (got != reference) {
       std::ostringstream os;
       os << tag << "differs from the oracle (path " << path << "): got " << mp_text(got)
@@ -251,8 +251,6 @@ std::optional<std::string> check_boolean_polygons(const BooleanCase& c,
       for (const auto& ring : *rings)
         for (const auto& p : ring)
           mag = std::max({mag, std::fabs(p.x.get_d()), std::fabs(p.y.get_d())});
-    int e = 0;
-    if (mag > 0) std::frexp(mag, &e);
     const double g = snap_grid_unit<K>(mag);
     {
       std::vector<Ring<Rational>> input;  // the kernel's input, exactly
@@ -265,14 +263,12 @@ std::optional<std::string> check_boolean_polygons(const BooleanCase& c,
       if (auto why = vertex_off_arrangement(got, input, Rational(g / 2)))
         return tag + "general path: " + *why;
     }
-    if constexpr (std::is_same_v<K, FloatKernel>) {
-      for (const auto& p : polygons)
-        for (std::size_t k = 0; k < p.num_rings(); ++k)
-          for (const auto& v : p.ring(k))
-            if (std::ldexp(v.x, 52 - e) != std::trunc(std::ldexp(v.x, 52 - e)) ||
-                std::ldexp(v.y, 52 - e) != std::trunc(std::ldexp(v.y, 52 - e)))
-              return tag + "a vertex is off the snap grid";
-    }
+    const Rational gq = rational_from_double(g);
+    for (const auto& p : got)
+      for (std::size_t k = 0; k < p.num_rings(); ++k)
+        for (const auto& v : p.ring(k))
+          if (Rational(v.x / gq).get_den() != 1 || Rational(v.y / gq).get_den() != 1)
+            return tag + "a vertex is off the snap grid";
     const double bound = snapping_area_bound(c.a, g) + snapping_area_bound(c.b, g);
     const Rational diff = abs(area<ExactKernel>(got) - area<ExactKernel>(reference));
     if (diff > Rational(bound * 1.000001))

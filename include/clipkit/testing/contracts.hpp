@@ -107,23 +107,24 @@ template <Kernel K>
 std::optional<std::string> coordinate_violation(const typename K::FT& got, const Rational& want,
                                                 double m, double* ulps, const char* what) {
   std::ostringstream os;
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    if (got == want) return std::nullopt;
-    os << what << ": got " << got << ", oracle " << want;
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    const mpz_class r = round_to_grid_mpz(want, 0);
-    if (mpz_class(got) == r) return std::nullopt;
-    os << what << ": got " << got << ", oracle " << to_string(want) << " rounds to " << r;
+  if constexpr (K::kNearestConstructions) {
+    // The exact value rounded to the nearest kernel value (exact: itself).
+    const auto r = K::nearest(want);
+    if (got == r) return std::nullopt;
+    os << what << ": got " << K::exact_value(got) << ", oracle " << to_string(want);
+    if constexpr (!K::kExactConstructions) os << " rounds to " << K::exact_value(r);
   } else {
-    const Rational err = abs(Rational(rational_from_double(got) - want));
+    // Within the kernel's construction bound for magnitude m.
+    const Rational err = abs(Rational(K::exact_value(got) - want));
+    const std::string shown = format_double(round_to_double(K::exact_value(got)));
     if (m == 0) {
       if (err == 0) return std::nullopt;
-      os << what << ": got " << got << ", oracle " << to_string(want) << " (all input zero)";
+      os << what << ": got " << shown << ", oracle " << to_string(want) << " (all input zero)";
     } else {
       const double e = round_to_double(err) / ulp_of(m);
       if (ulps) *ulps = std::max(*ulps, e);
-      if (err <= Rational(4) * rational_from_double(ulp_of(m))) return std::nullopt;
-      os << what << ": got " << format_double(got) << ", oracle " << to_string(want) << " (" << e
+      if (err <= K::construction_bound(m)) return std::nullopt;
+      os << what << ": got " << shown << ", oracle " << to_string(want) << " (" << e
          << " ulp of M = " << format_double(m) << ", bound 4)";
     }
   }
@@ -134,13 +135,16 @@ template <Kernel K>
 std::optional<std::string> param_violation(const typename K::Param& got, const Rational& want,
                                            const char* what) {
   std::ostringstream os;
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    if (got == want) return std::nullopt;
-    os << what << ": got " << got << ", oracle " << want;
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    if (got == round_to_double(want)) return std::nullopt;
-    os << what << ": got " << format_double(got) << ", oracle " << to_string(want) << " rounds to "
-       << format_double(round_to_double(want));
+  if constexpr (K::kNearestParams) {
+    // The exact parameter rounded to the nearest Param value (exact: itself).
+    if constexpr (K::kExactConstructions) {
+      if (got == want) return std::nullopt;
+      os << what << ": got " << got << ", oracle " << want;
+    } else {
+      if (got == round_to_double(want)) return std::nullopt;
+      os << what << ": got " << format_double(got) << ", oracle " << to_string(want)
+         << " rounds to " << format_double(round_to_double(want));
+    }
   } else {
     const Rational err = abs(Rational(rational_from_double(got) - want));
     const Rational bound =

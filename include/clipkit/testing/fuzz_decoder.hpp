@@ -114,11 +114,6 @@ class ByteReader {
 // Domain helpers: decoded values never leave the kernel's input domain.
 // ---------------------------------------------------------------------------
 
-template <Kernel K>
-bool decoded_in_domain(const typename K::FT& v) {
-  return K::valid(v);
-}
-
 // Maps any double into the float kernel's domain (0 or 2^-200..2^200):
 // in-domain values unchanged, NaN to 0, infinities to +-2^200, and other
 // values keep sign and mantissa with the binary exponent wrapped into range.
@@ -137,17 +132,7 @@ namespace detail {
 // r as a kernel value when it is exactly representable and in the domain.
 template <Kernel K>
 std::optional<typename K::FT> exact_value(const Rational& r) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    return r;
-  } else if constexpr (std::is_same_v<K, FloatKernel>) {
-    const double d = round_to_double(r);
-    if (!std::isfinite(d) || !FloatKernel::in_domain(d) || rational_from_double(d) != r)
-      return std::nullopt;
-    return d;
-  } else {
-    if (r.get_den() != 1 || abs(r.get_num()) > FixedKernel::kMaxUnits) return std::nullopt;
-    return static_cast<std::int32_t>(r.get_num().get_si());
-  }
+  return K::exactly(r);
 }
 
 template <Kernel K>
@@ -490,10 +475,8 @@ std::optional<HPoint<typename K::FT>> decode_hpoint(ByteReader& r) {
   // that the kernels decode the rest of the input alike).
   const bool fraction = r.consume_weighted({5, 1}) == 1;
   const int at = fraction ? r.consume_in_range(0, 3) : 0;
-  if constexpr (!std::is_same_v<K, FixedKernel>) {
-    const FT v = p[at] + FT(1) / FT(4);
-    if (fraction && decoded_in_domain<K>(v)) p[at] = v;
-  }
+  if (fraction)  // (never representable in the fixed kernel)
+    if (auto v = K::exactly(K::exact_value(p[at]) + Rational(1, 4))) p[at] = *v;
   if (K::sign(p.x) == 0 && K::sign(p.y) == 0 && K::sign(p.z) == 0 && K::sign(p.w) == 0)
     return std::nullopt;
   return p;

@@ -76,6 +76,16 @@ inline rc::Gen<Rational> gen_value<ExactKernel>() {
 
 // ---- windows ----
 
+// The lazy exact kernel: the float kernel's doubles (inline, no node) and
+// the exact kernel's rationals (leaves), mixed.
+template <>
+inline rc::Gen<Lazy> gen_value<LazyKernel>() {
+  return rc::gen::weightedOneOf<Lazy>({
+      {3, rc::gen::map(gen_value<FloatKernel>(), [](double v) { return Lazy(v); })},
+      {2, rc::gen::map(gen_value<ExactKernel>(), [](const Rational& v) { return Lazy(v); })},
+  });
+}
+
 template <Kernel K>
 rc::Gen<Box2<typename K::FT>> gen_box() {
   return rc::gen::exec([] {
@@ -124,18 +134,10 @@ rc::Gen<Segment2<typename K::FT>> gen_segment_near(const Box2<typename K::FT>& w
       case 3: {
         // Through a corner c: p and its mirror image about c (when representable).
         const Point2<FT> c{*rc::gen::element(w.xmin, w.xmax), *rc::gen::element(w.ymin, w.ymax)};
-        if constexpr (std::is_same_v<K, FixedKernel>) {
-          const std::int64_t qx = 2 * std::int64_t(c.x) - p.x, qy = 2 * std::int64_t(c.y) - p.y;
-          if (qx < -2147483647 || qx > 2147483647 || qy < -2147483647 || qy > 2147483647)
-            return Seg{p, c};
-          return Seg{p, {FT(qx), FT(qy)}};
-        } else {
-          const FT qx = c.x + (c.x - p.x), qy = c.y + (c.y - p.y);
-          if constexpr (std::is_same_v<K, FloatKernel>) {
-            if (!FloatKernel::in_domain(qx) || !FloatKernel::in_domain(qy)) return Seg{p, c};
-          }
-          return Seg{p, {qx, qy}};
-        }
+        const auto qx = K::exactly(2 * K::exact_value(c.x) - K::exact_value(p.x));
+        const auto qy = K::exactly(2 * K::exact_value(c.y) - K::exact_value(p.y));
+        if (!qx || !qy) return Seg{p, c};
+        return Seg{p, {*qx, *qy}};
       }
       default:
         return Seg{p, *gen_point_near<K>(w)};
@@ -178,14 +180,10 @@ rc::Gen<Segment2<typename K::FT>> gen_segment_near(const ConvexWindow<K>& w) {
       if (kind == 0) return a;  // a window vertex
       if (kind == 1) {          // the midpoint of an edge (exact in float for grid values)
         const auto& b = v[(std::size_t(&a - v.data()) + 1) % v.size()];
-        if constexpr (std::is_same_v<K, FixedKernel>) {
-          if ((std::int64_t(a.x) + b.x) % 2 == 0 && (std::int64_t(a.y) + b.y) % 2 == 0)
-            return typename K::Point{typename K::FT((std::int64_t(a.x) + b.x) / 2),
-                                     typename K::FT((std::int64_t(a.y) + b.y) / 2)};
-          return a;
-        } else {
-          return typename K::Point{(a.x + b.x) / 2, (a.y + b.y) / 2};
-        }
+        const auto mx = K::exactly((K::exact_value(a.x) + K::exact_value(b.x)) / 2);
+        const auto my = K::exactly((K::exact_value(a.y) + K::exact_value(b.y)) / 2);
+        if (!mx || !my) return a;
+        return typename K::Point{*mx, *my};
       }
       return typename K::Point{*gen_value<K>(), *gen_value<K>()};
     };
@@ -207,11 +205,9 @@ rc::Gen<HPoint<typename K::FT>> gen_hpoint() {
       const int kind = *rc::gen::inRange(0, 4);
       p[i] = kind == 0 ? p.w : kind == 1 ? K::neg(p.w) : FT(*rc::gen::inRange(-7, 8));
     }
-    if constexpr (!std::is_same_v<K, FixedKernel>) {
-      if (*rc::gen::inRange(0, 6) == 0) {  // a non-integer coordinate
-        const int i = *rc::gen::inRange(0, 4);
-        p[i] = p[i] + FT(1) / FT(4);
-      }
+    if (*rc::gen::inRange(0, 6) == 0) {  // a non-integer coordinate (none in fixed)
+      const int i = *rc::gen::inRange(0, 4);
+      if (auto v = K::exactly(K::exact_value(p[i]) + Rational(1, 4))) p[i] = *v;
     }
     RC_PRE(!(K::sign(p.x) == 0 && K::sign(p.y) == 0 && K::sign(p.z) == 0 && K::sign(p.w) == 0));
     return p;

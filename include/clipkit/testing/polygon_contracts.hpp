@@ -183,13 +183,7 @@ MultiPolygon<Rational> exact_multipolygon(const MultiPolygon<typename K::FT>& mp
 // (fixed: nearest grid unit, ties to even; float: nearest double).
 template <Kernel K>
 typename K::FT round_exact(const Rational& v) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    return v;
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    return static_cast<std::int32_t>(round_to_grid_mpz(v, 0).get_si());
-  } else {
-    return round_to_double(v);
-  }
+  return K::nearest(v);
 }
 // Every vertex rounded, then canonical order (no vertex removed).
 template <Kernel K>
@@ -213,15 +207,7 @@ MultiPolygon<typename K::FT> round_vertices(const MultiPolygon<Rational>& mp) {
 // The per-coordinate rounding bound delta of kernel K for magnitude M.
 template <Kernel K>
 Rational rounding_bound(double m) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    (void)m;
-    return Rational(0);
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    (void)m;
-    return Rational(1, 2);
-  } else {
-    return m == 0 ? Rational(0) : Rational(4) * rational_from_double(ulp_of(m));
-  }
+  return K::construction_bound(m);
 }
 
 // Bound on |signed area(rounded ring) - signed area(exact ring)| (see top).
@@ -257,11 +243,7 @@ namespace detail {
 
 template <Kernel K>
 bool coordinate_close(const typename K::FT& got, const Rational& want, const Rational& delta) {
-  if constexpr (std::is_same_v<K, FloatKernel>) {
-    return abs(Rational(rational_from_double(got) - want)) <= delta;
-  } else {
-    return exact_of<K>(got) == want;
-  }
+  return abs(Rational(K::exact_value(got) - want)) <= delta;
 }
 
 // Ring `got` equals ring `want` rotated by `shift`, vertex by vertex within delta.
@@ -484,7 +466,7 @@ class PolygonClipOracle {
 
  private:
   std::optional<std::string> check_split(const MultiPolygon<FT>& result) const {
-    if constexpr (std::is_same_v<K, ExactKernel>) {
+    if constexpr (K::kExactConstructions) {
       if (canonicalize<K>(result) != result)
         return "result is not in canonical form; canonical: " + text_of(canonicalize<K>(result));
     }
@@ -497,18 +479,21 @@ class PolygonClipOracle {
       MultiPolygon<FT> scaled = member_pieces_;
       MultiPolygon<FT> scaled_result = result;
       if (const int e = clipkit::detail::scale_for_union<K>(scaled); e != 0) {
-        if constexpr (std::is_same_v<K, FloatKernel>) {
-          for (auto& p : scaled_result) {
-            std::vector<Ring<FT>> rings;
-            for (std::size_t r = 0; r < p.num_rings(); ++r) {
-              Ring<FT> q;
-              for (const auto& v : p.ring(r)) q.push_back({std::ldexp(v.x, e), std::ldexp(v.y, e)});
-              rings.push_back(std::move(q));
-            }
-            Ring<FT> outer = std::move(rings.front());
-            rings.erase(rings.begin());
-            p = Polygon<FT>(std::move(outer), std::move(rings));
+        // The same exact power-of-two scaling of the result (exact in the
+        // kernel: scale_for_union chose e so).
+        const Rational f = e > 0 ? Rational(mpz_class(1) << e) : Rational(1, mpz_class(1) << -e);
+        for (auto& p : scaled_result) {
+          std::vector<Ring<FT>> rings;
+          for (std::size_t r = 0; r < p.num_rings(); ++r) {
+            Ring<FT> q;
+            for (const auto& v : p.ring(r))
+              q.push_back(
+                  {K::nearest(K::exact_value(v.x) * f), K::nearest(K::exact_value(v.y) * f)});
+            rings.push_back(std::move(q));
           }
+          Ring<FT> outer = std::move(rings.front());
+          rings.erase(rings.begin());
+          p = Polygon<FT>(std::move(outer), std::move(rings));
         }
       }
       BooleanCase bc;
@@ -535,14 +520,14 @@ class PolygonClipOracle {
     }
     if (valid_ && !noded_) {
       const auto& want = pieces();
-      if constexpr (std::is_same_v<K, ExactKernel>) {
+      if constexpr (K::kExactConstructions) {
         if (result == want) return std::nullopt;
         if (!detail::vertex_canonical(result) || canonical_order<K>(result) != result)
           return std::string("result differs from the oracle and is not in canonical form");
         if (detail::pinch_equivalent(result, want)) return std::nullopt;
         return std::string("result differs from the oracle");
       } else {
-        if constexpr (std::is_same_v<K, FixedKernel>) {
+        if constexpr (K::kNearestConstructions) {
           if (result == round_vertices<K>(want)) return std::nullopt;
         } else {
           if (!detail::multipolygon_close<K>(result, want, delta_)) return std::nullopt;
@@ -557,7 +542,7 @@ class PolygonClipOracle {
             !(detail::vertex_canonical(exact) && canonical_order<ExactKernel>(exact) == exact &&
               detail::pinch_equivalent(exact, want)))
           return std::string("the exact kernel's result differs from the oracle");
-        if constexpr (std::is_same_v<K, FixedKernel>) {
+        if constexpr (K::kNearestConstructions) {
           if (result == round_vertices<K>(exact)) return std::nullopt;
           return std::string(
               "result differs from the exact result with each vertex rounded to "
@@ -579,7 +564,7 @@ class PolygonClipOracle {
     const Rational want = oracle::even_odd_area_in_window(oracle::rings_of(input_), window_);
     const Rational got = oracle::even_odd_area(result_rings);
     Rational bound = even_odd_rounding_bound(result_rings, delta_);
-    if (noded_ && !std::is_same_v<K, ExactKernel>) bound += snapping_bound();
+    if (noded_ && !K::kExactConstructions) bound += snapping_bound();
     std::ostringstream os;
     if (abs(Rational(got - want)) > bound) {
       os << "even-odd area of the result rings " << to_string(got) << ", of input ∩ window "
@@ -637,7 +622,7 @@ class PolygonClipOracle {
     }
     // Orientation: each raw ring keeps its input ring's orientation (exact
     // kernel; a rounded ring of tiny area may flip).
-    if constexpr (std::is_same_v<K, ExactKernel>) {
+    if constexpr (K::kExactConstructions) {
       if (exact_result.size() == input_.size()) {
         for (std::size_t j = 0; j < input_.size(); ++j) {
           if (exact_result[j].num_rings() != input_[j].num_rings()) continue;

@@ -76,17 +76,7 @@ inline std::optional<Ring<Rational>> star_ring(std::vector<Point2<Rational>> pts
 // v rounded to the nearest kernel value inside the kernel's domain.
 template <Kernel K>
 typename K::FT nearest_in_domain(const Rational& v) {
-  if constexpr (std::is_same_v<K, ExactKernel>) {
-    return v;
-  } else if constexpr (std::is_same_v<K, FixedKernel>) {
-    mpz_class g = round_to_grid_mpz(v, 0);
-    if (g > FixedKernel::kMaxUnits) g = FixedKernel::kMaxUnits;
-    if (g < -FixedKernel::kMaxUnits) g = -FixedKernel::kMaxUnits;
-    return static_cast<std::int32_t>(g.get_si());
-  } else {
-    const double d = round_to_double(v);
-    return FloatKernel::in_domain(d) ? d : into_float_domain(d);
-  }
+  return K::nearest_valid(v);
 }
 
 }  // namespace polygen

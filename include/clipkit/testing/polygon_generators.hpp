@@ -136,11 +136,7 @@ void degenerate_ring(RRing& r, bool reverse) {
 template <Kernel K>
 Ring<typename K::FT> to_kernel_ring(const RRing& r) {
   auto value = [](const Rational& v) {
-    typename K::FT x = round_exact<K>(v);
-    if constexpr (std::is_same_v<K, FloatKernel>) {
-      if (!FloatKernel::in_domain(x)) x = 0.0;  // a rounded hole vertex below 2^-200
-    }
-    return x;
+    return K::nearest_valid(v);  // (a rounded hole vertex may fall below 2^-200)
   };
   Ring<typename K::FT> out;
   for (const auto& p : r) out.push_back({value(p.x), value(p.y)});

@@ -31,6 +31,7 @@
 
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/core/polygon.hpp"
+#include "clipkit/io/convert.hpp"
 #include "clipkit/oracle/raster_oracle.hpp"
 #include "clipkit/raster/fill.hpp"
 #include "clipkit/testing/fuzz_decoder.hpp"
@@ -259,18 +260,15 @@ struct KernelRings {
 };
 
 template <Kernel K>
-KernelRings<K> to_kernel(const std::vector<RRing>& rings, int bits) {
+KernelRings<K> to_kernel(const K& k, const std::vector<RRing>& rings) {
   KernelRings<K> out;
-  for (const auto& r : rings) {
-    out.rings.emplace_back();
-    out.exact.emplace_back();
-    for (const auto& p : r) {
-      const typename K::FT x = K::from_rational(p.x, bits), y = K::from_rational(p.y, bits);
-      out.rings.back().push_back({x, y});
-      out.exact.back().push_back({K::to_rational(x, bits), K::to_rational(y, bits)});
-    }
-  }
+  out.rings = io::to_kernel(k, rings);
+  out.exact = io::exact(k, out.rings);
   return out;
+}
+template <Kernel K>
+KernelRings<K> to_kernel(const std::vector<RRing>& rings, int bits) {
+  return to_kernel(K::with_grid(bits), rings);
 }
 
 // The coverage contract for one kernel: coverage<K> == the oracle's exact

@@ -330,14 +330,7 @@ inline void with_bits_finer_than_the_float_grid(
 // power of two above mag).
 template <Kernel K>
 double snap_grid_unit(double mag) {
-  if constexpr (std::is_same_v<K, FixedKernel>) {
-    (void)mag;
-    return 1.0;
-  } else {
-    int e = 0;
-    if (mag > 0) std::frexp(mag, &e);
-    return std::ldexp(1.0, e - 52);
-  }
+  return K::snap_unit(mag);
 }
 
 // Snap rounding's area bound over the edges of `rings` (closing edges
@@ -534,7 +527,7 @@ std::optional<std::string> check_tess(const TessCase& c, const tess::TessOptions
     for (std::uint32_t i : tr)
       if (i >= v.size()) return tag + "index out of range";
 
-  const bool rounded_general = t.path == tess::TessPath::general && !std::is_same_v<K, ExactKernel>;
+  const bool rounded_general = t.path == tess::TessPath::general && !K::kExactConstructions;
   std::vector<Seg> boundary;
   Rational area;
   if (!rounded_general) {
@@ -560,19 +553,16 @@ std::optional<std::string> check_tess(const TessCase& c, const tess::TessOptions
     for (const auto& tr : t.triangles) area += twice_area(v[tr[0]], v[tr[1]], v[tr[2]]);
     area /= 2;
     // Snapping bound (grid unit g): a tube of radius sqrt2 g around each edge.
-    double g = 1;
-    if constexpr (std::is_same_v<K, FloatKernel>) {
-      double mag = 0;
-      for (const auto& r : rings)
-        for (const auto& p : r) mag = std::max({mag, std::fabs(p.x), std::fabs(p.y)});
-      int e = 0;
-      if (mag > 0) std::frexp(mag, &e);
-      g = std::ldexp(1.0, e - 52);
-      for (const auto& p : t.vertices)
-        for (double x : {p.x, p.y})
-          if (std::ldexp(x, 52 - e) != std::floor(std::ldexp(x, 52 - e)))
-            return tag + "a vertex is off the snap grid";
-    }
+    double mag = 0;
+    for (const auto& r : rings)
+      for (const auto& p : r)
+        mag = std::max({mag, std::fabs(K::to_double(p.x, 0)), std::fabs(K::to_double(p.y, 0))});
+    const double g = K::snap_unit(mag);
+    const Rational gq = rational_from_double(g);
+    for (const auto& p : t.vertices)
+      for (const auto& x : {p.x, p.y})
+        if (Rational(K::exact_value(x) / gq).get_den() != 1)
+          return tag + "a vertex is off the snap grid";
     const double bound = snapping_area_bound(c.rings, g);
     const Rational diff = abs(area - ref.area);
     if (diff > Rational(bound * 1.000001))

@@ -1,0 +1,181 @@
+// The lazy exact kernel's number (core/lazy.hpp): enclosures, exact values on
+// demand, no GMP for what the filters settle, no recursion, shared forcing.
+#include <gmp.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "clipkit/clip/line_clip.hpp"
+#include "clipkit/core/lazy.hpp"
+
+namespace ck = clipkit;
+using ck::Lazy;
+using ck::LazyKernel;
+using ck::Rational;
+
+namespace {
+
+// Counts GMP allocations while alive (over whatever functions are installed).
+class GmpAllocations {
+ public:
+  GmpAllocations() {
+    mp_get_memory_functions(&alloc_, &realloc_, &free_);
+    count_ = 0;
+    mp_set_memory_functions(&counted_alloc, &counted_realloc, free_);
+  }
+  ~GmpAllocations() { mp_set_memory_functions(alloc_, realloc_, free_); }
+  long count() const { return count_; }
+
+ private:
+  static void* counted_alloc(std::size_t n) {
+    ++count_;
+    return alloc_(n);
+  }
+  static void* counted_realloc(void* p, std::size_t old, std::size_t n) {
+    ++count_;
+    return realloc_(p, old, n);
+  }
+  static inline void* (*alloc_)(std::size_t) = nullptr;
+  static inline void* (*realloc_)(void*, std::size_t, std::size_t) = nullptr;
+  static inline void (*free_)(void*, std::size_t) = nullptr;
+  static inline long count_ = 0;
+};
+
+Rational q(long n, long d = 1) {
+  Rational r(n, d);
+  r.canonicalize();
+  return r;
+}
+
+bool encloses(const Lazy& v) {
+  const auto iv = v.interval();
+  const Rational e = v.exact();
+  return (std::isinf(iv.lo) || ck::rational_from_double(iv.lo) <= e) &&
+         (std::isinf(iv.hi) || e <= ck::rational_from_double(iv.hi));
+}
+
+}  // namespace
+
+TEST(Lazy, DoublesAndRationalsKeepTheirExactValue) {
+  EXPECT_TRUE(Lazy(0.1).is_double());
+  EXPECT_EQ(Lazy(0.1).exact(), ck::rational_from_double(0.1));
+  EXPECT_TRUE(Lazy(q(3, 8)).is_double());  // a double: no node
+  EXPECT_TRUE(Lazy(Rational(mpz_class(1) << 70)).is_double());
+  const Lazy third(q(1, 3));
+  EXPECT_FALSE(third.is_double());
+  EXPECT_EQ(third.exact(), q(1, 3));
+  EXPECT_TRUE(encloses(third));
+  EXPECT_EQ(LazyKernel::compare(third, Lazy(q(1, 3))), 0);
+  EXPECT_EQ(LazyKernel::compare(third, Lazy(1.0 / 3.0)), 1);  // 1/3 > the nearest double
+  EXPECT_EQ(LazyKernel::sign(LazyKernel::neg(third)), -1);
+  // Overlapping intervals decided exactly give -1, 0 or 1, like every
+  // kernel's compare (found by fuzz_line_clip: GMP's cmp returned -2 and the
+  // convex window's winding count disagreed with the exact kernel's).
+  const Lazy below_two(Rational(mpz_class(1) << 67) / Rational(mpz_class(1) << 66) -
+                       Rational(1, mpz_class(1) << 66));  // 2 - 2^-66: not a double
+  EXPECT_FALSE(below_two.is_double());
+  EXPECT_EQ(LazyKernel::compare(below_two, Lazy(2.0)), -1);
+  EXPECT_EQ(LazyKernel::compare(Lazy(2.0), below_two), 1);
+  EXPECT_EQ(LazyKernel::compare(below_two, below_two), 0);
+}
+
+TEST(Lazy, ConstructionsEncloseTheirExactValueAndEqualTheExactKernels) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-4, 4);
+  for (int i = 0; i < 2000; ++i) {
+    // A segment and a vertical line x = c between its ends; sometimes a
+    // rational operand (a leaf) so the interval is not a point.
+    const double px = u(rng), py = u(rng), qx = px + 1 + std::fabs(u(rng)), qy = u(rng);
+    const Rational c = i % 3 == 0
+                           ? (ck::rational_from_double(px) * 2 + ck::rational_from_double(qx)) / 3
+                           : ck::rational_from_double(px + (qx - px) / 2);
+    const LazyKernel::Point p{Lazy(px), Lazy(py)}, qq{Lazy(qx), Lazy(qy)};
+    const Lazy x(c);
+    const Lazy y = LazyKernel::y_at_x(p, qq, x);
+    const Lazy t = LazyKernel::param_x(p, qq, x);
+    EXPECT_TRUE(encloses(y)) << i;
+    EXPECT_TRUE(encloses(t)) << i;
+    const ck::Point2<Rational> ep{p.x.exact(), p.y.exact()}, eq{qq.x.exact(), qq.y.exact()};
+    EXPECT_EQ(y.exact(), ck::ExactKernel::y_at_x(ep, eq, c));
+    EXPECT_EQ(t.exact(), ck::ExactKernel::param_x(ep, eq, c));
+    // A node of nodes: still enclosed, still the exact kernel's value.
+    const Lazy z = LazyKernel::x_at_y(p, qq, LazyKernel::y_at_x(p, qq, x));
+    EXPECT_TRUE(encloses(z));
+    EXPECT_EQ(z.exact(), c);  // back on the same line
+  }
+}
+
+TEST(Lazy, ClippingDoublesThatTheFiltersSettleAllocatesNoGmp) {
+  const ck::Box2<Lazy> w{Lazy(-1), Lazy(-1), Lazy(1), Lazy(1)};
+  std::vector<ck::Segment2<Lazy>> segs = {
+      {{Lazy(-3.0), Lazy(0.25)}, {Lazy(3.0), Lazy(-0.5)}},  // clipped on both sides
+      {{Lazy(0.1), Lazy(0.2)}, {Lazy(0.3), Lazy(0.4)}},     // accepted
+      {{Lazy(2.0), Lazy(2.0)}, {Lazy(3.0), Lazy(5.0)}},     // rejected
+      {{Lazy(0.0), Lazy(-2.0)}, {Lazy(0.5), Lazy(0.75)}},   // clipped once
+  };
+  std::vector<ck::LineClipResult<LazyKernel>> out;
+  {
+    const GmpAllocations gmp;
+    for (const auto& s : segs) {
+      out.push_back(ck::liang_barsky<LazyKernel>(s, w));
+      out.push_back(ck::cohen_sutherland<LazyKernel>(s, w));
+    }
+    double sum = 0;
+    for (const auto& r : out) sum += r.segment.a.x.approx() + r.t1.approx();
+    EXPECT_TRUE(std::isfinite(sum));
+    EXPECT_EQ(gmp.count(), 0);
+  }
+  EXPECT_EQ(out[0].status, ck::ClipStatus::clipped);
+  EXPECT_EQ(out[2].status, ck::ClipStatus::accepted);
+  EXPECT_EQ(out[4].status, ck::ClipStatus::rejected);
+  EXPECT_FALSE(out[0].segment.a.y.exact_known());
+  // Asking for the exact value computes it (and GMP is used then).
+  const GmpAllocations gmp;
+  EXPECT_EQ(out[0].segment.a.y.exact(),  // y at x = -1 on the first segment
+            ck::ExactKernel::y_at_x({q(-3), q(1, 4)}, {q(3), q(-1, 2)}, q(-1)));
+  EXPECT_EQ(out[0].t0.exact(), q(1, 3));
+  EXPECT_GT(gmp.count(), 0);
+  EXPECT_TRUE(out[0].segment.a.y.exact_known());
+}
+
+TEST(Lazy, DeepChainsAreForcedAndReleasedWithoutRecursion) {
+  // 200,000 nested negations of 1/3: a recursive evaluation or release
+  // would overflow the stack.
+  Lazy v(q(1, 3));
+  for (int i = 0; i < 200000; ++i) v = LazyKernel::neg(v);
+  EXPECT_EQ(v.exact(), q(1, 3));  // an even count
+  EXPECT_EQ(LazyKernel::compare(v, Lazy(q(1, 3))), 0);
+  v = Lazy();  // releases the chain
+  EXPECT_TRUE(v.is_double());
+}
+
+TEST(Lazy, ConcurrentForcingGivesOneValue) {
+  const LazyKernel::Point p{Lazy(q(1, 3)), Lazy(0.5)}, qq{Lazy(2.0), Lazy(q(7, 3))};
+  for (int round = 0; round < 50; ++round) {
+    const Lazy y = LazyKernel::y_at_x(p, qq, Lazy(1.0));
+    std::vector<Rational> got(4);
+    std::vector<std::thread> ts;
+    for (int i = 0; i < 4; ++i) ts.emplace_back([&, i] { got[i] = y.exact(); });
+    for (auto& t : ts) t.join();
+    for (const auto& g : got) EXPECT_EQ(g, got[0]);
+    EXPECT_TRUE(encloses(y));
+  }
+}
+
+TEST(Lazy, KernelValidationAndConversions) {
+  EXPECT_THROW(LazyKernel::from_double(std::nan(""), 0, "p"), ck::InvalidInput);
+  EXPECT_THROW(LazyKernel{}.read(INFINITY, "p"), ck::InvalidInput);
+  EXPECT_TRUE(LazyKernel::valid(Lazy(1e300)));
+  EXPECT_EQ(LazyKernel::to_double(Lazy(q(1, 3)), 0), 1.0 / 3.0);
+  EXPECT_EQ(LazyKernel::as_float(Lazy(0.5)), 0.5);
+  EXPECT_FALSE(LazyKernel::as_float(Lazy(q(1, 3))));
+  EXPECT_EQ(LazyKernel::exact_value(Lazy(q(-2, 7))), q(-2, 7));
+  const std::vector<LazyKernel::Point> ring = {
+      {Lazy(0.0), Lazy(0.0)}, {Lazy(q(1, 3)), Lazy(0.0)}, {Lazy(0.0), Lazy(q(1, 3))}};
+  EXPECT_EQ(LazyKernel::twice_area(ring), q(1, 9));
+  EXPECT_EQ(LazyKernel::area_sign(ring), 1);
+  static_assert(std::is_same_v<ck::KernelFor_t<Lazy>, LazyKernel>);
+}
