@@ -2,6 +2,7 @@
 #include "clipkit/core/lazy.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace clipkit {
 
@@ -67,38 +68,39 @@ void release_slow(Rep* r) {
 
 const Rational& force(const Rep* r) {
   if (const Rational* e = r->exact.load(std::memory_order_acquire)) return *e;
-  WorkStack<const Rep*> todo;
-  todo.push(r);
-  while (!todo.empty()) {
-    const Rep* x = todo.top();
+  WorkStack<const Rep*> pending;  // nodes whose value is still to compute
+  pending.push(r);
+  while (!pending.empty()) {
+    const Rep* x = pending.top();
     if (x->exact.load(std::memory_order_acquire)) {
-      todo.pop();
+      pending.pop();
       continue;
     }
     const auto kids = x->kids();
     bool ready = true;
     for (const Ref& k : kids)
       if (is_node(k.rep) && !k.rep->exact.load(std::memory_order_acquire)) {
-        todo.push(k.rep);
+        pending.push(k.rep);
         ready = false;
       }
     if (!ready) continue;
     // Every operand's value is known: compute this node's.
-    std::array<Rational, 8> doubles;
+    // (An inline double's rational is made only for the operands that are
+    // doubles.)
+    std::array<std::optional<Rational>, 8> doubles;
     std::array<const Rational*, 8> args{};
     for (std::size_t i = 0; i < kids.size(); ++i) {
       if (is_node(kids[i].rep)) {
         args[i] = kids[i].rep->exact.load(std::memory_order_acquire);
       } else {
-        doubles[i] = rational_from_double(kids[i].d);
-        args[i] = &doubles[i];
+        args[i] = &doubles[i].emplace(rational_from_double(kids[i].d));
       }
     }
     auto* v = new Rational(x->compute(args.data()));
     const Rational* expected = nullptr;
     if (!const_cast<Rep*>(x)->exact.compare_exchange_strong(expected, v, std::memory_order_acq_rel))
       delete v;  // another thread was first: same value
-    todo.pop();
+    pending.pop();
   }
   return *r->exact.load(std::memory_order_acquire);
 }
