@@ -11,7 +11,8 @@
 // and CGAL take the 8-gon as a polygon; GEOS ClipByRect has no convex form.
 //
 //   clipkit_<kernel>  clipkit::clip_polygon<K>(polygon, box): validates, then
-//                     clips; split mode (the default)
+//                     clips; split mode (the default); clipkit_lazy is the
+//                     lazy exact kernel (LazyKernel) on the input doubles
 //   clipper1          ClipperLib::Clipper intersection, coordinates x 2^16
 //   boost             boost::geometry::intersection(polygon, box, multi_polygon)
 //   geos_cliprect     GEOSClipByRect_r
@@ -22,8 +23,8 @@
 // FixedKernel::from_double(v, 16) (coordinates lie in [-300, 1300], so
 // |v| 2^16 < 2^27); Clipper1 gets the very same integers (v * 2^16 rounded to
 // nearest, ties to even). Exact kernel: the doubles as exact rationals. The
-// exact kernel and cgal_epeck are timed on the first 50 polygons only (they
-// are slow); the time reported is per polygon throughout (items = polygons).
+// exact and lazy kernels and cgal_epeck are timed on the first 50 polygons
+// only; the time reported is per polygon throughout (items = polygons).
 //
 // Cross-check (untimed, once per implementation, in its benchmark, before
 // timing): the total result area must agree with clipkit exact's over the same
@@ -66,6 +67,8 @@ using clipkit::Box2;
 using clipkit::ExactKernel;
 using clipkit::FixedKernel;
 using clipkit::FloatKernel;
+using clipkit::Lazy;
+using clipkit::LazyKernel;
 using clipkit::Polygon;
 using clipkit::Rational;
 
@@ -113,6 +116,12 @@ const std::vector<Polygon<Rational>>& exact_polygons() {
   return v;
 }
 
+// The lazy exact kernel: the doubles as lazy numbers (no node).
+const std::vector<Polygon<Lazy>>& lazy_polygons() {
+  static const auto v = convert<Lazy>([](double d) { return Lazy(d); });
+  return v;
+}
+
 // polygon_clip_convex's window: a regular 8-gon on the 2^-16 grid.
 const std::vector<clipkit::Point2<double>>& octagon() {
   static const std::vector<clipkit::Point2<double>> v = [] {
@@ -142,6 +151,11 @@ constexpr Box2<std::int32_t> kFixedWindow{
     static_cast<std::int32_t>(kStarWindow.ymin*(1 << kFracBits)),
     static_cast<std::int32_t>(kStarWindow.xmax*(1 << kFracBits)),
     static_cast<std::int32_t>(kStarWindow.ymax*(1 << kFracBits))};
+const Box2<Lazy>& lazy_window() {
+  static const Box2<Lazy> w{Lazy(kStarWindow.xmin), Lazy(kStarWindow.ymin), Lazy(kStarWindow.xmax),
+                            Lazy(kStarWindow.ymax)};
+  return w;
+}
 const Box2<Rational>& exact_window() {
   static const Box2<Rational> w{clipkit::rational_from_double(kStarWindow.xmin),
                                 clipkit::rational_from_double(kStarWindow.ymin),
@@ -167,6 +181,8 @@ const Box2<typename K::FT>& box_window() {
     return kFloatWindow;
   } else if constexpr (std::is_same_v<K, FixedKernel>) {
     return kFixedWindow;
+  } else if constexpr (std::is_same_v<K, LazyKernel>) {
+    return lazy_window();
   } else {
     return exact_window();
   }
@@ -179,6 +195,8 @@ const clipkit::ConvexWindow<K>& convex_window() {
     } else if constexpr (std::is_same_v<K, FixedKernel>) {
       return octagon_as<K>(
           [](double d) { return FixedKernel::from_double(d, kFracBits, "polygon_clip_convex"); });
+    } else if constexpr (std::is_same_v<K, LazyKernel>) {
+      return octagon_as<K>([](double d) { return Lazy(d); });
     } else {
       return octagon_as<K>([](double d) { return clipkit::rational_from_double(d); });
     }
@@ -345,6 +363,14 @@ std::vector<Impl> make_impls(const Workload& wl) {
              *w, "clipkit_exact",
              std::span<const Polygon<Rational>>(exact_polygons()).first(kSlowPolygons), 0);
        }},
+      // The lazy exact kernel on the same prefix as clipkit_exact and
+      // cgal_epeck; its area must equal the reference exactly.
+      {"clipkit_lazy", kSlowPolygons,
+       [w] {
+         return clipkit_impl<LazyKernel>(
+             *w, "clipkit_lazy",
+             std::span<const Polygon<Lazy>>(lazy_polygons()).first(kSlowPolygons), 0);
+       }},
       {"clipper1", kAll,
        [w] {
          auto a = w->convex ? make_clipper1_anchor(all_inputs(), octagon(), kFracBits)
@@ -385,7 +411,7 @@ std::vector<Impl> make_impls(const Workload& wl) {
        }},
   };
   if (!wl.convex) {
-    v.insert(v.begin() + 5, Impl{"geos_cliprect", kAll, [w] {
+    v.insert(v.begin() + 6, Impl{"geos_cliprect", kAll, [w] {
                                    return anchor_impl(
                                        *w, "geos_cliprect",
                                        std::shared_ptr<PolygonAnchor>(make_geos_anchor(

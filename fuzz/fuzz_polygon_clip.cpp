@@ -14,7 +14,9 @@
 //   - rectangle windows: the rectangle path == the convex path on
 //     as_convex_window(box) (split);
 //   - exact kernel: idempotence, clip(clip(P, W), W) == clip(P, W) for valid
-//     input, the same even-odd region for invalid input.
+//     input, the same even-odd region for invalid input; and its default
+//     route through the lazy exact kernel == eager rationals
+//     (PolygonClipOptions::lazy false), vertex for vertex.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -66,6 +68,17 @@ void fuzz_window(ckt::ByteReader& bytes, const Window& w) {
           return "rect " + ckt::text_of(fast) + "\n        convex " + ckt::text_of(convex);
         });
       }
+    }
+    if constexpr (ck::kEvaluatesLazily<K>) {
+      // The exact kernel clips through the lazy one by default: eager
+      // rationals give the very same pieces.
+      ck::PolygonClipOptions o;
+      o.mode = mode;
+      o.lazy = false;
+      const auto eager = ck::clip<typename K::FT, K>(p, w, o);
+      check.expect_true(fast == eager, m + ": through the lazy kernel == eager rationals", [&] {
+        return "lazy " + ckt::text_of(fast) + "\n        eager " + ckt::text_of(eager);
+      });
     }
     if constexpr (std::is_same_v<K, ck::ExactKernel>) {
       if (mode == PolygonClipMode::split) {

@@ -1,6 +1,8 @@
 // The lazy exact kernel (include/clipkit/core/lazy.hpp).
 #include "clipkit/core/lazy.hpp"
 
+#include "clipkit/core/gmp_memory.hpp"
+
 #include <algorithm>
 #include <optional>
 
@@ -241,6 +243,25 @@ int LazyKernel::area_sign(std::span<const Point> r) {
     for (const auto& p : r) d.push_back(dpt(p));
     return FloatKernel::area_sign(d);
   }
+  // Interval filter: the shoelace sum about a double origin near the ring
+  // (the first vertex's approximation), in certified interval arithmetic.
+  using namespace lazy_detail;
+  const auto origin = [](const Lazy& v) {
+    const double d = v.ref().d;
+    return std::isfinite(d) ? d : 0.0;
+  };
+  const Interval ox{origin(r[0].x), origin(r[0].x)}, oy{origin(r[0].y), origin(r[0].y)};
+  Interval sum{0, 0};
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = r[i];
+    const Point& b = r[i + 1 == n ? 0 : i + 1];
+    const Interval ax = sub(iv(a.x), ox), ay = sub(iv(a.y), oy);
+    const Interval bx = sub(iv(b.x), ox), by = sub(iv(b.y), oy);
+    sum = add(sum, sub(mul(ax, by), mul(ay, bx)));
+  }
+  if (sum.lo > 0) return 1;
+  if (sum.hi < 0) return -1;
   return sgn(twice_area(r));
 }
 
@@ -293,18 +314,20 @@ LazyKernel::Point LazyKernel::intersect_lines(const Point& p, const Point& q, co
   const Interval hx = hull(p.x, q.x), hy = hull(p.y, q.y);
   const Interval x = within(add(iv(p.x), mul(t, sub(iv(q.x), iv(p.x)))), hx.lo, hx.hi);
   const Interval y = within(add(iv(p.y), mul(t, sub(iv(q.y), iv(p.y)))), hy.lo, hy.hi);
-  const std::array<const Lazy*, 8> ops{&p.x, &p.y, &q.x, &q.y, &a.x, &a.y, &b.x, &b.y};
-  return {Lazy::node<8>(ops, x,
-                        [](const Rational* const* v) {
-                          return ExactKernel::intersect_lines(exact_point(v, 0), exact_point(v, 2),
-                                                              exact_point(v, 4), exact_point(v, 6))
-                              .x;
-                        }),
-          Lazy::node<8>(ops, y, [](const Rational* const* v) {
-            return ExactKernel::intersect_lines(exact_point(v, 0), exact_point(v, 2),
-                                                exact_point(v, 4), exact_point(v, 6))
-                .y;
-          })};
+  // The exact kernel's formula, p + t (q - p) with t = param_line(p, q, a,
+  // b), as three nodes: t, and each coordinate from t, so that forcing both
+  // coordinates computes t once (rationals are canonical: the same values).
+  const Lazy tn = Lazy::node<8>(
+      {&p.x, &p.y, &q.x, &q.y, &a.x, &a.y, &b.x, &b.y}, t, [](const Rational* const* v) {
+        return ExactKernel::param_line(exact_point(v, 0), exact_point(v, 2), exact_point(v, 4),
+                                       exact_point(v, 6));
+      });
+  const auto at = [](const Rational* const* v) {
+    Rational r = *v[0] + *v[2] * (*v[1] - *v[0]);
+    gmp_memory::check();
+    return r;
+  };
+  return {Lazy::node<3>({&p.x, &q.x, &tn}, x, at), Lazy::node<3>({&p.y, &q.y, &tn}, y, at)};
 }
 
 Lazy LazyKernel::param_line(const Point& p, const Point& q, const Point& a, const Point& b) {

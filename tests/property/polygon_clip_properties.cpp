@@ -9,6 +9,8 @@
 #include <rapidcheck/gtest.h>
 
 #include "clipkit/clip/simple_rings.hpp"
+#include "clipkit/core/lazy.hpp"
+#include "clipkit/io/convert.hpp"
 #include "clipkit/testing/polygon_contracts.hpp"
 #include "clipkit/testing/polygon_generators.hpp"
 
@@ -551,6 +553,96 @@ void raw_is_the_pipeline() {
   }
 }
 
+// ---- the lazy exact kernel against the eager one ----
+
+ck::Box2<ck::Lazy> lazy_window(const ck::Box2<ER>& w) {
+  return {ck::Lazy(w.xmin), ck::Lazy(w.ymin), ck::Lazy(w.xmax), ck::Lazy(w.ymax)};
+}
+ck::ConvexWindow<ck::LazyKernel> lazy_window(const ck::ConvexWindow<ck::ExactKernel>& w) {
+  std::vector<ck::Point2<ck::Lazy>> ring;
+  for (const auto& v : w.vertices()) ring.push_back({ck::Lazy(v.x), ck::Lazy(v.y)});
+  return ck::ConvexWindow<ck::LazyKernel>::make(ring);
+}
+template <ck::Kernel K>
+ck::Box2<ER> exact_window_of(const ck::Box2<typename K::FT>& w) {
+  return ckt::exact_of<K>(w);
+}
+template <ck::Kernel K>
+ck::ConvexWindow<ck::ExactKernel> exact_window_of(const ck::ConvexWindow<K>& w) {
+  return ck::ConvexWindow<ck::ExactKernel>::make(ckt::exact_window<K>(w));
+}
+
+// The lazy exact kernel clips as the eager one (the exact kernel with
+// PolygonClipOptions::lazy false), and so does the exact kernel's default
+// route through it: the same path and the same pieces, vertex for vertex
+// (exact values), in both modes, and the same
+// answers from the simple-ring and validity tests on those results. Input:
+// polygons drawn by kernel K (doubles: every lazy input value a double;
+// rationals: some of them leaves), then the lazy split pieces clipped again
+// by a second window (input whose values are constructions, nodes of the
+// DAG), against the eager pieces clipped by the same window.
+template <ck::Kernel K, class WG>
+void lazy_equals_eager() {
+  const auto w = WG::template gen<K>();
+  const auto p = *ckt::gen_polygons<K>(ckt::exact_window<K>(w));
+  const auto ew = exact_window_of<K>(w);
+  const auto lw = lazy_window(ew);
+  const EMP ep = ck::io::exact(K{}, p);
+  const auto lp = ck::io::to_kernel(ck::LazyKernel{}, ep);
+  const auto exact_of_lazy = [](const ck::MultiPolygon<ck::Lazy>& mp) {
+    return ck::io::exact(ck::LazyKernel{}, mp);
+  };
+  EMP split;
+  ck::MultiPolygon<ck::Lazy> lazy_split;
+  for (auto mode : {PolygonClipMode::split, PolygonClipMode::raw}) {
+    for (std::size_t m = 0; m < ep.size(); ++m) {  // member by member: the path of each
+      ck::PolygonPath pe{}, pl{}, pr{};
+      PolygonClipOptions o;
+      o.mode = mode;
+      o.path = &pl;
+      const auto l = ck::clip<ck::Lazy, ck::LazyKernel>(lp[m], lw, o);
+      o.path = &pr;
+      const auto routed = ck::clip<ER, ck::ExactKernel>(ep[m], ew, o);  // through LazyKernel
+      o.lazy = false;
+      o.path = &pe;
+      const auto e = ck::clip<ER, ck::ExactKernel>(ep[m], ew, o);
+      RC_ASSERT(pe == pl);
+      RC_ASSERT(pe == pr);
+      expect_same(ep, e, exact_of_lazy(l), "lazy != eager (one member)");
+      expect_same(ep, e, routed, "exact kernel through the lazy one != eager (one member)");
+      RC_ASSERT(ck::rings_are_simple<ck::LazyKernel>(l) ==
+                ck::rings_are_simple<ck::ExactKernel>(e));
+      RC_ASSERT(ck::is_valid_polygon_set<ck::LazyKernel>(l) ==
+                ck::is_valid_polygon_set<ck::ExactKernel>(e));
+    }
+    PolygonClipOptions eager;
+    eager.mode = mode;
+    eager.lazy = false;
+    const auto e = ck::clip<ER, ck::ExactKernel>(ep, ew, eager);
+    const auto l = run<ck::LazyKernel>(lp, lw, mode);
+    expect_same(ep, e, exact_of_lazy(l), "lazy != eager (all members)");
+    expect_same(ep, e, run<ck::ExactKernel>(ep, ew, mode),
+                "exact kernel through the lazy one != eager (all members)");
+    if (mode == PolygonClipMode::split) {
+      split = e;
+      lazy_split = l;
+    }
+  }
+  // Constructed input: the pieces again, against a second window.
+  const auto w2 = WG::template gen<K>();
+  const auto ew2 = exact_window_of<K>(w2);
+  for (auto mode : {PolygonClipMode::split, PolygonClipMode::raw}) {
+    PolygonClipOptions eager;
+    eager.mode = mode;
+    eager.lazy = false;
+    const auto e = ck::clip<ER, ck::ExactKernel>(split, ew2, eager);
+    const auto l = run<ck::LazyKernel>(lazy_split, lazy_window(ew2), mode);
+    expect_same(split, e, exact_of_lazy(l), "lazy != eager (constructed input)");
+    RC_ASSERT(ck::is_valid_polygon_set<ck::LazyKernel>(l) ==
+              ck::is_valid_polygon_set<ck::ExactKernel>(e));
+  }
+}
+
 }  // namespace
 
 #define CLIPKIT_POLYGON_PROPS(NAME)                    \
@@ -665,4 +757,17 @@ RC_GTEST_PROP(PolygonClip, kernels_agree_on_grid_input_box, ()) {
 }
 RC_GTEST_PROP(PolygonClip, kernels_agree_on_grid_input_convex, ()) {
   kernels_agree_on_grid_input<ConvexWindowGen>();
+}
+
+RC_GTEST_PROP(PolygonClipLazy, lazy_equals_eager_exact_box, ()) {
+  lazy_equals_eager<ck::ExactKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipLazy, lazy_equals_eager_exact_convex, ()) {
+  lazy_equals_eager<ck::ExactKernel, ConvexWindowGen>();
+}
+RC_GTEST_PROP(PolygonClipLazy, lazy_equals_eager_float_box, ()) {
+  lazy_equals_eager<ck::FloatKernel, BoxWindow>();
+}
+RC_GTEST_PROP(PolygonClipLazy, lazy_equals_eager_float_convex, ()) {
+  lazy_equals_eager<ck::FloatKernel, ConvexWindowGen>();
 }

@@ -70,6 +70,7 @@
 
 #include "clipkit/core/fill_rule.hpp"
 #include "clipkit/core/kernel.hpp"
+#include "clipkit/core/lazy.hpp"
 #include "clipkit/core/polygon.hpp"
 
 namespace clipkit {
@@ -134,6 +135,14 @@ template <Kernel K>
 BooleanResult<typename K::FT> boolean_op(BooleanOp op, const MultiPolygon<typename K::FT>& subject,
                                          const MultiPolygon<typename K::FT>& clip,
                                          const BooleanOptions& opts = {});
+
+// The lazy exact kernel (core/lazy.hpp): for now the exact kernel's
+// operation on the exact values of the operands, the result read back as
+// lazy numbers (the same polygons, vertex for vertex).
+template <>
+BooleanResult<Lazy> boolean_op<LazyKernel>(BooleanOp op, std::span<const Ring<Lazy>> subject,
+                                           std::span<const Ring<Lazy>> clip,
+                                           const BooleanOptions& opts);
 
 // The same with the kernel deduced from the coordinates (KernelFor_t:
 // double -> float, std::int32_t -> fixed, Rational -> exact), e.g.

@@ -98,6 +98,11 @@ struct PolygonClipOptions {
   // Split mode: the caller vouches that the rings are simple and meet
   // nowhere, so the pieces' validity test is skipped (see Input above).
   bool assume_simple = false;
+  // Exact kernel: evaluate through the lazy exact kernel (core/lazy.hpp:
+  // decisions on filtered doubles, rationals only where a filter cannot
+  // decide); the result is the same, vertex for vertex. false: eager
+  // rationals throughout (the tests compare the two).
+  bool lazy = true;
 };
 
 // Validation of a polygon's coordinates for kernel K (what, where, why).
@@ -180,12 +185,29 @@ int scale_for_union(MultiPolygon<typename K::FT>& pieces);
 CLIPKIT_EXTERN_POLYGON_CLIP(FloatKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(FixedKernel)
 CLIPKIT_EXTERN_POLYGON_CLIP(ExactKernel)
+CLIPKIT_EXTERN_POLYGON_CLIP(LazyKernel)
 #undef CLIPKIT_EXTERN_POLYGON_CLIP
 
 namespace detail {
+// The exact kernel's polygons and members clipped through the lazy exact
+// kernel (PolygonClipOptions::lazy; src/clip/polygon_clip_lazy.cpp).
+MultiPolygon<Rational> clip_polygon_lazy(const Polygon<Rational>& p, const Box2<Rational>& w,
+                                         const PolygonClipOptions& opt);
+MultiPolygon<Rational> clip_polygon_lazy(const Polygon<Rational>& p,
+                                         const ConvexWindow<ExactKernel>& w,
+                                         const PolygonClipOptions& opt);
+MultiPolygon<Rational> clip_each_lazy(const MultiPolygon<Rational>& mp, const Box2<Rational>& w,
+                                      const PolygonClipOptions& opt);
+MultiPolygon<Rational> clip_each_lazy(const MultiPolygon<Rational>& mp,
+                                      const ConvexWindow<ExactKernel>& w,
+                                      const PolygonClipOptions& opt);
+
 template <Kernel K, class Window>
 MultiPolygon<typename K::FT> clip_each(const MultiPolygon<typename K::FT>& mp, const Window& window,
                                        const PolygonClipOptions& opt) {
+  if constexpr (kEvaluatesLazily<K>) {
+    if (opt.lazy) return clip_each_lazy(mp, window, opt);
+  }
   PolygonClipOptions o = opt;
   o.path = nullptr;
   auto each = [&] {

@@ -24,6 +24,7 @@
 
 #include <span>
 
+#include "clipkit/core/lazy.hpp"
 #include "clipkit/core/polygon.hpp"
 
 namespace clipkit {
@@ -56,6 +57,7 @@ void set_simple_rings_method(SimpleRingsMethod m);
 CLIPKIT_EXTERN_SIMPLE_RINGS(FloatKernel)
 CLIPKIT_EXTERN_SIMPLE_RINGS(FixedKernel)
 CLIPKIT_EXTERN_SIMPLE_RINGS(ExactKernel)
+CLIPKIT_EXTERN_SIMPLE_RINGS(LazyKernel)
 #undef CLIPKIT_EXTERN_SIMPLE_RINGS
 
 }  // namespace clipkit

@@ -20,10 +20,15 @@
 // results may cross threads) and released and evaluated without recursion,
 // so a deep chain of constructions cannot overflow the stack.
 //
-// Scope (first step): the line clippers (Cohen-Sutherland, Liang-Barsky,
-// Cyrus-Beck, homogeneous) are instantiated for LazyKernel. The homogeneous
-// constructions (hpoint, hparam) and the in-circle / crossing-side
-// predicates off the double fast path are evaluated eagerly in rationals.
+// Scope: the line clippers (Cohen-Sutherland, Liang-Barsky, Cyrus-Beck,
+// homogeneous), the polygon clipper (rectangle and convex windows, split and
+// raw modes) with its simple-ring and validity tests, are instantiated for
+// LazyKernel; the exact kernel's polygon clipping runs through it
+// (kEvaluatesLazily). boolean_op<LazyKernel> (the polygon clipper's route
+// for rings that cross) is the exact kernel's on the exact values. The
+// homogeneous constructions (hpoint, hparam) and the in-circle /
+// crossing-side predicates off the double fast path are evaluated eagerly
+// in rationals.
 #pragma once
 
 #include <array>
@@ -445,5 +450,14 @@ template <>
 struct KernelFor<Lazy> {
   using type = LazyKernel;
 };
+
+// Kernels whose algorithms evaluate through LazyKernel where one is
+// instantiated for it (the input read as lazy numbers, the result's exact
+// values returned: the same result, vertex for vertex): the exact kernel.
+// Such an algorithm's options say where (PolygonClipOptions::lazy).
+template <class K>
+inline constexpr bool kEvaluatesLazily = false;
+template <>
+inline constexpr bool kEvaluatesLazily<ExactKernel> = true;
 
 }  // namespace clipkit
