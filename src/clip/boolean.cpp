@@ -852,40 +852,6 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op, const MultiPolygon<typena
                        std::span<const Ring<typename K::FT>>(b), opts);
 }
 
-template <>
-BooleanResult<Lazy> boolean_op<LazyKernel>(BooleanOp op, std::span<const Ring<Lazy>> subject,
-                                           std::span<const Ring<Lazy>> clip,
-                                           const BooleanOptions& opts) {
-  const auto exact = [](std::span<const Ring<Lazy>> rings) {
-    std::vector<Ring<Rational>> out(rings.size());
-    for (std::size_t r = 0; r < rings.size(); ++r) {
-      out[r].reserve(rings[r].size());
-      for (const auto& p : rings[r]) out[r].push_back({p.x.exact(), p.y.exact()});
-    }
-    return out;
-  };
-  const auto a = exact(subject), b = exact(clip);
-  BooleanResult<Rational> e = boolean_op<ExactKernel>(op, std::span<const Ring<Rational>>(a),
-                                                      std::span<const Ring<Rational>>(b), opts);
-  const auto lazy = [](const Ring<Rational>& ring) {
-    Ring<Lazy> out;
-    out.reserve(ring.size());
-    for (const auto& p : ring) out.push_back({Lazy(p.x), Lazy(p.y)});
-    return out;
-  };
-  BooleanResult<Lazy> out;
-  out.polygons.reserve(e.polygons.size());
-  for (const auto& p : e.polygons) {
-    std::vector<Ring<Lazy>> holes;
-    for (std::size_t r = 1; r < p.num_rings(); ++r) holes.push_back(lazy(p.ring(r)));
-    out.polygons.emplace_back(lazy(p.ring(0)), std::move(holes));
-  }
-  out.parent = std::move(e.parent);
-  out.parent_hole = std::move(e.parent_hole);
-  out.path = e.path;
-  return out;
-}
-
 // ---------------------------------------------------------------------------
 // Polylines against a region (exact, then rounded).
 // ---------------------------------------------------------------------------
@@ -1015,8 +981,5 @@ CLIPKIT_BOOLEAN_INSTANTIATE(FloatKernel)
 CLIPKIT_BOOLEAN_INSTANTIATE(FixedKernel)
 CLIPKIT_BOOLEAN_INSTANTIATE(ExactKernel)
 #undef CLIPKIT_BOOLEAN_INSTANTIATE
-template BooleanResult<Lazy> boolean_op<LazyKernel>(BooleanOp, const MultiPolygon<Lazy>&,
-                                                    const MultiPolygon<Lazy>&,
-                                                    const BooleanOptions&);
 
 }  // namespace clipkit

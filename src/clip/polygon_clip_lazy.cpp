@@ -8,46 +8,18 @@ namespace clipkit {
 
 namespace {
 // The exact kernel's geometry as lazy numbers and back (kEvaluatesLazily).
-Ring<Lazy> lazy_of(const Ring<Rational>& r) {
-  Ring<Lazy> out;
-  out.reserve(r.size());
-  for (const auto& p : r) out.push_back({Lazy(p.x), Lazy(p.y)});
-  return out;
-}
-Polygon<Lazy> lazy_of(const Polygon<Rational>& p) {
-  std::vector<Ring<Lazy>> holes;
-  holes.reserve(p.holes().size());
-  for (const auto& h : p.holes()) holes.push_back(lazy_of(h));
-  return Polygon<Lazy>(lazy_of(p.outer()), std::move(holes));
-}
-MultiPolygon<Lazy> lazy_of(const MultiPolygon<Rational>& mp) {
-  MultiPolygon<Lazy> out;
-  out.reserve(mp.size());
-  for (const auto& p : mp) out.push_back(lazy_of(p));
-  return out;
+template <class G>
+auto lazy_of(const G& g) {
+  return map_points(g, lazy_point);
 }
 Box2<Lazy> lazy_of(const Box2<Rational>& b) {
   return {Lazy(b.xmin), Lazy(b.ymin), Lazy(b.xmax), Lazy(b.ymax)};
 }
 ConvexWindow<LazyKernel> lazy_of(const ConvexWindow<ExactKernel>& w) {
-  return ConvexWindow<LazyKernel>::make(lazy_of(Ring<Rational>(w.vertices())));
-}
-Ring<Rational> exact_of(const Ring<Lazy>& r) {
-  Ring<Rational> out;
-  out.reserve(r.size());
-  for (const auto& p : r) out.push_back({p.x.exact(), p.y.exact()});
-  return out;
+  return ConvexWindow<LazyKernel>::make(map_points(w.vertices(), lazy_point));
 }
 MultiPolygon<Rational> exact_of(const MultiPolygon<Lazy>& mp) {
-  MultiPolygon<Rational> out;
-  out.reserve(mp.size());
-  for (const auto& p : mp) {
-    std::vector<Ring<Rational>> holes;
-    holes.reserve(p.holes().size());
-    for (const auto& h : p.holes()) holes.push_back(exact_of(h));
-    out.emplace_back(exact_of(p.outer()), std::move(holes));
-  }
-  return out;
+  return map_points(mp, exact_point);
 }
 }  // namespace
 

@@ -133,9 +133,6 @@ Point2<Rational> exact_point(const Rational* const* a, int i) {
 Point2<double> dpt(const LazyKernel::Point& p) {
   return {p.x.approx(), p.y.approx()};
 }
-Point2<Rational> qpt(const LazyKernel::Point& p) {
-  return {p.x.exact(), p.y.exact()};
-}
 
 // [v - e, v + e] with each bound one double outward (their own rounding).
 Interval around(double v, double e) {
@@ -221,13 +218,14 @@ int LazyKernel::orient_crossing(const Point& a0, const Point& a1, const Point& b
   if (all_float(
           {&a0.x, &a0.y, &a1.x, &a1.y, &b0.x, &b0.y, &b1.x, &b1.y, &c0.x, &c0.y, &c1.x, &c1.y}))
     return FloatKernel::orient_crossing(dpt(a0), dpt(a1), dpt(b0), dpt(b1), dpt(c0), dpt(c1));
-  return ExactKernel::orient_crossing(qpt(a0), qpt(a1), qpt(b0), qpt(b1), qpt(c0), qpt(c1));
+  return ExactKernel::orient_crossing(exact_point(a0), exact_point(a1), exact_point(b0),
+                                      exact_point(b1), exact_point(c0), exact_point(c1));
 }
 
 int LazyKernel::incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
   if (all_float({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y, &d.x, &d.y}))
     return FloatKernel::incircle(dpt(a), dpt(b), dpt(c), dpt(d));
-  return ExactKernel::incircle(qpt(a), qpt(b), qpt(c), qpt(d));
+  return ExactKernel::incircle(exact_point(a), exact_point(b), exact_point(c), exact_point(d));
 }
 
 Rational LazyKernel::twice_area(std::span<const Point> r) {

@@ -608,6 +608,7 @@ void lazy_equals_eager() {
       const auto e = ck::clip<ER, ck::ExactKernel>(ep[m], ew, o);
       RC_ASSERT(pe == pl);
       RC_ASSERT(pe == pr);
+      if (mode == PolygonClipMode::split) RC_TAG(std::string(ck::to_string(pe)));
       expect_same(ep, e, exact_of_lazy(l), "lazy != eager (one member)");
       expect_same(ep, e, routed, "exact kernel through the lazy one != eager (one member)");
       RC_ASSERT(ck::rings_are_simple<ck::LazyKernel>(l) ==

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "clipkit/clip/boolean.hpp"
 #include "clipkit/clip/line_clip.hpp"
 #include "clipkit/core/lazy.hpp"
 
@@ -178,4 +179,38 @@ TEST(Lazy, KernelValidationAndConversions) {
   EXPECT_EQ(LazyKernel::twice_area(ring), q(1, 9));
   EXPECT_EQ(LazyKernel::area_sign(ring), 1);
   static_assert(std::is_same_v<ck::KernelFor_t<Lazy>, LazyKernel>);
+}
+
+// boolean_op<LazyKernel> (both overloads) is the exact kernel's operation:
+// the same polygons, nesting and path, on rings whose crossings are
+// rationals (1/3 steps) and with a hole.
+TEST(Lazy, BooleanOperationsEqualTheExactKernels) {
+  using ER = ck::Ring<Rational>;
+  const ER a = {{q(0, 1), q(0, 1)}, {q(3, 1), q(0, 1)}, {q(3, 1), q(3, 1)}, {q(0, 1), q(3, 1)}};
+  const ER hole = {{q(1, 1), q(1, 1)}, {q(1, 1), q(2, 1)}, {q(2, 1), q(2, 1)}, {q(2, 1), q(1, 1)}};
+  const ER b = {{q(1, 3), q(-1, 1)}, {q(4, 1), q(7, 3)}, {q(-1, 1), q(5, 2)}};
+  const ck::MultiPolygon<Rational> ea = {ck::Polygon<Rational>(a, {hole})};
+  const ck::MultiPolygon<Rational> eb = {ck::Polygon<Rational>(b)};
+  const auto la = ck::map_points(ea, ck::lazy_point), lb = ck::map_points(eb, ck::lazy_point);
+  for (const bool convex : {true, false})  // the triangle takes the convex path unless told not to
+    for (const auto op : {ck::BooleanOp::intersection, ck::BooleanOp::union_,
+                          ck::BooleanOp::difference, ck::BooleanOp::xor_}) {
+      ck::BooleanOptions o;
+      o.convex_fast_path = convex;
+      const auto e = ck::boolean_op<ck::ExactKernel>(op, ea, eb, o);
+      const auto l = ck::boolean_op<LazyKernel>(op, la, lb, o);
+      EXPECT_EQ(ck::map_points(l.polygons, ck::exact_point), e.polygons) << ck::to_string(op);
+      EXPECT_EQ(l.parent, e.parent);
+      EXPECT_EQ(l.parent_hole, e.parent_hole);
+      EXPECT_EQ(l.path, e.path);
+      if (!convex) {
+        EXPECT_EQ(e.path, ck::BooleanPath::general);
+      }
+      const std::vector<ck::Ring<Lazy>> ra = {la[0].outer(), la[0].holes()[0]},
+                                        rb = {lb[0].outer()};
+      const auto r = ck::boolean_op<LazyKernel>(op, std::span<const ck::Ring<Lazy>>(ra),
+                                                std::span<const ck::Ring<Lazy>>(rb), o);
+      EXPECT_EQ(ck::map_points(r.polygons, ck::exact_point), e.polygons) << ck::to_string(op);
+      EXPECT_EQ(r.path, e.path);
+    }
 }

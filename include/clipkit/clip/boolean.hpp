@@ -136,12 +136,16 @@ BooleanResult<typename K::FT> boolean_op(BooleanOp op, const MultiPolygon<typena
                                          const MultiPolygon<typename K::FT>& clip,
                                          const BooleanOptions& opts = {});
 
-// The lazy exact kernel (core/lazy.hpp): for now the exact kernel's
-// operation on the exact values of the operands, the result read back as
-// lazy numbers (the same polygons, vertex for vertex).
+// The lazy exact kernel (core/lazy.hpp; src/clip/boolean_lazy.cpp): for now
+// the exact kernel's operation on the exact values of the operands, the
+// result read back as lazy numbers (the same polygons, vertex for vertex).
 template <>
 BooleanResult<Lazy> boolean_op<LazyKernel>(BooleanOp op, std::span<const Ring<Lazy>> subject,
                                            std::span<const Ring<Lazy>> clip,
+                                           const BooleanOptions& opts);
+template <>
+BooleanResult<Lazy> boolean_op<LazyKernel>(BooleanOp op, const MultiPolygon<Lazy>& subject,
+                                           const MultiPolygon<Lazy>& clip,
                                            const BooleanOptions& opts);
 
 // The same with the kernel deduced from the coordinates (KernelFor_t:

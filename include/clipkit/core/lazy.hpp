@@ -451,6 +451,14 @@ struct KernelFor<Lazy> {
   using type = LazyKernel;
 };
 
+// A point of rationals as lazy numbers, and a lazy point's exact value.
+inline Point2<Lazy> lazy_point(const Point2<Rational>& p) {
+  return {Lazy(p.x), Lazy(p.y)};
+}
+inline Point2<Rational> exact_point(const Point2<Lazy>& p) {
+  return {p.x.exact(), p.y.exact()};
+}
+
 // Kernels whose algorithms evaluate through LazyKernel where one is
 // instantiated for it (the input read as lazy numbers, the result's exact
 // values returned: the same result, vertex for vertex): the exact kernel.

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "clipkit/core/kernel.hpp"
@@ -97,6 +98,34 @@ class Polygon {
 
 template <class T>
 using MultiPolygon = std::vector<Polygon<T>>;
+
+// Geometry with every point replaced by f(point); f may change the
+// coordinate type (a kernel's points to exact rationals, rationals to lazy
+// numbers). Rings, polygons (outer ring, then holes) and multipolygons keep
+// their structure.
+template <class T, class F>
+auto map_points(const std::vector<Point2<T>>& r, F&& f) {
+  std::vector<decltype(f(r.front()))> out;
+  out.reserve(r.size());
+  for (const auto& p : r) out.push_back(f(p));
+  return out;
+}
+template <class T, class F>
+auto map_points(const Polygon<T>& p, F&& f) {
+  using U = decltype(f(std::declval<const Point2<T>&>()).x);
+  std::vector<Ring<U>> holes;
+  holes.reserve(p.holes().size());
+  for (const auto& h : p.holes()) holes.push_back(map_points(h, f));
+  return Polygon<U>(map_points(p.outer(), f), std::move(holes));
+}
+template <class T, class F>
+auto map_points(const MultiPolygon<T>& mp, F&& f) {
+  using U = decltype(f(std::declval<const Point2<T>&>()).x);
+  MultiPolygon<U> out;
+  out.reserve(mp.size());
+  for (const auto& p : mp) out.push_back(map_points(p, f));
+  return out;
+}
 
 // ---------------------------------------------------------------------------
 // Exact area.

@@ -62,10 +62,7 @@ Point2<typename K::FT> to_kernel(const K& k, const Point2<double>& p, std::strin
 template <Kernel K, class T>
 clipkit::Ring<typename K::FT> to_kernel(const K& k, const std::vector<Point2<T>>& r,
                                         std::string_view where = {}) {
-  clipkit::Ring<typename K::FT> out;
-  out.reserve(r.size());
-  for (const auto& p : r) out.push_back(to_kernel(k, p, where));
-  return out;
+  return map_points(r, [&](const Point2<T>& p) { return to_kernel(k, p, where); });
 }
 template <Kernel K, class T>
 std::vector<clipkit::Ring<typename K::FT>> to_kernel(const K& k,
@@ -79,18 +76,12 @@ std::vector<clipkit::Ring<typename K::FT>> to_kernel(const K& k,
 
 template <Kernel K, class T>
 Polygon<typename K::FT> to_kernel(const K& k, const Polygon<T>& p, std::string_view where = {}) {
-  std::vector<clipkit::Ring<typename K::FT>> holes;
-  holes.reserve(p.holes().size());
-  for (const auto& h : p.holes()) holes.push_back(to_kernel(k, h, where));
-  return Polygon<typename K::FT>(to_kernel(k, p.outer(), where), std::move(holes));
+  return map_points(p, [&](const Point2<T>& q) { return to_kernel(k, q, where); });
 }
 template <Kernel K, class T>
 MultiPolygon<typename K::FT> to_kernel(const K& k, const MultiPolygon<T>& mp,
                                        std::string_view where = {}) {
-  MultiPolygon<typename K::FT> out;
-  out.reserve(mp.size());
-  for (const auto& p : mp) out.push_back(to_kernel(k, p, where));
-  return out;
+  return map_points(mp, [&](const Point2<T>& q) { return to_kernel(k, q, where); });
 }
 template <Kernel K, class T>
 Box2<typename K::FT> to_kernel(const K& k, const Box2<T>& b, std::string_view where = {}) {
@@ -100,24 +91,13 @@ Box2<typename K::FT> to_kernel(const K& k, const Box2<T>& b, std::string_view wh
 
 // --- kernel geometry to numbers ---------------------------------------------
 
-namespace detail {
-// Each point of r through f.
-template <class T, class F>
-auto map_points(const std::vector<Point2<T>>& r, F f) {
-  std::vector<decltype(f(r.front()))> out;
-  out.reserve(r.size());
-  for (const auto& p : r) out.push_back(f(p));
-  return out;
-}
-}  // namespace detail
-
 template <Kernel K>
 Point2<Rational> exact(const K& k, const Point2<typename K::FT>& p) {
   return {k.value(p.x), k.value(p.y)};
 }
 template <Kernel K>
 std::vector<Point2<Rational>> exact(const K& k, const std::vector<Point2<typename K::FT>>& r) {
-  return detail::map_points(r, [&](const auto& p) { return exact(k, p); });
+  return map_points(r, [&](const auto& p) { return exact(k, p); });
 }
 template <Kernel K>
 std::vector<std::vector<Point2<Rational>>> exact(
@@ -129,15 +109,7 @@ std::vector<std::vector<Point2<Rational>>> exact(
 }
 template <Kernel K>
 MultiPolygon<Rational> exact(const K& k, const MultiPolygon<typename K::FT>& mp) {
-  MultiPolygon<Rational> out;
-  out.reserve(mp.size());
-  for (const auto& p : mp) {
-    std::vector<clipkit::Ring<Rational>> holes;
-    holes.reserve(p.holes().size());
-    for (const auto& h : p.holes()) holes.push_back(exact(k, h));
-    out.emplace_back(exact(k, p.outer()), std::move(holes));
-  }
-  return out;
+  return map_points(mp, [&](const auto& p) { return exact(k, p); });
 }
 
 template <Kernel K>
@@ -146,7 +118,7 @@ Point2<double> approx(const K& k, const Point2<typename K::FT>& p) {
 }
 template <Kernel K>
 std::vector<Point2<double>> approx(const K& k, const std::vector<Point2<typename K::FT>>& r) {
-  return detail::map_points(r, [&](const auto& p) { return approx(k, p); });
+  return map_points(r, [&](const auto& p) { return approx(k, p); });
 }
 
 // --- text -------------------------------------------------------------------
