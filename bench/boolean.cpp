@@ -29,7 +29,8 @@
 // area of its result against the exact area of the region, which is
 // clipkit_exact's result (computed once per workload, in the first check
 // that needs it). clipkit_exact is not run on the random workloads with
-// N = 5000 (stopped unfinished after 289 s CPU at 6.4 GB resident;
+// N = 5000 (random/5000/evenodd: 58-79 s CPU at 8.2 GB resident per call
+// since issue 16 step 4, unfinished after 289 s before;
 // CLIPKIT_BENCH_BOOLEAN_EXACT5000=1 runs it): there the reference is
 // clipkit_float's area, within its own snap-rounding bound of the exact one,
 // and every tolerance below grows by that bound. Tolerances:
@@ -327,8 +328,8 @@ double float_grid(const Data& d) {
 }
 
 // clipkit_exact runs on every workload but the random ones with N = 5000
-// (boolean_random/5000/evenodd: stopped after 289 s CPU, 11 min wall, at
-// 6.4 GB resident, unfinished), unless CLIPKIT_BENCH_BOOLEAN_EXACT5000=1.
+// (boolean_random/5000/evenodd: 58-79 s CPU and 8.2 GB resident per call),
+// unless CLIPKIT_BENCH_BOOLEAN_EXACT5000=1.
 bool exact_runs(const WorkloadDef& w) {
   return w.kind == Kind::star || w.n < 5'000 || env_is_1("CLIPKIT_BENCH_BOOLEAN_EXACT5000");
 }
@@ -621,8 +622,8 @@ void register_boolean() {
       std::string skip;
       if (n == "clipkit_exact" && !exact_runs(w))
         skip =
-            "not run by default: on boolean_random/5000/evenodd it was stopped unfinished after "
-            "289 s CPU (11 min wall) at 6.4 GB resident; set CLIPKIT_BENCH_BOOLEAN_EXACT5000=1";
+            "not run by default: on boolean_random/5000/evenodd one call takes 58-79 s CPU "
+            "at 8.2 GB resident; set CLIPKIT_BENCH_BOOLEAN_EXACT5000=1";
       if (w.kind == Kind::random_scale1 && !slow)
         skip =
             "not run by default: Clipper1 alone takes about 210 s per call at scale 1; set "

@@ -1,9 +1,11 @@
 // Out-of-line constructions of the three kernels.
 #include "clipkit/core/kernel.hpp"
 
+#include <cmath>
 #include <utility>
 
 #include "clipkit/core/gmp_memory.hpp"
+#include "clipkit/core/homogeneous.hpp"
 
 namespace clipkit {
 
@@ -268,6 +270,12 @@ Rational make_ratio(const mpz_class& num, const mpz_class& den, mp_bitcnt_t shif
 }
 
 }  // namespace
+
+void ExactKernel::approx_with_error(const Rational& v, double& d, double& e) {
+  if (small_ratio_to_double(v, d, e)) return;  // e = 2^-50 |d| (3 roundings)
+  d = v.get_d();  // truncated: |v - d| < ulp(d), plus the subnormal range
+  e = std::fabs(d) * 0x1p-50 + 0x1p-1020;
+}
 
 Rational ExactKernel::coord_at(const Rational& u1, const Rational& v1, const Rational& u2,
                                const Rational& v2, const Rational& u) {

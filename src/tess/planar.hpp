@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory_resource>
 #include <numeric>
@@ -28,6 +29,7 @@
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/core/fill_rule.hpp"
+#include "clipkit/core/homogeneous.hpp"
 #include "clipkit/core/kernel.hpp"
 #include "clipkit/core/polygon.hpp"
 #include "clipkit/core/rational.hpp"
@@ -379,15 +381,24 @@ class Orienter<ExactKernel> {
     approx_.resize(pts.size());
     err_.resize(pts.size());
     dyadic_.resize(pts.size());
+    hom_.resize(pts.size());
+    has_hom_.resize(pts.size());
+    // Small numerators and denominators (crossings of integer segments):
+    // from their limbs (small_ratio_to_double). Others: mpq_get_d
+    // truncates, |v - d| < ulp(d) <= 2^-52 |d|, plus an absolute term for
+    // values at or below the normal range.
+    auto near = [](const Rational& v, double& d, double& e) {
+      if (small_ratio_to_double(v, d, e)) return;
+      d = v.get_d();
+      e = std::fabs(d) * 0x1p-52 + 0x1p-1021;
+    };
     for (std::size_t i = 0; i < pts.size(); ++i) {
       dyadic_[i] = ExactKernel::as_double(pts[i].x, approx_[i].x) &&
                    ExactKernel::as_double(pts[i].y, approx_[i].y);
+      if (const auto h = to_hom(pts[i].x, pts[i].y)) hom_[i] = *h, has_hom_[i] = 1;
       if (dyadic_[i]) continue;
-      // mpq_get_d truncates: |v - d| < ulp(d) <= 2^-52 |d|, plus an absolute
-      // term for values at or below the normal range.
-      approx_[i] = {pts[i].x.get_d(), pts[i].y.get_d()};
-      err_[i] = {std::fabs(approx_[i].x) * 0x1p-52 + 0x1p-1021,
-                 std::fabs(approx_[i].y) * 0x1p-52 + 0x1p-1021};
+      near(pts[i].x, approx_[i].x, err_[i].x);
+      near(pts[i].y, approx_[i].y, err_[i].y);
     }
   }
   int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
@@ -407,6 +418,11 @@ class Orienter<ExactKernel> {
     const double eQ = std::fabs(d3) * e4 + std::fabs(d4) * e3 + e3 * e4 + u * std::fabs(Q);
     const double bound = (eP + eQ + u * std::fabs(det)) * (1 + 16 * u) + 0x1p-1000;
     if (std::isfinite(bound) && std::fabs(det) > bound) return det > 0 ? 1 : -1;
+    // Undecided: a determinant that is exactly 0 defeats the filter. Two
+    // equal ids (the usual case) need no arithmetic; otherwise the
+    // fixed-width homogeneous determinant when every point has a form.
+    if (a == b || b == c || a == c) return 0;
+    if (has_hom_[a] & has_hom_[b] & has_hom_[c]) return orient_hom(hom_[a], hom_[b], hom_[c]);
     return orient<ExactKernel>(pts_[a], pts_[b], pts_[c]);
   }
 
@@ -414,6 +430,8 @@ class Orienter<ExactKernel> {
   const std::vector<ExactKernel::Point>& pts_;
   std::vector<Point2<double>> approx_, err_;  // err_: 0 for dyadic points
   std::vector<std::uint8_t> dyadic_;
+  std::vector<HomPoint> hom_;          // (X / D, Y / D), components below 2^125
+  std::vector<std::uint8_t> has_hom_;  // hom_[i] is set
 };
 
 // Per-thread working storage of the sweep and the face tracing: reused from
@@ -904,6 +922,18 @@ void candidate_pairs(const Pts& pts, const std::vector<GraphEdge>& edges, F&& f)
   }
 }
 
+// Doubles for points of an exact-construction kernel by a monotone rounding
+// (x <= y implies approx(x) <= approx(y), so approx(x) < approx(y) implies
+// x < y): K::monotone_approx (the exact kernel's truncates toward zero:
+// GMP's mpq_get_d).
+template <Kernel K, class Pts>
+std::vector<Point2<double>> approx_coords(const Pts& pts) {
+  std::vector<Point2<double>> out(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    out[i] = {K::monotone_approx(pts[i].x), K::monotone_approx(pts[i].y)};
+  return out;
+}
+
 // Exact kernel: split every edge at its crossings with the others. Each
 // crossing is constructed once; points are ordered once (merged with the
 // vertices, which are sorted already), after which everything is integer ids
@@ -913,7 +943,9 @@ Graph<K> node_exact(const Graph<K>& g) {
   using P = typename K::Point;
   const Orienter<K> orient3(g.pts);
   std::vector<std::vector<std::uint32_t>> on(g.edges.size());  // crossings on each edge
-  std::vector<P> fresh;
+  // A deque: growing it moves no point (a vector would copy every rational
+  // on reallocation, gmpxx's moves not being noexcept).
+  std::deque<P> fresh;
   // Integer vertices below 2^40 (integer input): their crossings are built in
   // int128, p + (N / D)(q - p) with every term < 2^124, and reduced once.
   std::vector<std::array<std::int64_t, 2>> ints(g.pts.size());
@@ -932,22 +964,33 @@ Graph<K> node_exact(const Graph<K>& g) {
       const int128 dx = q[0] - p[0], dy = q[1] - p[1], ex = b[0] - a[0], ey = b[1] - a[1];
       int128 d = dx * ey - dy * ex, n = int128(a[0] - p[0]) * ey - int128(a[1] - p[1]) * ex;
       if (d < 0) d = -d, n = -n;
-      const mpz_class den = mpz_from_int128(d);
-      Rational x(mpz_from_int128(int128(p[0]) * d + n * dx), den);
-      Rational y(mpz_from_int128(int128(p[1]) * d + n * dy), den);
-      x.canonicalize();
-      y.canonicalize();
-      return P{std::move(x), std::move(y)};
+      P c;  // reduced in 128-bit integers and written in place
+      set_reduced(c.x, int128(p[0]) * d + n * dx, d);
+      set_reduced(c.y, int128(p[1]) * d + n * dy, d);
+      return c;
     }
     return K::intersect_lines(g.pts[pi], g.pts[qi], g.pts[ai], g.pts[bi]);
   };
-  candidate_pairs(g.pts, g.edges, [&](std::uint32_t i, std::uint32_t j) {
+  // Orientation of three vertices; integer ones below 2^40 in int128
+  // (differences below 2^41, products below 2^82).
+  auto orient_v = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (is_int[a] & is_int[b] & is_int[c]) {
+      const auto &p = ints[a], &q = ints[b], &r = ints[c];
+      const int128 v = int128(q[0] - p[0]) * (r[1] - p[1]) - int128(q[1] - p[1]) * (r[0] - p[0]);
+      return (v > 0) - (v < 0);
+    }
+    return orient3(a, b, c);
+  };
+  // The candidate search compares coordinates only to rule pairs out: on
+  // rounded values it may keep more pairs, never fewer, as long as the
+  // rounding is monotone (approx_coords).
+  candidate_pairs(approx_coords<K>(g.pts), g.edges, [&](std::uint32_t i, std::uint32_t j) {
     const GraphEdge& x = g.edges[i];
     const GraphEdge& y = g.edges[j];
     if (x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b) return;
-    const int o1 = orient3(x.a, x.b, y.a), o2 = orient3(x.a, x.b, y.b);
+    const int o1 = orient_v(x.a, x.b, y.a), o2 = orient_v(x.a, x.b, y.b);
     if (o1 == 0 || o2 == 0 || o1 == o2) return;
-    const int o3 = orient3(y.a, y.b, x.a), o4 = orient3(y.a, y.b, x.b);
+    const int o3 = orient_v(y.a, y.b, x.a), o4 = orient_v(y.a, y.b, x.b);
     if (o3 == 0 || o4 == 0 || o3 == o4) return;
     fresh.push_back(crossing(x.a, x.b, y.a, y.b));
     const auto f = static_cast<std::uint32_t>(fresh.size() - 1);
@@ -956,8 +999,27 @@ Graph<K> node_exact(const Graph<K>& g) {
   });
   std::vector<std::uint32_t> ord(fresh.size());
   std::iota(ord.begin(), ord.end(), 0u);
-  std::sort(ord.begin(), ord.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return lex_less(fresh[a], fresh[b]); });
+  {
+    // Ordered by intervals around the coordinates where they are disjoint
+    // (K::approx_with_error: |v - d| <= e), exactly where they overlap.
+    std::vector<Point2<double>> d(fresh.size()), e(fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      K::approx_with_error(fresh[i].x, d[i].x, e[i].x);
+      K::approx_with_error(fresh[i].y, d[i].y, e[i].y);
+    }
+    // -1 / 1: u < v / u > v certainly; 0: undecided.
+    auto by_interval = [](double du, double eu, double dv, double ev) {
+      return du + eu < dv - ev ? -1 : dv + ev < du - eu ? 1 : 0;
+    };
+    std::sort(ord.begin(), ord.end(), [&](std::uint32_t a, std::uint32_t b) {
+      int c = by_interval(d[a].x, e[a].x, d[b].x, e[b].x);
+      if (c == 0) c = K::compare(fresh[a].x, fresh[b].x);
+      if (c != 0) return c < 0;
+      c = by_interval(d[a].y, e[a].y, d[b].y, e[b].y);
+      if (c == 0) c = K::compare(fresh[a].y, fresh[b].y);
+      return c < 0;
+    });
+  }
   Graph<K> out;
   out.pts.reserve(g.pts.size() + fresh.size());
   out.src.reserve(g.pts.size() + fresh.size());
@@ -967,7 +1029,10 @@ Graph<K> node_exact(const Graph<K>& g) {
     const P& p = old ? g.pts[i] : fresh[ord[j]];
     if (out.pts.empty() || !(out.pts.back() == p)) {  // equal points share an id
       out.src.push_back(old ? g.src[i] : kNone);
-      out.pts.push_back(old ? g.pts[i] : std::move(fresh[ord[j]]));
+      if (old)
+        out.pts.push_back(g.pts[i]);
+      else
+        out.pts.push_back(std::move(fresh[ord[j]]));  // (a conditional would copy)
     }
     const auto id = static_cast<std::uint32_t>(out.pts.size() - 1);
     if (old)

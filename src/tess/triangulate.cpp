@@ -368,10 +368,14 @@ std::vector<std::uint32_t> output_ids(Swept<K>& sw, std::vector<typename K::Poin
   std::vector<std::uint32_t> id(sw.graph.pts.size(), kNone);
   for (const Triangle& t : tris)
     for (std::uint32_t v : t) id[v] = sw.graph.src[v] != kNone ? sw.graph.src[v] : kNone - 1;
+  // Reserved to size (growing a vector of rationals copies every element) and
+  // moved out of the graph, which is not read again.
+  vertices.reserve(vertices.size() +
+                   static_cast<std::size_t>(std::count(id.begin(), id.end(), kNone - 1)));
   for (std::size_t v = 0; v < id.size(); ++v)  // Steiner points in sweep order
     if (id[v] == kNone - 1) {
       id[v] = static_cast<std::uint32_t>(vertices.size());
-      vertices.push_back(sw.graph.pts[v]);
+      vertices.push_back(std::move(sw.graph.pts[v]));
     }
   return id;
 }

@@ -654,6 +654,15 @@ struct ExactKernel {
   static ExactKernel with_grid(int /*bits*/) { return {}; }
   Rational value(const Rational& v) const { return v; }
   double approx(const Rational& v) const { return round_to_double(v); }
+  // A double by a monotone rounding (a <= b implies monotone_approx(a) <=
+  // monotone_approx(b)), cheaper than the nearest: mpq_get_d truncates toward
+  // zero. For filters that only rule comparisons out (planar.hpp's noding).
+  static double monotone_approx(const Rational& v) { return v.get_d(); }
+  // A double d and a bound e with |v - d| <= e, with slack for the
+  // roundings of d +- e (e >= 8u|d|, u = 2^-53, where the conversion errs by
+  // less than 3u|d|): from the limbs for small numerators and denominators
+  // (homogeneous.hpp), else mpq_get_d.
+  static void approx_with_error(const Rational& v, double& d, double& e);
   int grid_bits() const { return 0; }
   // Coordinates are units of a grid chosen per kernel value (grid_bits()
   // fractional bits; the CLI's --frac-bits). Not here.

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -37,14 +38,27 @@ using Ring = std::vector<Point2<T>>;
 
 template <class T>
 Box2<T> extent_of(const Ring<T>& r) {
-  Box2<T> b{r[0].x, r[0].y, r[0].x, r[0].y};
-  for (const auto& p : r) {
-    if (p.x < b.xmin) b.xmin = p.x;
-    if (b.xmax < p.x) b.xmax = p.x;
-    if (p.y < b.ymin) b.ymin = p.y;
-    if (b.ymax < p.y) b.ymax = p.y;
+  if constexpr (std::is_trivially_copyable_v<T>) {
+    Box2<T> b{r[0].x, r[0].y, r[0].x, r[0].y};
+    for (const auto& p : r) {
+      if (p.x < b.xmin) b.xmin = p.x;
+      if (b.xmax < p.x) b.xmax = p.x;
+      if (p.y < b.ymin) b.ymin = p.y;
+      if (b.ymax < p.y) b.ymax = p.y;
+    }
+    return b;
+  } else {
+    // Numbers that own memory (rationals, lazy numbers): the extremes found
+    // by reference and copied once, not assigned at every new extreme.
+    const T *x0 = &r[0].x, *x1 = x0, *y0 = &r[0].y, *y1 = y0;
+    for (const auto& p : r) {
+      if (p.x < *x0) x0 = &p.x;
+      if (*x1 < p.x) x1 = &p.x;
+      if (p.y < *y0) y0 = &p.y;
+      if (*y1 < p.y) y1 = &p.y;
+    }
+    return Box2<T>{*x0, *y0, *x1, *y1};
   }
-  return b;
 }
 
 // An outer ring and its holes, with the extent (axis-aligned bounding box of

@@ -71,14 +71,26 @@ Rational rational_from_double(double v);
 // underflow). Values beyond the double range round to +-infinity.
 double round_to_double(const Rational& v);
 
-// The integer v as a GMP integer, exactly.
-inline mpz_class mpz_from_int128(int128 v) {
+// z = v exactly (its limbs written in place: no temporaries).
+inline void set_mpz(mpz_ptr z, int128 v) {
+  static_assert(sizeof(mp_limb_t) == 8, "64-bit GMP limbs");
   const bool neg = v < 0;
   const uint128 m = neg ? -static_cast<uint128>(v) : static_cast<uint128>(v);
-  mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
-  z <<= 64;
-  z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
-  return neg ? mpz_class(-z) : z;
+  const auto lo = static_cast<mp_limb_t>(m), hi = static_cast<mp_limb_t>(m >> 64);
+  const mp_size_t n = hi != 0 ? 2 : lo != 0 ? 1 : 0;
+  // As many limbs as the value needs (at least one): no reallocation of a
+  // freshly initialized one-limb number for a value below 2^64.
+  mp_limb_t* d = mpz_limbs_write(z, n > 1 ? 2 : 1);
+  d[0] = lo;
+  if (n > 1) d[1] = hi;
+  mpz_limbs_finish(z, neg ? -n : n);
+}
+
+// The integer v as a GMP integer, exactly.
+inline mpz_class mpz_from_int128(int128 v) {
+  mpz_class z;
+  set_mpz(z.get_mpz_t(), v);
+  return z;
 }
 
 // Floor and ceiling of n / d for d > 0 (integers of one type: int, int64,
