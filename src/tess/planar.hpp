@@ -381,8 +381,6 @@ class Orienter<ExactKernel> {
     approx_.resize(pts.size());
     err_.resize(pts.size());
     dyadic_.resize(pts.size());
-    hom_.resize(pts.size());
-    has_hom_.resize(pts.size());
     // Small numerators and denominators (crossings of integer segments):
     // from their limbs (small_ratio_to_double). Others: mpq_get_d
     // truncates, |v - d| < ulp(d) <= 2^-52 |d|, plus an absolute term for
@@ -395,7 +393,6 @@ class Orienter<ExactKernel> {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       dyadic_[i] = ExactKernel::as_double(pts[i].x, approx_[i].x) &&
                    ExactKernel::as_double(pts[i].y, approx_[i].y);
-      if (const auto h = to_hom(pts[i].x, pts[i].y)) hom_[i] = *h, has_hom_[i] = 1;
       if (dyadic_[i]) continue;
       near(pts[i].x, approx_[i].x, err_[i].x);
       near(pts[i].y, approx_[i].y, err_[i].y);
@@ -420,9 +417,12 @@ class Orienter<ExactKernel> {
     if (std::isfinite(bound) && std::fabs(det) > bound) return det > 0 ? 1 : -1;
     // Undecided: a determinant that is exactly 0 defeats the filter. Two
     // equal ids (the usual case) need no arithmetic; otherwise the
-    // fixed-width homogeneous determinant when every point has a form.
+    // fixed-width homogeneous determinant when every point has a form
+    // (made here: this path is rare, so no per-vertex forms are kept).
     if (a == b || b == c || a == c) return 0;
-    if (has_hom_[a] & has_hom_[b] & has_hom_[c]) return orient_hom(hom_[a], hom_[b], hom_[c]);
+    const auto hp = to_hom(pts_[a].x, pts_[a].y), hq = to_hom(pts_[b].x, pts_[b].y),
+               hr = to_hom(pts_[c].x, pts_[c].y);
+    if (hp && hq && hr) return orient_hom(*hp, *hq, *hr);
     return orient<ExactKernel>(pts_[a], pts_[b], pts_[c]);
   }
 
@@ -430,8 +430,6 @@ class Orienter<ExactKernel> {
   const std::vector<ExactKernel::Point>& pts_;
   std::vector<Point2<double>> approx_, err_;  // err_: 0 for dyadic points
   std::vector<std::uint8_t> dyadic_;
-  std::vector<HomPoint> hom_;          // (X / D, Y / D), components below 2^125
-  std::vector<std::uint8_t> has_hom_;  // hom_[i] is set
 };
 
 // Per-thread working storage of the sweep and the face tracing: reused from
