@@ -103,32 +103,29 @@ struct OpFill {
 // the edge below it, the lowest edge ending at it, its out-edges bottom to
 // top. The nesting pass replays it once the cycles are known.
 struct SweepLog {
-  std::vector<std::uint32_t> vertex, below, low_in, out_start{0}, outs;
-  void trim(std::size_t& budget) {
-    tess::detail::keep_within_all(budget, vertex, below, low_in, out_start, outs);
-  }
+  // Per swept vertex with edges, in sweep order: the edge below it, the
+  // lowest edge ending at it (kNone for none) and the end of its out-edges
+  // in `outs` (they start where the previous vertex's end).
+  struct Entry {
+    std::uint32_t below, low_in, out_end;
+  };
+  std::vector<Entry> entries;
+  std::vector<std::uint32_t> outs;
+  void trim(std::size_t& budget) { tess::detail::keep_within_all(budget, entries, outs); }
   // Emptied, with room for a sweep over n vertices and m edges (grown once,
   // not by doubling: the storage may have been trimmed since the last call).
   void clear(std::size_t n, std::size_t m) {
-    vertex.clear();
-    below.clear();
-    low_in.clear();
-    out_start.assign(1, 0);
+    entries.clear();
     outs.clear();
-    vertex.reserve(n);
-    below.reserve(n);
-    low_in.reserve(n);
-    out_start.reserve(n + 1);
+    entries.reserve(n);
     outs.reserve(m + m / 8);
   }
-  static void hook(void* ctx, std::uint32_t v, std::uint32_t below,
+  static void hook(void* ctx, std::uint32_t /*v*/, std::uint32_t below,
                    const std::vector<std::uint32_t>& ins, const std::vector<std::uint32_t>& outs) {
     auto& log = *static_cast<SweepLog*>(ctx);
-    log.vertex.push_back(v);
-    log.below.push_back(below);
-    log.low_in.push_back(ins.empty() ? kNone : ins.front());
     log.outs.insert(log.outs.end(), outs.begin(), outs.end());
-    log.out_start.push_back(static_cast<std::uint32_t>(log.outs.size()));
+    log.entries.push_back(
+        {below, ins.empty() ? kNone : ins.front(), static_cast<std::uint32_t>(log.outs.size())});
   }
 };
 
@@ -584,11 +581,13 @@ Nesting nest_cycles(const Cycles& cy, const SweepLog& log, std::size_t num_edges
   std::vector<std::uint32_t>&below_of = ws.below_of, &above_of = ws.above_of;
   below_of.assign(num_edges, kNone);
   above_of.assign(num_edges, kNone);
-  for (std::size_t i = 0; i < log.vertex.size(); ++i) {
-    std::uint32_t F = log.low_in[i] != kNone  ? below_of[log.low_in[i]]
-                      : log.below[i] != kNone ? above_of[log.below[i]]
-                                              : kNone;
-    for (std::uint32_t k = log.out_start[i]; k < log.out_start[i + 1]; ++k) {
+  std::uint32_t out_begin = 0;
+  for (const SweepLog::Entry& at : log.entries) {
+    std::uint32_t F = at.low_in != kNone  ? below_of[at.low_in]
+                      : at.below != kNone ? above_of[at.below]
+                                          : kNone;
+    const std::uint32_t out_end = at.out_end;
+    for (std::uint32_t k = std::exchange(out_begin, out_end); k < out_end; ++k) {
       const std::uint32_t o = log.outs[k];
       below_of[o] = F;
       const std::uint32_t X = cy.cycle_of[o];

@@ -56,14 +56,17 @@ NodePoolCache::~NodePoolCache() {
 }
 
 void release_slow(Rep* r) {
+  if (!r->node_kids) {  // the usual case: operands that are doubles
+    delete r;
+    return;
+  }
   WorkStack<Rep*> dead;
   dead.push(r);
   while (!dead.empty()) {
     Rep* x = dead.top();
     dead.pop();
     for (const Ref& k : x->kids())
-      if (is_node(k.rep) && k.rep->refs.fetch_sub(1, std::memory_order_acq_rel) == 1)
-        dead.push(k.rep);
+      if (is_node(k.rep) && drop_last(k.rep)) dead.push(k.rep);
     delete x;  // (a node's destructor does not touch its operands)
   }
 }

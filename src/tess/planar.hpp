@@ -43,9 +43,12 @@ using clipkit::detail::lex_less;
 
 // Sort by (a, b), sum multiplicities of equal pairs, drop zero.
 inline void merge_edges(std::vector<GraphEdge>& edges) {
-  std::sort(edges.begin(), edges.end(), [](const GraphEdge& x, const GraphEdge& y) {
+  auto by_ends = [](const GraphEdge& x, const GraphEdge& y) {
     return x.a < y.a || (x.a == y.a && x.b < y.b);
-  });
+  };
+  // (Often sorted already: the edges of rounded points in order.)
+  if (!std::is_sorted(edges.begin(), edges.end(), by_ends))
+    std::sort(edges.begin(), edges.end(), by_ends);
   std::size_t n = 0;
   for (const GraphEdge& e : edges) {
     if (n > 0 && edges[n - 1].a == e.a && edges[n - 1].b == e.b)
@@ -73,6 +76,7 @@ struct Graph {
     std::uint32_t i;
   };
   std::vector<Keyed> keyed;
+  std::vector<std::uint64_t> packed;  // int32 coordinates: (x, y, index) in one key
   struct RadixItem {
     std::uint64_t key[2];  // x's key (and y's for the float kernel; fixed: x, y in one)
     std::uint32_t i;
@@ -80,7 +84,7 @@ struct Graph {
   std::vector<RadixItem> radix, radix_tmp;
   void trim(std::size_t& budget) {
     pts.clear();  // exact kernel: frees the rationals' limbs
-    keep_within_all(budget, pts, src, edges, edge_src, order, gid, keyed, radix, radix_tmp);
+    keep_within_all(budget, pts, src, edges, edge_src, order, gid, keyed, packed, radix, radix_tmp);
   }
 };
 
@@ -178,6 +182,43 @@ void radix_order(Graph<K>& g, const std::vector<typename K::Point>& input) {
   for (std::size_t i = 0; i < N; ++i) g.order[i] = items[i].i;
 }
 
+// g.order by one sort of 64-bit integers for int32 coordinates whose
+// ranges and index fit in 64 bits together (key = (x - min x, y - min y, i),
+// so the integer order is the (x, y, index) order) and up to 2^14 points
+// (beyond, the radix sort is faster). False, with g.order untouched, when
+// that does not apply.
+template <Kernel K>
+bool packed_order(Graph<K>& g, const std::vector<typename K::Point>& input) {
+  using FT = typename K::FT;
+  if constexpr (!std::is_integral_v<FT> || sizeof(FT) > 4) {  // 32-bit integer coordinates
+    return false;
+  } else {
+    const std::size_t N = input.size();
+    if (N == 0 || N > (std::size_t(1) << 14)) return false;
+    std::int64_t minx = input[0].x, maxx = minx, miny = input[0].y, maxy = miny;
+    for (const auto& p : input) {
+      minx = std::min<std::int64_t>(minx, p.x), maxx = std::max<std::int64_t>(maxx, p.x);
+      miny = std::min<std::int64_t>(miny, p.y), maxy = std::max<std::int64_t>(maxy, p.y);
+    }
+    const int bi = std::bit_width(N - 1), by = std::bit_width(std::uint64_t(maxy - miny));
+    const int bx = std::bit_width(std::uint64_t(maxx - minx));
+    if (bx + by + bi > 64) return false;
+    auto& keys = g.packed;
+    keys.resize(N);
+    const int ys = bi, xs = bi + by;  // (xs < 64: by + bi <= 64 - bx and bx >= 0; x's shift
+                                      //  is 64 only when bx = 0, then x contributes nothing)
+    for (std::uint32_t i = 0; i < N; ++i) {
+      const auto dx = std::uint64_t(std::int64_t(input[i].x) - minx);
+      const auto dy = std::uint64_t(std::int64_t(input[i].y) - miny);
+      keys[i] = (xs < 64 ? dx << xs : 0) | (dy << ys) | i;
+    }
+    std::sort(keys.begin(), keys.end());
+    const std::uint64_t mask = bi == 0 ? 0 : (std::uint64_t(1) << bi) - 1;
+    for (std::size_t k = 0; k < N; ++k) g.order[k] = static_cast<std::uint32_t>(keys[k] & mask);
+    return true;
+  }
+}
+
 // Fills g.pts (the distinct input points, lexicographically sorted), g.src
 // (the smallest input index at each) and g.gid (input index -> point id);
 // clears g.edges.
@@ -199,6 +240,7 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
       if (lex_less(input[j], input[i])) return false;
       return i < j;
     });
+  } else if (packed_order(g, input)) {
   } else if (N < 1024) {  // sort the coordinates themselves (no indirection)
     auto& keyed = g.keyed;
     keyed.resize(N);
@@ -210,12 +252,28 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
   } else {
     radix_order(g, input);
   }
-  for (std::uint32_t i : order) {
-    if (g.pts.empty() || !(g.pts.back() == input[i])) {
-      g.pts.push_back(input[i]);
-      g.src.push_back(i);
+  if constexpr (std::is_trivially_copyable_v<typename K::Point>) {
+    // Written in place (no push_back per point), then cut to the distinct count.
+    g.pts.resize(N);
+    g.src.resize(N);
+    std::size_t n = 0;
+    for (std::uint32_t i : order) {
+      if (n == 0 || !(g.pts[n - 1] == input[i])) {
+        g.pts[n] = input[i];
+        g.src[n++] = i;
+      }
+      gid[i] = static_cast<std::uint32_t>(n - 1);
     }
-    gid[i] = static_cast<std::uint32_t>(g.pts.size() - 1);
+    g.pts.resize(n);
+    g.src.resize(n);
+  } else {
+    for (std::uint32_t i : order) {
+      if (g.pts.empty() || !(g.pts.back() == input[i])) {
+        g.pts.push_back(input[i]);
+        g.src.push_back(i);
+      }
+      gid[i] = static_cast<std::uint32_t>(g.pts.size() - 1);
+    }
   }
 }
 
@@ -717,17 +775,23 @@ class Sweep {
   // shortest keeps the sum of their multiplicities, each longer one is cut to
   // start at the shorter one's far end (handled at that vertex).
   void collect_out(std::uint32_t v) {
-    for (std::uint32_t i = out_start_[v]; i < out_start_[v + 1]; ++i) outs_.push_back(out_list_[i]);
+    outs_.insert(outs_.end(), out_list_.begin() + out_start_[v],
+                 out_list_.begin() + out_start_[v + 1]);
     while (!extra_.empty() && extra_.front().first == v) {
       outs_.push_back(extra_.front().second);
       std::pop_heap(extra_.begin(), extra_.end(), std::greater<>());
       extra_.pop_back();
     }
     if (outs_.size() < 2) return;
-    std::sort(outs_.begin(), outs_.end(), [&](std::uint32_t e1, std::uint32_t e2) {
+    auto lower = [&](std::uint32_t e1, std::uint32_t e2) {
       const int s = orient3(v, edges[e1].b, edges[e2].b);
       return s != 0 ? s > 0 : edges[e1].b < edges[e2].b;
-    });
+    };
+    if (outs_.size() == 2) {  // the usual case: one comparison, not a sort call
+      if (lower(outs_[1], outs_[0])) std::swap(outs_[0], outs_[1]);
+    } else {
+      std::sort(outs_.begin(), outs_.end(), lower);
+    }
     std::size_t n = 0;
     for (std::size_t i = 0; i < outs_.size(); ++i) {
       const std::uint32_t e = outs_[i];

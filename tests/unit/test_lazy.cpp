@@ -166,6 +166,34 @@ TEST(Lazy, ConcurrentForcingGivesOneValue) {
   }
 }
 
+// The last reference of a node may be dropped without a locked decrement
+// (a count of 1 is the dropper's own): shared nodes with node operands,
+// dropped by four threads at once, each forcing its copy first. Every value
+// is right, and each node is freed once (the ASan build of this test would
+// report a double free or a use after free).
+TEST(Lazy, ReferencesDroppedConcurrentlyFreeEachNodeOnce) {
+  const Rational expect = ck::ExactKernel::y_at_x({q(-1, 3), q(1, 2)}, {q(2), q(1, 3)}, q(1));
+  for (int round = 0; round < 200; ++round) {
+    std::vector<Lazy> copies;
+    {
+      const Lazy base = LazyKernel::neg(Lazy(q(1, 3)));  // a node
+      const LazyKernel::Point p{base, Lazy(0.5)}, qq{Lazy(2.0), LazyKernel::neg(base)};
+      const Lazy y = LazyKernel::y_at_x(p, qq, Lazy(1.0));  // a node with node operands
+      EXPECT_FALSE(y.is_double());
+      copies.assign(4, y);
+    }  // from here only the copies hold the DAG
+    std::vector<Rational> got(4);
+    std::vector<std::thread> ts;
+    for (int i = 0; i < 4; ++i)
+      ts.emplace_back([&, i] {
+        got[static_cast<std::size_t>(i)] = copies[static_cast<std::size_t>(i)].exact();
+        copies[static_cast<std::size_t>(i)] = Lazy();
+      });
+    for (auto& t : ts) t.join();
+    for (const auto& g : got) EXPECT_EQ(g, expect);
+  }
+}
+
 TEST(Lazy, KernelValidationAndConversions) {
   EXPECT_THROW(LazyKernel::from_double(std::nan(""), 0, "p"), ck::InvalidInput);
   EXPECT_THROW(LazyKernel{}.read(INFINITY, "p"), ck::InvalidInput);

@@ -137,6 +137,7 @@ inline Ref double_ref(double v) {
 
 struct Rep {
   std::atomic<std::uint32_t> refs{1};
+  bool node_kids = false;  // some operand is a node (set when the node is made)
   Interval iv{};
   std::atomic<const Rational*> exact{nullptr};
 
@@ -220,11 +221,22 @@ struct Node final : Rep {
 inline void retain(Rep* r) {
   if (is_node(r)) r->refs.fetch_add(1, std::memory_order_relaxed);
 }
-// Drops one reference; a node that dies releases its operands in the same
-// loop (an explicit stack: no recursion however deep the DAG).
+// Whether dropping one reference to node r leaves none. A count of 1 read
+// here is the caller's own reference, the only one: no other thread holds
+// one to copy from, so it cannot change, and the atomic read-modify-write
+// (the costly part, a locked instruction) is skipped. The acquire load, like
+// the decrement's acquire, orders the other owners' earlier releases before
+// the node's destruction.
+inline bool drop_last(Rep* r) {
+  return r->refs.load(std::memory_order_acquire) == 1 ||
+         r->refs.fetch_sub(1, std::memory_order_acq_rel) == 1;
+}
+// Destroys a node whose last reference was dropped; one with node operands
+// releases them in the same loop (an explicit stack: no recursion however
+// deep the DAG).
 void release_slow(Rep* r);
 inline void release(Rep* r) {
-  if (is_node(r) && r->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) release_slow(r);
+  if (is_node(r) && drop_last(r)) release_slow(r);
 }
 // The exact value of r, computed (operands first, without recursion) and
 // cached on first demand. Thread-safe: concurrent callers may both compute;
@@ -298,10 +310,13 @@ class Lazy {
   static Lazy node(const std::array<const Lazy*, N>& ops, lazy_detail::Interval iv,
                    Rational (*fn)(const Rational* const*)) {
     auto* n = new lazy_detail::Node<N>();
+    bool node_kids = false;
     for (std::size_t i = 0; i < N; ++i) {
       n->k[i] = ops[i]->r_;
       lazy_detail::retain(n->k[i].rep);
+      node_kids |= lazy_detail::is_node(n->k[i].rep);
     }
+    n->node_kids = node_kids;
     n->iv = iv;
     n->fn = fn;
     Lazy out;
