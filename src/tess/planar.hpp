@@ -184,9 +184,11 @@ void radix_order(Graph<K>& g, const std::vector<typename K::Point>& input) {
 
 // g.order by one sort of 64-bit integers for int32 coordinates whose
 // ranges and index fit in 64 bits together (key = (x - min x, y - min y, i),
-// so the integer order is the (x, y, index) order) and up to 2^14 points
-// (beyond, the radix sort is faster). False, with g.order untouched, when
-// that does not apply.
+// so the integer order is the (x, y, index) order), up to 2^14 points
+// (measured faster than the comparison sort on star1000's 1,000 points and
+// than the radix sort on hilbert's 4,096; beyond 2^14 the radix sort's linear
+// passes are kept, not measured against it). False, with g.order untouched,
+// when that does not apply.
 template <Kernel K>
 bool packed_order(Graph<K>& g, const std::vector<typename K::Point>& input) {
   using FT = typename K::FT;
@@ -240,17 +242,18 @@ void sort_points(Graph<K>& g, const std::vector<typename K::Point>& input) {
       if (lex_less(input[j], input[i])) return false;
       return i < j;
     });
-  } else if (packed_order(g, input)) {
-  } else if (N < 1024) {  // sort the coordinates themselves (no indirection)
-    auto& keyed = g.keyed;
-    keyed.resize(N);
-    for (std::uint32_t i = 0; i < N; ++i) keyed[i] = {input[i].x, input[i].y, i};
-    std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) {
-      return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.i < q.i)));
-    });
-    for (std::uint32_t i = 0; i < N; ++i) order[i] = keyed[i].i;
-  } else {
-    radix_order(g, input);
+  } else if (!packed_order(g, input)) {
+    if (N < 1024) {  // sort the coordinates themselves (no indirection)
+      auto& keyed = g.keyed;
+      keyed.resize(N);
+      for (std::uint32_t i = 0; i < N; ++i) keyed[i] = {input[i].x, input[i].y, i};
+      std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) {
+        return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.i < q.i)));
+      });
+      for (std::uint32_t i = 0; i < N; ++i) order[i] = keyed[i].i;
+    } else {
+      radix_order(g, input);
+    }
   }
   if constexpr (std::is_trivially_copyable_v<typename K::Point>) {
     // Written in place (no push_back per point), then cut to the distinct count.
@@ -439,21 +442,16 @@ class Orienter<ExactKernel> {
     approx_.resize(pts.size());
     err_.resize(pts.size());
     dyadic_.resize(pts.size());
-    // Small numerators and denominators (crossings of integer segments):
-    // from their limbs (small_ratio_to_double). Others: mpq_get_d
-    // truncates, |v - d| < ulp(d) <= 2^-52 |d|, plus an absolute term for
-    // values at or below the normal range.
-    auto near = [](const Rational& v, double& d, double& e) {
-      if (small_ratio_to_double(v, d, e)) return;
-      d = v.get_d();
-      e = std::fabs(d) * 0x1p-52 + 0x1p-1021;
-    };
+    // Others: a double and its error bound (ExactKernel::approx_with_error:
+    // from the limbs for small numerators and denominators, the crossings
+    // of integer segments; else mpq_get_d with a relative and an absolute
+    // term).
     for (std::size_t i = 0; i < pts.size(); ++i) {
       dyadic_[i] = ExactKernel::as_double(pts[i].x, approx_[i].x) &&
                    ExactKernel::as_double(pts[i].y, approx_[i].y);
       if (dyadic_[i]) continue;
-      near(pts[i].x, approx_[i].x, err_[i].x);
-      near(pts[i].y, approx_[i].y, err_[i].y);
+      ExactKernel::approx_with_error(pts[i].x, approx_[i].x, err_[i].x);
+      ExactKernel::approx_with_error(pts[i].y, approx_[i].y, err_[i].y);
     }
   }
   int operator()(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
