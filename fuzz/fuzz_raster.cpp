@@ -55,7 +55,8 @@ void check_case(const ckt::RasterCase& c) {
              "  oracle\n" + ckt::picture(want, c.width, c.height);
     });
     if constexpr (std::is_same_v<K, ck::FixedKernel>) {
-      for (auto trav : {ck::raster::Traversal::tiled, ck::raster::Traversal::scanline})
+      for (auto trav : {ck::raster::Traversal::tiled, ck::raster::Traversal::scanline,
+                        ck::raster::Traversal::rows})
         for (auto ar : {ck::raster::EdgeArithmetic::automatic, ck::raster::EdgeArithmetic::int64}) {
           o.traversal = trav;
           o.arithmetic = ar;

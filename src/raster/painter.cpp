@@ -783,11 +783,10 @@ void check_triangles(const char* who, std::span<const Vertex> vertices,
   if (indices.size() % 3 != 0)
     throw InvalidInput(std::string(who) + ": " + std::to_string(indices.size()) +
                        " indices is not a multiple of 3");
-  for (std::size_t k = 0; k < indices.size(); ++k)
-    if (indices[k] >= vertices.size())
-      throw InvalidInput(std::string(who) + ": index " + std::to_string(k) + " = " +
-                         std::to_string(indices[k]) + " is not below the vertex count " +
-                         std::to_string(vertices.size()));
+  detail::check_indices(who, vertices.size(), indices);
+  unsigned all = 1;
+  for (const Vertex& v : vertices) all &= unsigned(detail::vertex_in_range(v, colours));
+  if (all != 0) return;
   for (std::size_t k = 0; k < vertices.size(); ++k) {
     detail::check_vertex(vertices[k], k);
     if (!colours) continue;
@@ -911,7 +910,7 @@ void draw_unchecked(Framebuffer& fb, std::span<const Vertex> vertices,
     detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
     Shader sh{&fb, &s, &vs, o.depth_write};
     if (piece.whole) {
-      detail::traverse_fixed(s, Traversal::tiled, &Shader::span_fn, &sh);
+      detail::traverse_fixed(s, Traversal::rows, &Shader::span_fn, &sh);
       continue;
     }
     Ring<Rational>& ring = rings[0];

@@ -7,6 +7,7 @@
 #include <bit>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -166,6 +167,124 @@ void traverse_scanline(const detail::FixedSetup& s, detail::SpanFn fn, void* ctx
     while (c < ncols && inside(c)) ++c;
     if (c > start) fn(ctx, s.jy0 + v, s.ix0 + start, s.ix0 + c);
   }
+}
+
+// Each row's run from the edges' bounds (Traversal::rows). An edge with
+// a > 0 passes on u >= ceil(-(f0 + b v) / a), one with a < 0 on
+// u <= floor((f0 + b v) / -a), one with a = 0 on the whole row or none. Each
+// bound is floor(M(v) / d) for M(v) = M0 + s v and d > 0, kept as a quotient
+// and a remainder in [0, d) that move by floor(s / d) and s mod d per row:
+// two divisions per edge, then additions. Every M lies within S + |a| of 0
+// on the box (|F| <= S there, header), and within S + |a| + |b| + 1 one row
+// past it (the last update): T = int32 when S <= 2^30 for every edge (then
+// each value is below 2^30 (1 + 2/7) + 1 < 2^31, since |a|, |b| <= S / 7 on a
+// box padded to 8x8 tiles), int64 otherwise. A box cut from it (draw_binned)
+// lies inside it, so the bound carries over. The runs are the tiled
+// traversal's, row for row.
+template <class T>
+struct RowBound {
+  T q, r, dq, dr, d;  // floor(M(v) / d) = q, M(v) - q d = r; per row + dq, + dr (mod d)
+  // Branch-free: whether the remainder carries is as good as random from
+  // row to row (a fractional slope), a mispredicted branch per edge and row.
+  void next() {
+    r = static_cast<T>(r + dr);
+    const T carry = static_cast<T>(-static_cast<T>(r >= d));  // all ones or 0
+    q = static_cast<T>(q + dq - carry);
+    r = static_cast<T>(r - (d & carry));
+  }
+};
+
+// floor(m / d), m mod d for d > 0 and |m| < 2^52, without an integer
+// division (tens of cycles, not pipelined; six of them per triangle cost
+// more than the rest of its traversal). The double quotient is m / d within
+// a relative 2^-53, so less than 1/2 away: truncated, it is floor(m / d) - 1,
+// floor(m / d) or floor(m / d) + 1, and the exact remainder m - t d says
+// which (below 0, in [0, d), at least d).
+template <class T>
+void floor_divmod(T m, T d, T& q, T& r) {
+  using W = std::int64_t;  // t d is within d of m: no overflow in int64
+  W t = static_cast<W>(static_cast<double>(m) / static_cast<double>(d));
+  W rem = W(m) - t * W(d);
+  const bool low = rem < 0, high = rem >= W(d);
+  t += W(high) - W(low);
+  rem += (low ? W(d) : 0) - (high ? W(d) : 0);
+  q = static_cast<T>(t);
+  r = static_cast<T>(rem);
+}
+
+// The rows v0 .. v1 with NL lower and NU upper bounds (counts fixed at
+// compile time, so the bounds stay in registers).
+template <class T, int NL, int NU>
+void rows_loop(const detail::FixedSetup& s, RowBound<T>* lower, RowBound<T>* upper, int v0, int v1,
+               T ncols, detail::SpanFn fn, void* ctx) {
+  RowBound<T> lb[NL > 0 ? NL : 1], ub[NU > 0 ? NU : 1];
+  for (int k = 0; k < NL; ++k) lb[k] = lower[k];
+  for (int k = 0; k < NU; ++k) ub[k] = upper[k];
+  for (int v = v0; v <= v1; ++v) {
+    T lo = 0, hi = ncols;
+    for (int k = 0; k < NL; ++k) {
+      lo = std::max(lo, lb[k].q);
+      lb[k].next();
+    }
+    for (int k = 0; k < NU; ++k) {
+      hi = std::min(hi, static_cast<T>(ub[k].q + 1));
+      ub[k].next();
+    }
+    if (lo < hi) fn(ctx, s.jy0 + v, s.ix0 + static_cast<int>(lo), s.ix0 + static_cast<int>(hi));
+  }
+}
+
+// rows_loop<T, k / 3, k % 3> for k = 0 .. 8.
+template <class T, int... K>
+constexpr auto rows_loops(std::integer_sequence<int, K...>) {
+  using Loop = void (*)(const detail::FixedSetup&, RowBound<T>*, RowBound<T>*, int, int, T,
+                        detail::SpanFn, void*);
+  return std::array<Loop, sizeof...(K)>{&rows_loop<T, K / 3, K % 3>...};
+}
+
+template <class T>
+void traverse_rows(const detail::FixedSetup& s, detail::SpanFn fn, void* ctx) {
+  const int ncols = s.ix1 - s.ix0 + 1, nrows = s.jy1 - s.jy0 + 1;
+  // Rows: an edge with a = 0 passes on the whole row iff f0 + b v >= 0,
+  // so it limits the rows instead (a dropped edge, (0, 0, 0), passes on all).
+  T v0 = 0, v1 = static_cast<T>(nrows - 1);
+  for (const detail::FixedEdge& e : s.edge) {
+    if (e.a != 0) continue;
+    const T f0 = static_cast<T>(e.f0), b = static_cast<T>(e.b);
+    T q, r;
+    if (b > 0) {  // v >= ceil(-f0 / b)
+      floor_divmod(static_cast<T>(b - 1 - f0), b, q, r);
+      v0 = std::max(v0, q);
+    } else if (b < 0) {  // v <= floor(f0 / -b)
+      floor_divmod(f0, static_cast<T>(-b), q, r);
+      v1 = std::min(v1, q);
+    } else if (f0 < 0) {
+      return;
+    }
+  }
+  if (v0 > v1) return;
+  RowBound<T> lower[3], upper[3];
+  int nl = 0, nu = 0;
+  const auto bound = [&](T m0, T step, T d) {
+    RowBound<T> b;
+    b.d = d;
+    // M(v0) = m0 + step v0: a value of F (plus a - 1) inside the box.
+    floor_divmod(static_cast<T>(m0 + step * v0), d, b.q, b.r);
+    floor_divmod(step, d, b.dq, b.dr);
+    return b;
+  };
+  for (const detail::FixedEdge& e : s.edge) {
+    const T f0 = static_cast<T>(e.f0), a = static_cast<T>(e.a), b = static_cast<T>(e.b);
+    if (a > 0)
+      lower[nl++] = bound(static_cast<T>(a - 1 - f0), static_cast<T>(-b), a);
+    else if (a < 0)
+      upper[nu++] = bound(f0, b, static_cast<T>(-a));
+  }
+  const int r0 = static_cast<int>(v0), r1 = static_cast<int>(v1);
+  const T nc = static_cast<T>(ncols);
+  // At most two lower and two upper bounds: the dy of the three edges sum to 0.
+  constexpr auto loops = rows_loops<T>(std::make_integer_sequence<int, 9>{});
+  loops[static_cast<std::size_t>(nl * 3 + nu)](s, lower, upper, r0, r1, nc, fn, ctx);
 }
 
 // ---- float path -------------------------------------------------------------
@@ -414,10 +533,11 @@ bool setup_fixed(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int
   if (area2 == 0) return false;
   if (area2 < 0) std::swap(b, c);
   const int B = subpixel_bits;
-  const i64 one = i64(1) << B, two = i64(2) << B;  // 2^B, 2^(B+1)
-  // Pixels whose sample (doubled: (2i + 1) 2^B) lies in [2 min, 2 max].
-  auto first = [&](i64 mn) { return ceil_div(2 * mn - one, two); };
-  auto last = [&](i64 mx) { return floor_div(2 * mx - one, two); };
+  const i64 one = i64(1) << B;  // 2^B
+  // Pixels whose sample (doubled: (2i + 1) 2^B) lies in [2 min, 2 max]:
+  // ceil and floor of (2 v - 2^B) / 2^(B+1), as arithmetic shifts.
+  auto first = [&](i64 mn) { return -((one - 2 * mn) >> (B + 1)); };
+  auto last = [&](i64 mx) { return (2 * mx - one) >> (B + 1); };
   const i64 i0 = std::max<i64>(first(std::min({a.x, b.x, c.x})), 0);
   const i64 i1 = std::min<i64>(last(std::max({a.x, b.x, c.x})), width - 1);
   const i64 j0 = std::max<i64>(first(std::min({a.y, b.y, c.y})), 0);
@@ -438,12 +558,15 @@ bool setup_fixed(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int
   // framebuffer: < 2 * 65536 * 2^8), so |g| < 2^56; with Wp, Hp <= 65536 + 8,
   // |au|, |bv| < 2^44: no sum reaches 2^62. Both give the same values.
   const auto edges = [&]<class W>() {
-    bool fits32 = true;
+    bool fits32 = true, rows32 = true;
     for (int k = 0; k < 3; ++k) {
       const Point2<std::int32_t>& p = v[k];
       const Point2<std::int32_t>& q = v[k == 2 ? 0 : k + 1];
       const i64 dx = i64(q.x) - p.x, dy = i64(q.y) - p.y;
-      const bool incl = dy < 0 || (dy == 0 && (tie == TieRule::bottom_left ? dx > 0 : dx < 0));
+      // Bitwise, not ||: the sign of dy is as good as random per edge.
+      const bool incl =
+          (unsigned(dy < 0) |
+           (unsigned(dy == 0) & unsigned(tie == TieRule::bottom_left ? dx > 0 : dx < 0))) != 0;
       const W g = W(dx) * (oy2 - 2 * i64(p.y)) - W(dy) * (ox2 - 2 * i64(p.x));
       const W qq = g >> (B + 1);  // floor (arithmetic shift)
       const W rem = g - (qq << (B + 1));
@@ -460,8 +583,10 @@ bool setup_fixed(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int
       // lo < 0 <= hi: |F| <= hi - lo = S < 2^50 on the box.
       s.edge[k] = FixedEdge{static_cast<i64>(f0), ea, eb};
       if (hi - lo > INT32_MAX) fits32 = false;
+      if (hi - lo > (W(1) << 30)) rows32 = false;
     }
     s.int32 = fits32 && arithmetic == EdgeArithmetic::automatic;
+    s.int32_rows = rows32 && arithmetic == EdgeArithmetic::automatic;
     return true;
   };
   constexpr i64 kSmall = i64(1) << 26;
@@ -473,7 +598,12 @@ bool setup_fixed(Point2<std::int32_t> a, Point2<std::int32_t> b, Point2<std::int
 }
 
 void traverse_fixed(const FixedSetup& s, Traversal traversal, SpanFn fn, void* ctx) {
-  if (traversal == Traversal::tiled) {
+  if (traversal == Traversal::rows) {
+    if (s.int32_rows)
+      traverse_rows<std::int32_t>(s, fn, ctx);
+    else
+      traverse_rows<std::int64_t>(s, fn, ctx);
+  } else if (traversal == Traversal::tiled) {
     if (s.int32)
       traverse_tiled<std::int32_t>(s, fn, ctx);
     else
@@ -536,6 +666,31 @@ void check_bin_size(int bin_size) {
   if (bin_size < kTile || bin_size > 65536 || bin_size % kTile != 0)
     throw InvalidInput("draw_triangles: bin_size " + std::to_string(bin_size) +
                        " is not a multiple of 8 in 8 .. 65536");
+}
+
+bool vertex_in_range(const Vertex& v, bool unit_colours) {
+  // Non-short-circuit ANDs: one branch per vertex, not one per test.
+  unsigned ok = unsigned(FixedKernel::valid(v.x)) & unsigned(FixedKernel::valid(v.y));
+  const float z = static_cast<float>(v.z);  // as check_unit(v.z) sees it
+  ok &= unsigned(z >= 0.0f) & unsigned(z <= 1.0f);
+  ok &= unsigned(std::isfinite(v.w)) & unsigned(v.w > 0.0f);
+  for (std::size_t k = 0; k < kMaxVaryings; ++k) {
+    const float a = v.attr[k];
+    ok &= unit_colours ? unsigned(a >= 0.0f) & unsigned(a <= 1.0f) : unsigned(std::isfinite(a));
+  }
+  return ok != 0;
+}
+
+void check_indices(const char* who, std::size_t vertex_count,
+                   std::span<const std::uint32_t> indices) {
+  std::uint32_t largest = 0;
+  for (const std::uint32_t i : indices) largest = std::max(largest, i);
+  if (indices.empty() || largest < vertex_count) return;
+  for (std::size_t k = 0; k < indices.size(); ++k)
+    if (indices[k] >= vertex_count)
+      throw InvalidInput(std::string(who) + ": index " + std::to_string(k) + " = " +
+                         std::to_string(indices[k]) + " is not below the vertex count " +
+                         std::to_string(vertex_count));
 }
 
 void check_vertex(const Vertex& v, std::size_t index) {
@@ -713,17 +868,89 @@ void shade_span(void* p, int j, int x0, int x1) {
     else
       return depth_to_fixed(zd, c.bits);
   };
+  // Locals, not loads through c and vs: the colour stores (bytes) may alias
+  // anything, so the compiler would reload every member per pixel.
+  const int ix0 = c.s->ix0;
+  const bool incremental = c.incremental;
+  const double zdu = vs.z.du, qdu = vs.q.du;
+#if defined(__SSE2__)
+  // The four attributes of a pixel as two vectors of two doubles: the same
+  // roundings as the scalar loop below (lane by lane), then one conversion
+  // to four floats, their clamp to [0, 1] (max, then min: NaN becomes 0, as
+  // in to_unorm8) and the unorm8 rounding in two more vectors of doubles.
+  const __m128d f01 = _mm_set_pd(fr[1], fr[0]), f23 = _mm_set_pd(fr[3], fr[2]);
+  const __m128d d01 = _mm_set_pd(vs.f[1].du, vs.f[0].du);
+  const __m128d d23 = _mm_set_pd(vs.f[3].du, vs.f[2].du);
+  const __m128d k255 = _mm_set1_pd(255.0);
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  static_assert(kMaxVaryings == 4 && sizeof(Rgba8) == sizeof(int));
+#endif
+#if defined(__SSE2__)
+  // The colour of the fragment at u, in the low 32 bits.
+  const auto color_bits = [&](double u) {
+    const __m128d uu = _mm_set1_pd(u);
+    __m128d a01 = _mm_add_pd(f01, _mm_mul_pd(d01, uu));
+    __m128d a23 = _mm_add_pd(f23, _mm_mul_pd(d23, uu));
+    if constexpr (Perspective) {
+      const __m128d inv = _mm_set1_pd(1.0 / (qr + qdu * u));
+      a01 = _mm_mul_pd(a01, inv);
+      a23 = _mm_mul_pd(a23, inv);
+    }
+    __m128 f = _mm_movelh_ps(_mm_cvtpd_ps(a01), _mm_cvtpd_ps(a23));
+    f = _mm_min_ps(_mm_max_ps(f, zero), one);
+    const __m128d lo = _mm_cvtps_pd(f), hi = _mm_cvtps_pd(_mm_movehl_ps(f, f));
+    // c * 255 is exact; cvtpd2dq rounds it to the nearest integer, ties to
+    // even, in the default rounding mode: to_unorm8's 2^52 addition.
+    const __m128i q = _mm_unpacklo_epi64(_mm_cvtpd_epi32(_mm_mul_pd(lo, k255)),
+                                         _mm_cvtpd_epi32(_mm_mul_pd(hi, k255)));
+    return _mm_packus_epi16(_mm_packs_epi32(q, q), _mm_setzero_si128());
+  };
+#endif
   // Pixels a .. b - 1; true if a depth was written.
   const auto shade = [&](int a, int b) {
     bool wrote = false;
     // Incremental depth (the seed's dz = -(a/c) dx): z at the first pixel
     // as per-pixel, then one addition per pixel.
-    double zacc = zr + vs.z.du * double(a - c.s->ix0);
+    double zacc = zr + zdu * double(a - ix0);
+#if defined(__SSE2__)
+    if constexpr (std::is_same_v<D, float> && Func == 1 && DepthTest && DepthWrite && Copy) {
+      // The common case (LESS, float depth, writes, COPY) without a branch
+      // on the depth test, whose outcome is close to random when triangles
+      // overlap in no particular depth order: every fragment's colour is
+      // computed, and the test's mask selects the new or the stored depth
+      // and colour (storing back the stored values where it fails: the
+      // same bytes, and every pixel has one writer).
+      __m128 any = _mm_setzero_ps();
+      const __m128d zero_d = _mm_setzero_pd(), one_d = _mm_set_sd(1.0);
+      double u = a - ix0;  // exact: integers below 2^17, one addition per pixel
+      for (int i = a; i < b; ++i, u += 1.0) {
+        const double zu = incremental ? zacc : zr + zdu * u;
+        zacc += zdu;
+        // std::clamp(zu, 0, 1) without branches: min(1, max(0, zu)) with
+        // the operands in this order passes a NaN through, as clamp does.
+        const __m128d zc = _mm_min_sd(one_d, _mm_max_sd(zero_d, _mm_set_sd(zu)));
+        const __m128 z = _mm_cvtsd_ss(_mm_setzero_ps(), zc);
+        const __m128 stored = _mm_load_ss(drow + i);
+        const __m128 pass = _mm_cmplt_ss(z, stored);  // false on NaN, as z < stored
+        any = _mm_or_ps(any, pass);
+        _mm_store_ss(drow + i, _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, stored)));
+        std::uint32_t old_bits;
+        std::memcpy(&old_bits, static_cast<const void*>(crow + i), sizeof old_bits);
+        const __m128i m = _mm_castps_si128(pass);
+        const __m128i bits =
+            _mm_or_si128(_mm_and_si128(m, color_bits(u)),
+                         _mm_andnot_si128(m, _mm_cvtsi32_si128(static_cast<int>(old_bits))));
+        const std::uint32_t new_bits = static_cast<std::uint32_t>(_mm_cvtsi128_si32(bits));
+        std::memcpy(static_cast<void*>(crow + i), &new_bits, sizeof new_bits);
+      }
+      return (_mm_movemask_ps(any) & 1) != 0;
+    }
+#endif
     for (int i = a; i < b; ++i) {
-      const double u = i - c.s->ix0;
+      const double u = i - ix0;
       if constexpr (DepthTest) {
-        const double zu = c.incremental ? zacc : zr + vs.z.du * u;
-        zacc += vs.z.du;
+        const double zu = incremental ? zacc : zr + zdu * u;
+        zacc += zdu;
         const D z = convert(std::clamp(zu, 0.0, 1.0));
         if constexpr (Func == 1) {
           if (!(z < drow[i])) continue;
@@ -735,17 +962,25 @@ void shade_span(void* p, int j, int x0, int x1) {
           wrote = true;
         }
       }
-      std::array<float, kMaxVaryings> a4;
-      if constexpr (Perspective) {
-        const double inv = 1.0 / (qr + vs.q.du * u);
-        for (std::size_t k = 0; k < kMaxVaryings; ++k)
-          a4[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
-      } else {
-        (void)qr;
-        for (std::size_t k = 0; k < kMaxVaryings; ++k)
-          a4[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
+      Rgba8 col;
+#if defined(__SSE2__)
+      col = std::bit_cast<Rgba8>(_mm_cvtsi128_si32(color_bits(u)));
+#else
+      {
+        std::array<float, kMaxVaryings> a4;
+        if constexpr (Perspective) {
+          const double inv = 1.0 / (qr + qdu * u);
+          for (std::size_t k = 0; k < kMaxVaryings; ++k)
+            a4[k] = static_cast<float>((fr[k] + vs.f[k].du * u) * inv);
+        } else {
+          (void)qr;
+          (void)qdu;
+          for (std::size_t k = 0; k < kMaxVaryings; ++k)
+            a4[k] = static_cast<float>(fr[k] + vs.f[k].du * u);
+        }
+        col = pack_color(a4);
       }
-      const Rgba8 col = pack_color(a4);
+#endif
       if constexpr (Copy) {
         crow[i] = col;
       } else {
@@ -1019,9 +1254,9 @@ bool coherent(std::span<const Vertex> vertices, std::span<const std::uint32_t> i
       c.vs = &vs;
       const detail::SpanFn fn = vs.perspective ? fn_p : fn_s;
       if (inside)
-        detail::traverse_fixed(s, Traversal::tiled, fn, &c);
+        detail::traverse_fixed(s, Traversal::rows, fn, &c);
       else
-        detail::traverse_fixed(cut_box(s, x_lo, x_hi, y_lo, y_hi), Traversal::tiled, fn, &c);
+        detail::traverse_fixed(cut_box(s, x_lo, x_hi, y_lo, y_hi), Traversal::rows, fn, &c);
     }
   };
   if (threads <= 1 || tiles == 1) {
@@ -1047,16 +1282,17 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
   if (indices.size() % 3 != 0)
     throw InvalidInput("draw_triangles: " + std::to_string(indices.size()) +
                        " indices is not a multiple of 3");
-  for (std::size_t k = 0; k < indices.size(); ++k)
-    if (indices[k] >= vertices.size())
-      throw InvalidInput("draw_triangles: index " + std::to_string(k) + " = " +
-                         std::to_string(indices[k]) + " is not below the vertex count " +
-                         std::to_string(vertices.size()));
-  for (std::size_t k = 0; k < vertices.size(); ++k) {
-    detail::check_vertex(vertices[k], k);
-    static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
-    for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
-  }
+  detail::check_indices("draw_triangles", vertices.size(), indices);
+  // The branch-free test of every vertex first; the checks that name the
+  // first bad value only when one fails.
+  unsigned all = 1;
+  for (const Vertex& v : vertices) all &= unsigned(detail::vertex_in_range(v, true));
+  if (all == 0)
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      detail::check_vertex(vertices[k], k);
+      static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
+      for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
+    }
   detail::draw_triangles_unchecked(fb, vertices, indices, o);
 }
 
@@ -1111,7 +1347,7 @@ void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> v
     detail::setup_varyings(v0, v1, v2, s, o.subpixel_bits, o.interpolation, vs);
     ctx.s = &s;
     ctx.vs = &vs;
-    detail::traverse_fixed(s, Traversal::tiled, span_fn(variant, vs.perspective, fixed_depth, less),
+    detail::traverse_fixed(s, Traversal::rows, span_fn(variant, vs.perspective, fixed_depth, less),
                            &ctx);
   }
 }

@@ -67,8 +67,8 @@ void triangle_equals_oracle(bool off_grid) {
     ck::raster::TriangleOptions o;
     o.tie = c.tie;
     if constexpr (std::is_same_v<K, ck::FixedKernel>) {
-      o.traversal =
-          *rc::gen::element(ck::raster::Traversal::tiled, ck::raster::Traversal::scanline);
+      o.traversal = *rc::gen::element(ck::raster::Traversal::tiled, ck::raster::Traversal::scanline,
+                                      ck::raster::Traversal::rows);
       o.arithmetic = *rc::gen::element(ck::raster::EdgeArithmetic::automatic,
                                        ck::raster::EdgeArithmetic::int64);
     }

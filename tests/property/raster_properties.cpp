@@ -168,7 +168,8 @@ void triangles_are_watertight() {
   ck::raster::TriangleOptions to;
   to.tie = m.tie;
   if constexpr (std::is_same_v<K, ck::FixedKernel>)
-    to.traversal = *rc::gen::element(ck::raster::Traversal::tiled, ck::raster::Traversal::scanline);
+    to.traversal = *rc::gen::element(ck::raster::Traversal::tiled, ck::raster::Traversal::scanline,
+                                     ck::raster::Traversal::rows);
   auto cover = [&](const ckt::RRing& r) {
     const auto in = ckt::to_kernel<K>({r}, 8);
     const auto& q = in.rings.front();

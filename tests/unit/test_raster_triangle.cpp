@@ -360,6 +360,8 @@ TEST(RasterTriangle, LargeTrianglesAreClippedToTheFramebuffer) {
         TriangleOptions s = o;
         s.traversal = Traversal::scanline;
         EXPECT_EQ(raster::triangle_coverage<FixedKernel>(t[0], t[1], t[2], 48, 40, s), ref);
+        s.traversal = Traversal::rows;
+        EXPECT_EQ(raster::triangle_coverage<FixedKernel>(t[0], t[1], t[2], 48, 40, s), ref);
         EXPECT_EQ(
             raster::triangle_coverage<FloatKernel>(to_pixels(t[0], bits), to_pixels(t[1], bits),
                                                    to_pixels(t[2], bits), 48, 40, o),
@@ -396,6 +398,41 @@ TEST(RasterTriangle, Int32AndInt64PathsAgreeAndAreChosenByRange) {
     EXPECT_EQ(raster::triangle_spans<FixedKernel>(t[0], t[1], t[2], 2100, 2100, p32),
               raster::triangle_spans<ExactKernel>(to_rational(t[0], 8), to_rational(t[1], 8),
                                                   to_rational(t[2], 8), 2100, 2100, p32));
+  }
+}
+
+// The row traversal's own int32 bound (S <= 2^30, triangle.cpp, a
+// sufficient condition): triangles whose S lies on either side of it, up to
+// the tiled traversal's int32 limit (2040 pixels at B = 8, S near 2^31),
+// with steep and shallow edges (large per-row steps of the bound, carries of
+// the remainder), against the tiled traversal, the int64 arithmetic and the
+// exact kernel, span for span.
+TEST(RasterTriangle, RowTraversalAroundItsInt32Bound) {
+  std::mt19937 rng(1230);
+  for (int n = 0; n < 60; ++n) {
+    const int side = std::array<int, 6>{1300, 1448, 1460, 1900, 2000, 2040}[n % 6];
+    const std::int32_t s = side * 256;
+    std::uniform_int_distribution<std::int32_t> any(0, s), edge(0, s / 64);
+    // Two corners of the box and a third point anywhere: the box is full size.
+    P32 t[3] = {{edge(rng), edge(rng)}, {s - edge(rng), s - edge(rng)}, {any(rng), any(rng)}};
+    if (n % 2) std::swap(t[0].x, t[1].x);
+    for (TieRule tie : kTies) {
+      TriangleOptions rows = opts(tie), rows64 = opts(tie), tiled = opts(tie);
+      rows.traversal = Traversal::rows;
+      rows64.traversal = Traversal::rows;
+      rows64.arithmetic = EdgeArithmetic::int64;
+      const auto want = raster::triangle_spans<FixedKernel>(t[0], t[1], t[2], 2100, 2100, tiled);
+      ASSERT_EQ(raster::triangle_spans<FixedKernel>(t[0], t[1], t[2], 2100, 2100, rows), want)
+          << "case " << n;
+      ASSERT_EQ(raster::triangle_spans<FixedKernel>(t[0], t[1], t[2], 2100, 2100, rows64), want)
+          << "case " << n;
+      if (n % 6 == 0) {
+        ASSERT_EQ(raster::triangle_spans<ExactKernel>(to_rational(t[0], 8), to_rational(t[1], 8),
+                                                      to_rational(t[2], 8), 2100, 2100, tiled),
+                  want)
+            << "case " << n;
+      }
+    }
   }
 }
 
@@ -582,7 +619,7 @@ TEST(RasterTriangleAttributes, FragmentsMatchCoverage) {
       x.x = coord(rng);
       x.y = coord(rng);
     }
-    for (auto trav : {Traversal::tiled, Traversal::scanline}) {
+    for (auto trav : {Traversal::tiled, Traversal::scanline, Traversal::rows}) {
       raster::RasterOptions o;
       o.traversal = trav;
       o.tie = n % 2 ? TieRule::top_left : TieRule::bottom_left;
@@ -721,6 +758,54 @@ TEST(RasterTriangleDepth, DrawTrianglesEqualsFragmentsThroughGlLess) {
   }
 }
 
+// The draw's common case (GL_LESS, float depth, depth writes, COPY) has its
+// own branch-free span loop and vector colour conversion: against
+// rasterize_triangle's fragments through GL_LESS by hand, on draws large
+// enough to be binned, with depths at and beyond the clamp (0 and 1 exactly)
+// and colours whose interpolation reaches 0 and 1.
+TEST(RasterTriangleDepth, DrawTrianglesCommonCaseEqualsFragmentsThroughGlLess) {
+  std::mt19937 rng(31415);
+  std::uniform_int_distribution<int> coord(-10 * 256, 74 * 256), pick(0, 5);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), wd(0.25f, 8.0f);
+  for (int n = 0; n < 16; ++n) {
+    std::vector<raster::Vertex> vs(3 * 150);
+    for (auto& v : vs) {
+      v.x = coord(rng);
+      v.y = coord(rng);
+      const int k = pick(rng);
+      v.z = k == 0 ? 0.0 : k == 1 ? 1.0 : unit(rng);
+      v.w = n % 4 == 3 ? 1.0f : wd(rng);
+      for (auto& a : v.attr) a = k == 2 ? 0.0f : k == 3 ? 1.0f : unit(rng);
+    }
+    std::vector<std::uint32_t> idx(vs.size());
+    for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    raster::DrawOptions o;
+    o.interpolation = n % 2 ? raster::Interpolation::screen : raster::Interpolation::perspective;
+    o.tie = n % 4 < 2 ? TieRule::bottom_left : TieRule::top_left;
+    o.binning = n % 3 == 0 ? raster::Binning::never : raster::Binning::always;
+    o.bin_size = 16;
+    o.threads = n % 5 == 0 ? 2 : 1;
+    raster::Framebuffer got(64, 64), want(64, 64);
+    got.clear(raster::Rgba8{1, 2, 3, 4});
+    want.clear(raster::Rgba8{1, 2, 3, 4});
+    raster::draw_triangles(got, vs, idx, o);
+    raster::RasterOptions ro;
+    ro.tie = o.tie;
+    ro.interpolation = o.interpolation;
+    std::size_t passed = 0;
+    for (std::size_t t = 0; t < vs.size(); t += 3)
+      raster::rasterize_triangle(vs[t], vs[t + 1], vs[t + 2], 64, 64, ro,
+                                 [&](int i, int j, const raster::Fragment& f) {
+                                   if (!(f.z < want.depth(i, j))) return;
+                                   want.set_depth(i, j, f.z);
+                                   want.write(i, j, raster::fragment_color(f.attr));
+                                   ++passed;
+                                 });
+    EXPECT_GT(passed, 1000u) << "case " << n;
+    EXPECT_EQ(got, want) << "case " << n;
+  }
+}
+
 TEST(RasterTriangleDepth, EqualDepthKeepsTheFirstFragment) {
   // GL_LESS: the same triangle drawn again at the same depth does not pass.
   const std::vector<raster::Vertex> vs = {
@@ -805,11 +890,11 @@ Tri random_small_triangle(std::mt19937& rng, int bits) {
   return t;
 }
 
-// Every fixed path (both traversals x both arithmetic paths) and the float
-// and exact kernels give `ref` for triangle t (case n, for the message).
+// Every fixed path (the three traversals x both arithmetic paths) and the
+// float and exact kernels give `ref` for triangle t (case n, for the message).
 void expect_every_path(const Tri& t, int w, int h, const TriangleOptions& o, int bits,
                        const CoverageMask& ref, int n) {
-  for (auto trav : {Traversal::tiled, Traversal::scanline})
+  for (auto trav : {Traversal::tiled, Traversal::scanline, Traversal::rows})
     for (auto ar : {EdgeArithmetic::automatic, EdgeArithmetic::int64}) {
       TriangleOptions p = o;
       p.traversal = trav;

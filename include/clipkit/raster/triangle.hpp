@@ -65,7 +65,10 @@
 // 64 pixels: filled with no per-pixel test); other tiles test each pixel. A
 // tile row stops at the first rejected tile after a non-rejected one (the
 // tiles meeting a convex region form a run). Scanline traversal (for
-// comparison): every row of the box, left to right, until the run ends.
+// comparison): every row of the box, left to right, until the run ends. Row
+// traversal (what draw_triangles and the painter use): each row's run from
+// the edges' bounds, floor divisions kept as quotient and remainder and
+// stepped per row with no branch; int32 when S <= 2^30, int64 otherwise.
 //
 // Every entry point validates first (InvalidInput naming the value) and never
 // throws afterwards: framebuffer size 1 .. 65536 on each side, the kernel's
@@ -86,8 +89,9 @@
 
 namespace clipkit::raster {
 
-// Fixed kernel only: how the covered pixels are found (same pixels either way).
-enum class Traversal : std::uint8_t { tiled, scanline };
+// Fixed kernel only: how the covered pixels are found (same pixels, the same
+// spans in the same order, either way).
+enum class Traversal : std::uint8_t { tiled, scanline, rows };
 // Fixed kernel only: int32 edge values when the range allows (see above), or
 // always int64 (the same pixels either way).
 enum class EdgeArithmetic : std::uint8_t { automatic, int64 };
@@ -224,8 +228,9 @@ struct FixedSetup {
   int ix0 = 0, jy0 = 0, ix1 = -1, jy1 = -1;  // traversal box clipped to the framebuffer, inclusive
   int ntx = 0, nty = 0;                      // 8x8 tiles covering it
   std::array<FixedEdge, 3> edge;
-  bool int32 = false;  // the int32 path is safe (and allowed)
-  int128 area2 = 0;    // orient(a, b, c) of the input order, subpixel^2 units
+  bool int32 = false;       // the int32 path is safe (and allowed)
+  bool int32_rows = false;  // the int32 row traversal is safe: S <= 2^30 (and allowed)
+  int128 area2 = 0;         // orient(a, b, c) of the input order, subpixel^2 units
 };
 
 // Validates nothing. False when nothing can be covered (zero area, box empty).
@@ -257,6 +262,13 @@ void check_bin_size(int bin_size);
 
 // InvalidInput unless the vertex is in range (see the header comment).
 void check_vertex(const Vertex& v, std::size_t index);
+// Whether check_vertex passes and, with unit_colours, every attribute is in
+// [0, 1] (the colour check of draw_triangles); branch-free, throws nothing.
+bool vertex_in_range(const Vertex& v, bool unit_colours);
+// InvalidInput "who: index k = i is not below the vertex count n" for the
+// first index out of range.
+void check_indices(const char* who, std::size_t vertex_count,
+                   std::span<const std::uint32_t> indices);
 void check_raster_args(int width, int height, int subpixel_bits);
 
 template <class FragmentFn>
