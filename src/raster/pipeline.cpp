@@ -9,6 +9,7 @@
 
 #include "clipkit/clip/polygon_homogeneous.hpp"
 #include "clipkit/core/error.hpp"
+#include "clipkit/core/parallel.hpp"
 #include "clipkit/core/rational.hpp"
 
 namespace clipkit::raster {
@@ -220,10 +221,9 @@ struct VertexScratch {
   std::vector<std::uint32_t> corner;
 };
 
-void assemble_into(std::span<const std::array<double, 3>> positions,
-                   std::span<const std::array<float, 4>> colors,
-                   std::span<const std::vector<std::uint32_t>> polygons, const PipelineOptions& o,
-                   AssembledTriangles& res, VertexScratch& scratch) {
+// The checks of the whole input (viewport, colours, positions, subpixel bits).
+void check_assembly(std::span<const std::array<double, 3>> positions,
+                    std::span<const std::array<float, 4>> colors, const PipelineOptions& o) {
   const Viewport& vp = o.viewport;
   require(vp.width >= 1 && vp.height >= 1 && vp.width <= 65536 && vp.height <= 65536,
           "assemble_triangles: viewport size " + std::to_string(vp.width) + "x" +
@@ -246,8 +246,17 @@ void assemble_into(std::span<const std::array<double, 3>> positions,
       if (!(colors[k][c] >= 0.0f && colors[k][c] <= 1.0f))
         throw InvalidInput("assemble_triangles: colour " + std::to_string(k) + " component " +
                            std::to_string(c) + " is not in [0, 1]");
+  FixedKernel::check_frac_bits(o.draw.subpixel_bits);
+}
+
+// Polygons first .. first + polygons.size() - 1 of a checked input (their
+// numbers in the messages and in res.source), into res.
+void assemble_range(std::span<const std::array<double, 3>> positions,
+                    std::span<const std::array<float, 4>> colors,
+                    std::span<const std::vector<std::uint32_t>> polygons, std::size_t first,
+                    const PipelineOptions& o, AssembledTriangles& res, VertexScratch& scratch) {
+  const Viewport& vp = o.viewport;
   const int bits = o.draw.subpixel_bits;
-  FixedKernel::check_frac_bits(bits);
   const double unit = std::ldexp(1.0, bits);
 
   res.vertices.clear();
@@ -294,6 +303,11 @@ void assemble_into(std::span<const std::array<double, 3>> positions,
     if (corner.size() == 3) {
       for (int i = 0; i < 3; ++i) win[i] = {verts[corner[i]].x, verts[corner[i]].y};
       orient = window_orientation(win);
+    } else if (corner.size() <= 16) {  // quads and small clipped polygons: no allocation
+      Point2<std::int32_t> w[16];
+      for (std::size_t i = 0; i < corner.size(); ++i)
+        w[i] = {verts[corner[i]].x, verts[corner[i]].y};
+      orient = window_orientation(std::span<const Point2<std::int32_t>>(w, corner.size()));
     } else {
       std::vector<Point2<std::int32_t>> w;
       for (auto c : corner) w.push_back({verts[c].x, verts[c].y});
@@ -330,8 +344,9 @@ void assemble_into(std::span<const std::array<double, 3>> positions,
   clip.resize(positions.size());
   outcode.assign(positions.size(), kUnknown);
   slot.assign(positions.size(), UINT32_MAX);
-  for (std::size_t k = 0; k < polygons.size(); ++k) {
-    const auto& poly = polygons[k];
+  for (std::size_t n = 0; n < polygons.size(); ++n) {
+    const std::size_t k = first + n;  // the polygon's number in the input
+    const auto& poly = polygons[n];
     auto where = [&] { return "assemble_triangles: polygon " + std::to_string(k); };
     if (poly.size() < 3)
       throw InvalidInput(where() + " has " + std::to_string(poly.size()) + " indices (< 3)");
@@ -396,6 +411,55 @@ void assemble_into(std::span<const std::array<double, 3>> positions,
   }
 }
 
+void assemble_into(std::span<const std::array<double, 3>> positions,
+                   std::span<const std::array<float, 4>> colors,
+                   std::span<const std::vector<std::uint32_t>> polygons, const PipelineOptions& o,
+                   AssembledTriangles& res, VertexScratch& scratch) {
+  check_assembly(positions, colors, o);
+  assemble_range(positions, colors, polygons, 0, o, res, scratch);
+}
+
+// draw_polygons assembles meshes of at least this many polygons in parts on
+// DrawOptions::threads threads.
+constexpr std::size_t kParallelAssembly = 4096;
+
+// The assembly in `parts` consecutive runs of polygons on up to `jobs`
+// threads, concatenated in order into res: the same triangles in the same
+// submission order with the same vertex values as assemble_into (a vertex
+// shared by two runs is transformed in both; the vertex numbering differs,
+// which the rasterized picture does not depend on). An error is the one
+// assemble_into reports: parallel_for rethrows the failure of the first
+// failing run, and each run fails at its first bad polygon.
+void assemble_parallel(std::span<const std::array<double, 3>> positions,
+                       std::span<const std::array<float, 4>> colors,
+                       std::span<const std::vector<std::uint32_t>> polygons,
+                       const PipelineOptions& o, unsigned jobs, AssembledTriangles& res,
+                       std::vector<AssembledTriangles>& part, std::vector<VertexScratch>& scratch) {
+  check_assembly(positions, colors, o);
+  const std::size_t parts = jobs;
+  part.resize(parts);
+  scratch.resize(parts);
+  parallel_for(parts, jobs, [&](std::size_t c) {
+    const std::size_t lo = polygons.size() * c / parts, hi = polygons.size() * (c + 1) / parts;
+    assemble_range(positions, colors, polygons.subspan(lo, hi - lo), lo, o, part[c], scratch[c]);
+  });
+  res.vertices.clear();
+  res.indices.clear();
+  res.source.clear();
+  res.stats = {};
+  for (const AssembledTriangles& p : part) {
+    const auto base = static_cast<std::uint32_t>(res.vertices.size());
+    res.vertices.insert(res.vertices.end(), p.vertices.begin(), p.vertices.end());
+    for (const std::uint32_t i : p.indices) res.indices.push_back(base + i);
+    res.source.insert(res.source.end(), p.source.begin(), p.source.end());
+    res.stats.polygons += p.stats.polygons;
+    res.stats.clipped_away += p.stats.clipped_away;
+    res.stats.culled += p.stats.culled;
+    res.stats.degenerate += p.stats.degenerate;
+    res.stats.triangles += p.stats.triangles;
+  }
+}
+
 }  // namespace
 
 AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> positions,
@@ -416,7 +480,14 @@ PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 
   // drawn by the thread), so a frame allocates nothing once warm.
   thread_local AssembledTriangles a;
   thread_local VertexScratch scratch;
-  assemble_into(positions, colors, polygons, o, a, scratch);
+  const unsigned jobs = resolve_jobs(o.draw.threads);
+  if (jobs > 1 && polygons.size() >= kParallelAssembly) {
+    thread_local std::vector<AssembledTriangles> parts;
+    thread_local std::vector<VertexScratch> part_scratch;
+    assemble_parallel(positions, colors, polygons, o, jobs, a, parts, part_scratch);
+  } else {
+    assemble_into(positions, colors, polygons, o, a, scratch);
+  }
   // The assembled vertices are valid by construction (positions snapped into
   // int32, z in the depth range, w > 0, colours clamped to [0, 1]).
   detail::check_raster_args(fb.width(), fb.height(), o.draw.subpixel_bits);

@@ -14,6 +14,10 @@
 #include <utility>
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <immintrin.h>  // AVX2 (the common span loop, chosen at run time)
+#endif
+#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
+#define CLIPKIT_SPAN_AVX2 1  // target attributes and __builtin_cpu_supports
 #endif
 
 #include "clipkit/core/error.hpp"
@@ -662,6 +666,24 @@ void check_raster_args(int width, int height, int subpixel_bits) {
   FixedKernel::check_frac_bits(subpixel_bits);
 }
 
+namespace {
+SpanIsa g_span_isa = SpanIsa::automatic;
+}
+
+void set_span_isa(SpanIsa isa) {
+  g_span_isa = isa;
+}
+
+SpanIsa span_isa() {
+#if defined(CLIPKIT_SPAN_AVX2)
+  static const SpanIsa best = __builtin_cpu_supports("avx2") ? SpanIsa::avx2 : SpanIsa::sse2;
+#else
+  constexpr SpanIsa best = SpanIsa::sse2;
+#endif
+  if (g_span_isa == SpanIsa::automatic) return best;
+  return g_span_isa == SpanIsa::avx2 ? best : SpanIsa::sse2;  // never an ISA the CPU lacks
+}
+
 void check_bin_size(int bin_size) {
   if (bin_size < kTile || bin_size > 65536 || bin_size % kTile != 0)
     throw InvalidInput("draw_triangles: bin_size " + std::to_string(bin_size) +
@@ -812,9 +834,72 @@ struct SpanCtx {
   DepthFunc func = DepthFunc::less;
   int bits = 0;  // fixed depth formats: N
   bool incremental = false;
+  bool avx2 = false;  // the common span loop in AVX2 (detail::span_isa)
 };
 
 constexpr int kSeg = 8;
+
+#if defined(CLIPKIT_SPAN_AVX2)
+// What the AVX2 span loop needs of a span: its rows, the first pixel's u
+// and the planes' row values and steps.
+struct SpanRun {
+  float* drow;
+  Rgba8* crow;
+  double u0;  // u of the run's first pixel
+  double zr, zdu, qr, qdu;
+  std::array<double, kMaxVaryings> fr, du;
+};
+
+// The common case (GL_LESS, float depth, per-pixel depth, writes, COPY),
+// four pixels a step, the pixels as lanes: z, the test, and the colour of
+// the four pixels in vectors of four doubles, lane by lane the operations
+// (and so the roundings) of the scalar loop; the depths and colours of the
+// passing pixels stored by masked stores, and nothing read or written past
+// the run's end (masked loads). True if a depth was written.
+template <bool Perspective>
+__attribute__((target("avx2"))) bool shade_run_avx2(const SpanRun& r, int a, int b) {
+  __m256d u = _mm256_add_pd(_mm256_set1_pd(r.u0), _mm256_set_pd(3.0, 2.0, 1.0, 0.0));
+  const __m256d four = _mm256_set1_pd(4.0), zero_d = _mm256_setzero_pd(),
+                one_d = _mm256_set1_pd(1.0), k255 = _mm256_set1_pd(255.0);
+  const __m256d zr = _mm256_set1_pd(r.zr), zdu = _mm256_set1_pd(r.zdu);
+  const __m256d qr = _mm256_set1_pd(r.qr), qdu = _mm256_set1_pd(r.qdu);
+  __m256d fr[kMaxVaryings], du[kMaxVaryings];
+  for (std::size_t k = 0; k < kMaxVaryings; ++k) {
+    fr[k] = _mm256_set1_pd(r.fr[k]);
+    du[k] = _mm256_set1_pd(r.du[k]);
+  }
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  const __m128i lanes = _mm_set_epi32(3, 2, 1, 0);
+  // RGBA bytes from [R0..R3 G0..G3 B0..B3 A0..A3].
+  const __m128i interleave = _mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+  __m128i any = _mm_setzero_si128();
+  for (int i = a; i < b; i += 4, u = _mm256_add_pd(u, four)) {
+    const __m128i valid = _mm_cmpgt_epi32(_mm_set1_epi32(b - i), lanes);
+    // min(1, max(0, z)) in this operand order passes a NaN through (clamp).
+    const __m256d zc =
+        _mm256_min_pd(one_d, _mm256_max_pd(zero_d, _mm256_add_pd(zr, _mm256_mul_pd(zdu, u))));
+    const __m128 z = _mm256_cvtpd_ps(zc);
+    const __m128 stored = _mm_maskload_ps(r.drow + i, valid);
+    const __m128i pass = _mm_and_si128(valid, _mm_castps_si128(_mm_cmp_ps(z, stored, _CMP_LT_OQ)));
+    _mm_maskstore_ps(r.drow + i, pass, z);
+    any = _mm_or_si128(any, pass);
+    __m256d inv = one_d;
+    if constexpr (Perspective) inv = _mm256_div_pd(one_d, _mm256_add_pd(qr, _mm256_mul_pd(qdu, u)));
+    __m128i c[kMaxVaryings];
+    for (std::size_t k = 0; k < kMaxVaryings; ++k) {
+      __m256d v = _mm256_add_pd(fr[k], _mm256_mul_pd(du[k], u));
+      if constexpr (Perspective) v = _mm256_mul_pd(v, inv);
+      const __m128 f = _mm_min_ps(_mm_max_ps(_mm256_cvtpd_ps(v), zero), one);
+      c[k] = _mm256_cvtpd_epi32(_mm256_mul_pd(_mm256_cvtps_pd(f), k255));
+    }
+    const __m128i bytes =
+        _mm_packus_epi16(_mm_packs_epi32(c[0], c[1]), _mm_packs_epi32(c[2], c[3]));
+    _mm_maskstore_epi32(reinterpret_cast<int*>(r.crow + i), pass,
+                        _mm_shuffle_epi8(bytes, interleave));
+  }
+  return _mm_testz_si128(any, any) == 0;
+}
+#endif
 
 float segment_max(const float* drow, int seg, int width) {
   const int a = seg * kSeg, b = std::min(width, a + kSeg);
@@ -914,6 +999,14 @@ void shade_span(void* p, int j, int x0, int x1) {
     double zacc = zr + zdu * double(a - ix0);
 #if defined(__SSE2__)
     if constexpr (std::is_same_v<D, float> && Func == 1 && DepthTest && DepthWrite && Copy) {
+#if defined(CLIPKIT_SPAN_AVX2)
+      // Incremental depth adds zdu pixel after pixel: not in lanes.
+      if (c.avx2 && !incremental) {
+        SpanRun run{drow, crow, double(a - ix0), zr, zdu, qr, qdu, fr, {}};
+        for (std::size_t k = 0; k < kMaxVaryings; ++k) run.du[k] = vs.f[k].du;
+        return shade_run_avx2<Perspective>(run, a, b);
+      }
+#endif
       // The common case (LESS, float depth, writes, COPY) without a branch
       // on the depth test, whose outcome is close to random when triangles
       // overlap in no particular depth order: every fragment's colour is
@@ -1313,6 +1406,7 @@ void detail::draw_triangles_unchecked(Framebuffer& fb, std::span<const Vertex> v
   ctx.func = o.depth_func;
   ctx.bits = depth_bits(fb.depth_format());
   ctx.incremental = incremental;
+  ctx.avx2 = detail::span_isa() == detail::SpanIsa::avx2;
   std::vector<float> segmax;
   if (o.depth_test && o.coarse_depth && !fixed_depth && !incremental &&
       (o.depth_func == DepthFunc::less || o.depth_func == DepthFunc::lequal ||

@@ -5,10 +5,12 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "clipkit/core/error.hpp"
 #include "clipkit/raster/pipeline.hpp"
+#include "clipkit/raster/scene.hpp"
 
 namespace ck = clipkit;
 namespace raster = clipkit::raster;
@@ -268,4 +270,60 @@ TEST(RasterPipeline, EyeSpaceAndWindowSpaceCullingAgree) {
   EXPECT_EQ(raster::eye_space_orientation({0, 0, -5}, {1, 0, -5}, {2, 0, -5}), 0);
   EXPECT_EQ(raster::eye_space_orientation({0, 0, -5}, {1, 0, -5}, {0, 1, -5}), 1);
   EXPECT_EQ(raster::eye_space_orientation({0, 0, -5}, {0, 1, -5}, {1, 0, -5}), -1);
+}
+
+// Meshes of at least 4,096 polygons are assembled in runs of polygons on
+// DrawOptions::threads threads (pipeline.cpp): the picture, the depths and
+// the statistics are those of one thread, and an error is the first one in
+// polygon order, whatever the thread count.
+TEST(RasterPipeline, AssemblyOnSeveralThreadsIsTheOneThreadAssembly) {
+  raster::ShadeOptions so;
+  so.base = {0.9, 0.7, 0.3};
+  auto mesh = raster::shade(raster::make_torus(120, 80, 1.0, 0.35), so);
+  ASSERT_GE(mesh.polygons.size(), 4096u);
+  raster::PipelineOptions o;
+  // The torus reaches past the left, near and bottom planes: clipped
+  // polygons in every run.
+  o.mvp = raster::perspective(50, 1, 0.5, 20) *
+          raster::look_at({-0.6, 1.1, 1.6}, {0.3, 0, 0}, {0, 1, 0});
+  o.viewport = {0, 0, 160, 120, 0.0, 1.0};
+  for (const CullMode cull : {CullMode::back, CullMode::none}) {
+    o.cull = cull;
+    auto draw = [&](unsigned threads, raster::PipelineStats& st) {
+      raster::PipelineOptions p = o;
+      p.draw.threads = threads;
+      raster::Framebuffer fb(160, 120);
+      st = raster::draw_polygons(fb, mesh.positions, mesh.colors, mesh.polygons, p);
+      return fb;
+    };
+    raster::PipelineStats one, many;
+    const raster::Framebuffer want = draw(1, one);
+    EXPECT_GT(one.clipped_away + one.culled, 0u);
+    EXPECT_GT(covered(want, raster::Rgba8{}), 2000);
+    for (unsigned threads : {2u, 3u, 7u}) {
+      const raster::Framebuffer got = draw(threads, many);
+      EXPECT_TRUE(got == want) << threads << " threads";
+      EXPECT_EQ(many, one) << threads << " threads";
+    }
+  }
+  // Bad indices in the second half and near the end: the first is reported.
+  auto message = [&](unsigned threads) {
+    raster::PipelineOptions p = o;
+    p.draw.threads = threads;
+    raster::Framebuffer fb(160, 120);
+    try {
+      raster::draw_polygons(fb, mesh.positions, mesh.colors, mesh.polygons, p);
+    } catch (const ck::InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto n = static_cast<std::uint32_t>(mesh.positions.size());
+  mesh.polygons[9000][1] = n + 5;
+  const std::string late = message(1);
+  EXPECT_NE(late.find("polygon 9000 index 1"), std::string::npos) << late;
+  mesh.polygons[6001][2] = n;
+  const std::string first = message(1);
+  EXPECT_NE(first.find("polygon 6001 index 2"), std::string::npos) << first;
+  for (unsigned threads : {2u, 3u}) EXPECT_EQ(message(threads), first) << threads << " threads";
 }

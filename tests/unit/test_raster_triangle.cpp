@@ -759,51 +759,71 @@ TEST(RasterTriangleDepth, DrawTrianglesEqualsFragmentsThroughGlLess) {
 }
 
 // The draw's common case (GL_LESS, float depth, depth writes, COPY) has its
-// own branch-free span loop and vector colour conversion: against
-// rasterize_triangle's fragments through GL_LESS by hand, on draws large
-// enough to be binned, with depths at and beyond the clamp (0 and 1 exactly)
-// and colours whose interpolation reaches 0 and 1.
+// own branch-free span loops, SSE2 (a pixel a step) and AVX2 (four, masked
+// at the run's ends): each against rasterize_triangle's fragments through
+// GL_LESS by hand, on draws large enough to be binned, with depths at and
+// beyond the clamp (0 and 1 exactly), colours whose interpolation reaches 0
+// and 1, and framebuffers whose width is not a multiple of 4 (runs that end
+// at the last pixel of the last row).
 TEST(RasterTriangleDepth, DrawTrianglesCommonCaseEqualsFragmentsThroughGlLess) {
   std::mt19937 rng(31415);
-  std::uniform_int_distribution<int> coord(-10 * 256, 74 * 256), pick(0, 5);
+  std::uniform_int_distribution<int> pick(0, 5);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f), wd(0.25f, 8.0f);
-  for (int n = 0; n < 16; ++n) {
-    std::vector<raster::Vertex> vs(3 * 150);
-    for (auto& v : vs) {
-      v.x = coord(rng);
-      v.y = coord(rng);
-      const int k = pick(rng);
-      v.z = k == 0 ? 0.0 : k == 1 ? 1.0 : unit(rng);
-      v.w = n % 4 == 3 ? 1.0f : wd(rng);
-      for (auto& a : v.attr) a = k == 2 ? 0.0f : k == 3 ? 1.0f : unit(rng);
+  int isas = 0;
+  for (const auto isa : {raster::detail::SpanIsa::sse2, raster::detail::SpanIsa::avx2}) {
+    raster::detail::set_span_isa(isa);
+    if (raster::detail::span_isa() != isa) continue;  // no AVX2 here
+    ++isas;
+    for (int n = 0; n < 16; ++n) {
+      const int w = n % 2 ? 61 : 64, h = n % 2 ? 37 : 64;
+      std::uniform_int_distribution<int> cx(-10 * 256, (w + 10) * 256),
+          cy(-10 * 256, (h + 10) * 256);
+      std::vector<raster::Vertex> vs(3 * 150);
+      for (auto& v : vs) {
+        v.x = cx(rng);
+        v.y = cy(rng);
+        const int k = pick(rng);
+        v.z = k == 0 ? 0.0 : k == 1 ? 1.0 : unit(rng);
+        v.w = n % 4 == 3 ? 1.0f : wd(rng);
+        for (auto& a : v.attr) a = k == 2 ? 0.0f : k == 3 ? 1.0f : unit(rng);
+      }
+      // A third of the triangles at one of three constant depths: equal
+      // depths, where GL_LESS keeps the first fragment.
+      for (std::size_t t = 0; t < vs.size(); t += 3)
+        if (const int k = pick(rng); k < 2 || (k == 2 && n % 2 == 0))
+          for (std::size_t m = t; m < t + 3; ++m)
+            vs[m].z = std::array<double, 3>{0.0, 0.25, 0.5}[t % 3 == 0 ? (t / 3) % 3 : 0];
+      std::vector<std::uint32_t> idx(vs.size());
+      for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
+      raster::DrawOptions o;
+      o.interpolation =
+          n % 4 < 2 ? raster::Interpolation::screen : raster::Interpolation::perspective;
+      o.tie = n % 8 < 4 ? TieRule::bottom_left : TieRule::top_left;
+      o.binning = n % 3 == 0 ? raster::Binning::never : raster::Binning::always;
+      o.bin_size = 16;
+      o.threads = n % 5 == 0 ? 2 : 1;
+      raster::Framebuffer got(w, h), want(w, h);
+      got.clear(raster::Rgba8{1, 2, 3, 4});
+      want.clear(raster::Rgba8{1, 2, 3, 4});
+      raster::draw_triangles(got, vs, idx, o);
+      raster::RasterOptions ro;
+      ro.tie = o.tie;
+      ro.interpolation = o.interpolation;
+      std::size_t passed = 0;
+      for (std::size_t t = 0; t < vs.size(); t += 3)
+        raster::rasterize_triangle(vs[t], vs[t + 1], vs[t + 2], w, h, ro,
+                                   [&](int i, int j, const raster::Fragment& f) {
+                                     if (!(f.z < want.depth(i, j))) return;
+                                     want.set_depth(i, j, f.z);
+                                     want.write(i, j, raster::fragment_color(f.attr));
+                                     ++passed;
+                                   });
+      EXPECT_GT(passed, 500u) << "case " << n;
+      EXPECT_EQ(got, want) << "case " << n << " isa " << int(isa);
     }
-    std::vector<std::uint32_t> idx(vs.size());
-    for (std::uint32_t k = 0; k < idx.size(); ++k) idx[k] = k;
-    raster::DrawOptions o;
-    o.interpolation = n % 2 ? raster::Interpolation::screen : raster::Interpolation::perspective;
-    o.tie = n % 4 < 2 ? TieRule::bottom_left : TieRule::top_left;
-    o.binning = n % 3 == 0 ? raster::Binning::never : raster::Binning::always;
-    o.bin_size = 16;
-    o.threads = n % 5 == 0 ? 2 : 1;
-    raster::Framebuffer got(64, 64), want(64, 64);
-    got.clear(raster::Rgba8{1, 2, 3, 4});
-    want.clear(raster::Rgba8{1, 2, 3, 4});
-    raster::draw_triangles(got, vs, idx, o);
-    raster::RasterOptions ro;
-    ro.tie = o.tie;
-    ro.interpolation = o.interpolation;
-    std::size_t passed = 0;
-    for (std::size_t t = 0; t < vs.size(); t += 3)
-      raster::rasterize_triangle(vs[t], vs[t + 1], vs[t + 2], 64, 64, ro,
-                                 [&](int i, int j, const raster::Fragment& f) {
-                                   if (!(f.z < want.depth(i, j))) return;
-                                   want.set_depth(i, j, f.z);
-                                   want.write(i, j, raster::fragment_color(f.attr));
-                                   ++passed;
-                                 });
-    EXPECT_GT(passed, 1000u) << "case " << n;
-    EXPECT_EQ(got, want) << "case " << n;
   }
+  raster::detail::set_span_isa(raster::detail::SpanIsa::automatic);
+  EXPECT_GE(isas, 1);
 }
 
 TEST(RasterTriangleDepth, EqualDepthKeepsTheFirstFragment) {

@@ -127,7 +127,9 @@ AssembledTriangles assemble_triangles(std::span<const std::array<double, 3>> pos
 // InvalidInput (naming the polygon and index) for bad indices, non-finite
 // positions, colours outside [0, 1], a viewport outside the framebuffer's
 // int range or with a non-positive size, window coordinates that do not fit
-// the subpixel grid's int32 range.
+// the subpixel grid's int32 range. With options.draw.threads > 1 (0: every
+// hardware thread) and at least 4,096 polygons the assembly runs on that many
+// threads too (the same triangles, errors and picture as on one).
 PipelineStats draw_polygons(Framebuffer& fb, std::span<const std::array<double, 3>> positions,
                             std::span<const std::array<float, 4>> colors,
                             std::span<const std::vector<std::uint32_t>> polygons,

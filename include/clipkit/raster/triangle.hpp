@@ -257,6 +257,15 @@ struct VaryingSetup {
 void setup_varyings(const Vertex& v0, const Vertex& v1, const Vertex& v2, const FixedSetup& s,
                     int subpixel_bits, Interpolation interpolation, VaryingSetup& out);
 
+// The instruction set of draw_triangles' common span loop (GL_LESS, float
+// depth, per-pixel depth, writes, COPY): AVX2 (four pixels a step) when the
+// CPU has it, else SSE2 (a pixel a step); the same bits either way.
+// set_span_isa forces one for tests (avx2 only where the CPU has it;
+// automatic restores the choice). Not thread-safe: set it between draws.
+enum class SpanIsa : std::uint8_t { automatic, sse2, avx2 };
+void set_span_isa(SpanIsa isa);
+SpanIsa span_isa();
+
 // InvalidInput unless DrawOptions::bin_size is a multiple of 8 in 8 .. 65536.
 void check_bin_size(int bin_size);
 
