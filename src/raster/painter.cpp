@@ -772,30 +772,6 @@ std::vector<PainterPiece> DepthSorter::run() {
 
 // ---- input ---------------------------------------------------------------------
 
-void check_unit_colour(float v, std::size_t vertex, const char* what) {
-  if (!(v >= 0.0f && v <= 1.0f))
-    throw InvalidInput("vertex " + std::to_string(vertex) + " " + what + " = " + format_double(v) +
-                       " is not in [0, 1]");
-}
-
-void check_triangles(const char* who, std::span<const Vertex> vertices,
-                     std::span<const std::uint32_t> indices, bool colours) {
-  if (indices.size() % 3 != 0)
-    throw InvalidInput(std::string(who) + ": " + std::to_string(indices.size()) +
-                       " indices is not a multiple of 3");
-  detail::check_indices(who, vertices.size(), indices);
-  unsigned all = 1;
-  for (const Vertex& v : vertices) all &= unsigned(detail::vertex_in_range(v, colours));
-  if (all != 0) return;
-  for (std::size_t k = 0; k < vertices.size(); ++k) {
-    detail::check_vertex(vertices[k], k);
-    if (!colours) continue;
-    static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
-    for (std::size_t c = 0; c < kMaxVaryings; ++c)
-      check_unit_colour(vertices[k].attr[c], k, names[c]);
-  }
-}
-
 void check_subpixel_bits(const char* who, int subpixel_bits) {
   if (subpixel_bits < 0 || subpixel_bits > FixedKernel::kMaxFracBits)
     throw InvalidInput(std::string(who) + ": subpixel_bits " + std::to_string(subpixel_bits) +
@@ -939,7 +915,7 @@ std::vector<PainterPiece> depth_sort(std::span<const Vertex> vertices,
                                      std::span<const std::uint32_t> indices, int subpixel_bits,
                                      DepthSortStats* stats, const DepthSortOptions& options) {
   check_subpixel_bits("depth_sort", subpixel_bits);
-  check_triangles("depth_sort", vertices, indices, false);
+  detail::check_triangles("depth_sort", vertices, indices, false);
   DepthSortStats local;
   DepthSortStats& st = stats != nullptr ? *stats : local;
   st = DepthSortStats{};
@@ -1020,7 +996,7 @@ void draw_depth_sorted(Framebuffer& fb, std::span<const Vertex> vertices,
                        std::span<const std::uint32_t> indices, std::span<const PainterPiece> pieces,
                        const DrawOptions& options) {
   detail::check_raster_args(fb.width(), fb.height(), options.subpixel_bits);
-  check_triangles("draw_depth_sorted", vertices, indices, true);
+  detail::check_triangles("draw_depth_sorted", vertices, indices, true);
   check_pieces(pieces, indices.size() / 3);
   draw_unchecked(fb, vertices, indices, pieces, options);
 }
@@ -1029,7 +1005,7 @@ void draw_painter(Framebuffer& fb, std::span<const Vertex> vertices,
                   std::span<const std::uint32_t> indices, const DrawOptions& options,
                   DepthSortStats* stats, const DepthSortOptions& sort_options) {
   detail::check_raster_args(fb.width(), fb.height(), options.subpixel_bits);
-  check_triangles("draw_painter", vertices, indices, true);
+  detail::check_triangles("draw_painter", vertices, indices, true);
   DepthSortStats local;
   DepthSortStats& st = stats != nullptr ? *stats : local;
   st = DepthSortStats{};

@@ -447,6 +447,14 @@ void assemble_parallel(std::span<const std::array<double, 3>> positions,
   res.indices.clear();
   res.source.clear();
   res.stats = {};
+  std::size_t nv = 0, ni = 0;
+  for (const AssembledTriangles& p : part) {
+    nv += p.vertices.size();
+    ni += p.indices.size();
+  }
+  res.vertices.reserve(nv);
+  res.indices.reserve(ni);
+  res.source.reserve(ni / 3);
   for (const AssembledTriangles& p : part) {
     const auto base = static_cast<std::uint32_t>(res.vertices.size());
     res.vertices.insert(res.vertices.end(), p.vertices.begin(), p.vertices.end());

@@ -690,6 +690,10 @@ void check_bin_size(int bin_size) {
                        " is not a multiple of 8 in 8 .. 65536");
 }
 
+namespace {
+
+// Whether check_vertex passes and, with unit_colours, every attribute is in
+// [0, 1]; branch-free, throws nothing.
 bool vertex_in_range(const Vertex& v, bool unit_colours) {
   // Non-short-circuit ANDs: one branch per vertex, not one per test.
   unsigned ok = unsigned(FixedKernel::valid(v.x)) & unsigned(FixedKernel::valid(v.y));
@@ -703,16 +707,32 @@ bool vertex_in_range(const Vertex& v, bool unit_colours) {
   return ok != 0;
 }
 
-void check_indices(const char* who, std::size_t vertex_count,
-                   std::span<const std::uint32_t> indices) {
+}  // namespace
+
+void check_triangles(const char* who, std::span<const Vertex> vertices,
+                     std::span<const std::uint32_t> indices, bool unit_colours) {
+  if (indices.size() % 3 != 0)
+    throw InvalidInput(std::string(who) + ": " + std::to_string(indices.size()) +
+                       " indices is not a multiple of 3");
   std::uint32_t largest = 0;
   for (const std::uint32_t i : indices) largest = std::max(largest, i);
-  if (indices.empty() || largest < vertex_count) return;
-  for (std::size_t k = 0; k < indices.size(); ++k)
-    if (indices[k] >= vertex_count)
-      throw InvalidInput(std::string(who) + ": index " + std::to_string(k) + " = " +
-                         std::to_string(indices[k]) + " is not below the vertex count " +
-                         std::to_string(vertex_count));
+  if (!indices.empty() && largest >= vertices.size())
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      if (indices[k] >= vertices.size())
+        throw InvalidInput(std::string(who) + ": index " + std::to_string(k) + " = " +
+                           std::to_string(indices[k]) + " is not below the vertex count " +
+                           std::to_string(vertices.size()));
+  // The branch-free test of every vertex first; the checks that name the
+  // first bad value only when one fails.
+  unsigned all = 1;
+  for (const Vertex& v : vertices) all &= unsigned(vertex_in_range(v, unit_colours));
+  if (all != 0) return;
+  static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    check_vertex(vertices[k], k);
+    if (unit_colours)
+      for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
+  }
 }
 
 void check_vertex(const Vertex& v, std::size_t index) {
@@ -1372,20 +1392,7 @@ void draw_triangles(Framebuffer& fb, std::span<const Vertex> vertices,
                     std::span<const std::uint32_t> indices, const DrawOptions& o) {
   detail::check_raster_args(fb.width(), fb.height(), o.subpixel_bits);
   detail::check_bin_size(o.bin_size);
-  if (indices.size() % 3 != 0)
-    throw InvalidInput("draw_triangles: " + std::to_string(indices.size()) +
-                       " indices is not a multiple of 3");
-  detail::check_indices("draw_triangles", vertices.size(), indices);
-  // The branch-free test of every vertex first; the checks that name the
-  // first bad value only when one fails.
-  unsigned all = 1;
-  for (const Vertex& v : vertices) all &= unsigned(detail::vertex_in_range(v, true));
-  if (all == 0)
-    for (std::size_t k = 0; k < vertices.size(); ++k) {
-      detail::check_vertex(vertices[k], k);
-      static const char* const names[kMaxVaryings] = {"red", "green", "blue", "alpha"};
-      for (std::size_t c = 0; c < kMaxVaryings; ++c) check_unit(vertices[k].attr[c], k, names[c]);
-    }
+  detail::check_triangles("draw_triangles", vertices, indices, true);
   detail::draw_triangles_unchecked(fb, vertices, indices, o);
 }
 

@@ -271,13 +271,12 @@ void check_bin_size(int bin_size);
 
 // InvalidInput unless the vertex is in range (see the header comment).
 void check_vertex(const Vertex& v, std::size_t index);
-// Whether check_vertex passes and, with unit_colours, every attribute is in
-// [0, 1] (the colour check of draw_triangles); branch-free, throws nothing.
-bool vertex_in_range(const Vertex& v, bool unit_colours);
-// InvalidInput "who: index k = i is not below the vertex count n" for the
-// first index out of range.
-void check_indices(const char* who, std::size_t vertex_count,
-                   std::span<const std::uint32_t> indices);
+// The checks of a triangle draw (draw_triangles, the painter's calls), each
+// InvalidInput naming `who` and the first bad value: a multiple of 3
+// indices, every index below the vertex count, every vertex in range
+// (check_vertex) and, with unit_colours, every attribute in [0, 1].
+void check_triangles(const char* who, std::span<const Vertex> vertices,
+                     std::span<const std::uint32_t> indices, bool unit_colours);
 void check_raster_args(int width, int height, int subpixel_bits);
 
 template <class FragmentFn>
